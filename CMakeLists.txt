@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.22)
+project(moshape VERSION 0.1.0 LANGUAGES CXX)
+
+option(MOSHAPE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MOSHAPE_BUILD_BENCHMARKS "Build the Google Benchmark binaries (and their smoke tests)" ON)
+option(MOSHAPE_BUILD_DOCS "Build and test the documentation examples and downstream project" ON)
+option(MOSHAPE_WITH_MPI "Build MPI support for studies" OFF)
+option(MOSHAPE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(MOSHAPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(MoshapeWarnings)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nanoflann REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+
+if(MOSHAPE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(cli)
+
+if(MOSHAPE_BUILD_TESTS OR MOSHAPE_BUILD_BENCHMARKS OR MOSHAPE_BUILD_DOCS)
+  enable_testing()
+endif()
+if(MOSHAPE_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(MOSHAPE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(MOSHAPE_BUILD_DOCS)
+  add_subdirectory(docs)
+endif()
+
+# Exported package: find_package(moshape) from an installed prefix.
+install(EXPORT moshapeTargets NAMESPACE moshape:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/moshape)
+configure_package_config_file(cmake/moshapeConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/moshapeConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/moshape)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/moshapeConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/moshapeConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/moshapeConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/moshape)

@@ -1,0 +1,26 @@
+find_package(benchmark REQUIRED)
+# pagmo2 is a comparison peer inside benchmarks only, never a dependency of the library.
+find_package(pagmo QUIET)
+if(NOT pagmo_FOUND)
+  message(STATUS "pagmo2 not found: benchmarks run without the pagmo2 comparison cases")
+endif()
+
+# Each benchmark binary doubles as a quick smoke test (tiny min-time).
+function(moshape_add_benchmark source)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE moshape::core benchmark::benchmark)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  if(pagmo_FOUND)
+    target_link_libraries(${name} PRIVATE Pagmo::pagmo)
+    target_compile_definitions(${name} PRIVATE MOSHAPE_HAVE_PAGMO=1)
+  endif()
+  moshape_set_warnings(${name})
+  add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.001)
+  set_tests_properties(${name}_smoke PROPERTIES LABELS benchmark)
+endfunction()
+
+file(GLOB MOSHAPE_BENCHMARKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(source ${MOSHAPE_BENCHMARKS})
+  moshape_add_benchmark(${source})
+endforeach()

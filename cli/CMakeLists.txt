@@ -1,0 +1,12 @@
+# The `moshape` executable. Commands live in moshape_cli_lib so tests can call them directly
+# with their own streams; main() only maps the returned status to the exit code.
+file(GLOB MOSHAPE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+add_library(moshape_cli_lib STATIC ${MOSHAPE_CLI_SOURCES})
+target_include_directories(moshape_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(moshape_cli_lib PUBLIC moshape::core PRIVATE Boost::program_options)
+moshape_set_warnings(moshape_cli_lib)
+
+add_executable(moshape main.cpp)
+target_link_libraries(moshape PRIVATE moshape_cli_lib)
+moshape_set_warnings(moshape)
+install(TARGETS moshape RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

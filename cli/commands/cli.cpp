@@ -1,0 +1,57 @@
+#include <moshape/cli/cli.hpp>
+
+#include <exception>
+#include <functional>
+#include <iostream>
+#include <map>
+
+#include <moshape/core/errors.hpp>
+
+namespace moshape::cli {
+namespace {
+
+struct Command {
+  std::function<int(const std::vector<std::string>&, Streams)> run;
+  std::string summary;
+};
+
+const std::map<std::string, Command>& commands() {
+  static const std::map<std::string, Command> table = {
+      {"hv", {run_hv, "exact hypervolume of point sets (moocore/WFG text format)"}},
+      {"entropy", {run_entropy, "kNN entropy estimate of sample sets"}},
+      {"generate", {run_generate, "write reproducible benchmark point sets"}},
+  };
+  return table;
+}
+
+void print_usage(std::ostream& out) {
+  out << "moshape: multi-objective evolutionary search with swappable fitness shaping\n\n"
+         "usage: moshape <command> [options] [FILE...]\n"
+         "       moshape <command> --help\n\ncommands:\n";
+  for (const auto& [name, command] : commands()) {
+    out << "  " << name << std::string(10 - name.size(), ' ') << command.summary << '\n';
+  }
+}
+
+}  // namespace
+
+int run_cli(const std::vector<std::string>& args, Streams streams) {
+  if (args.size() < 2 || args[1] == "--help" || args[1] == "-h" || args[1] == "help") {
+    print_usage(streams.out);
+    return args.size() < 2 ? 1 : 0;
+  }
+  const auto found = commands().find(args[1]);
+  if (found == commands().end()) {
+    streams.err << "moshape: unknown command '" << args[1] << "'\n";
+    print_usage(streams.err);
+    return 1;
+  }
+  try {
+    return found->second.run(std::vector<std::string>(args.begin() + 2, args.end()), streams);
+  } catch (const std::exception& error) {
+    streams.err << "moshape " << args[1] << ": " << error.what() << '\n';
+    return 1;
+  }
+}
+
+}  // namespace moshape::cli

@@ -1,0 +1,52 @@
+#pragma once
+// k-nearest-neighbour entropy estimates of a sample matrix (rows = samples).
+
+#include <string>
+#include <vector>
+
+#include <moshape/core/types.hpp>
+
+namespace moshape {
+
+enum class EntropyEstimator {
+  proxy,  // the paper's: (1/N) sum_n log(eps_n + floor)
+  kl      // Kozachenko-Leonenko: psi(N) - psi(k) + log V_d + (d/N) sum_n log(eps_n + floor)
+};
+
+std::string to_string(EntropyEstimator estimator);
+// "proxy" or "kl"; throws InvalidArgument listing both otherwise.
+EntropyEstimator entropy_estimator_from_string(const std::string& text);
+
+enum class NeighbourSearch {
+  automatic,    // brute force for small N, KD-tree above a measured crossover
+  brute_force,  // exact O(N^2 d) kernel
+  kd_tree       // nanoflann
+};
+
+struct EntropySettings {
+  int k = 5;                     // k-th nearest *other* sample
+  EntropyEstimator estimator = EntropyEstimator::proxy;
+  // Added to every k-th distance before the log, so duplicated samples give a finite value;
+  // 1e-12 and the same formula as the paper authors' code, so their numbers are reproduced.
+  double floor = 1e-12;
+  NeighbourSearch search = NeighbourSearch::automatic;
+
+  // Empty when valid; else one message naming the field, the value and the rule.
+  std::string validation_error() const;
+  void validate() const;  // throws InvalidArgument with validation_error()
+};
+
+// Entropy estimate of `samples`. Returns 0 when N <= k (too few samples to estimate).
+double knn_entropy(const SampleMatrix& samples, const EntropySettings& settings = {});
+
+// Reusable scratch memory so that repeated small estimates (one per individual per
+// generation) do not allocate. Not thread-safe: use one per thread.
+class EntropyWorkspace {
+ public:
+  double estimate(const SampleMatrix& samples, const EntropySettings& settings);
+
+ private:
+  std::vector<double> scratch_;
+};
+
+}  // namespace moshape

@@ -1,0 +1,34 @@
+#pragma once
+// Exception types. Library code throws; only a program's main decides exit codes.
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+
+namespace moshape {
+
+// Base of every error moshape throws on purpose.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A value handed to the library breaks a documented rule (the message names it).
+class InvalidArgument : public Error {
+ public:
+  using Error::Error;
+};
+
+// Text input that cannot be read: the message starts with "source:line: ".
+class ParseError : public Error {
+ public:
+  ParseError(std::string source, std::size_t line, const std::string& problem);
+  const std::string& source() const { return source_; }
+  std::size_t line() const { return line_; }
+
+ private:
+  std::string source_;
+  std::size_t line_;
+};
+
+}  // namespace moshape

@@ -1,0 +1,34 @@
+#pragma once
+// Pareto dominance, non-dominated sorting and crowding distance (all objectives minimised).
+
+#include <cstddef>
+#include <vector>
+
+#include <moshape/core/types.hpp>
+
+namespace moshape {
+
+// a dominates b: a is no worse in every objective and better in at least one.
+bool dominates(const double* a, const double* b, Eigen::Index m);
+inline bool dominates(const ObjectiveMatrix& points, Eigen::Index a, Eigen::Index b) {
+  return dominates(points.row(a).data(), points.row(b).data(), points.cols());
+}
+
+// Fronts of non-dominated sorting: fronts[0] is the non-dominated set, fronts[1] the
+// non-dominated set of the rest, ... Indices within a front are ascending.
+// O(N log N) for two objectives; a general algorithm for more.
+std::vector<std::vector<std::size_t>> non_dominated_sort(const ObjectiveMatrix& points);
+
+// rank[i] = index of the front that holds point i.
+std::vector<std::size_t> non_domination_ranks(const ObjectiveMatrix& points);
+
+// Indices (ascending) of the points no other point dominates. Duplicates are all kept.
+std::vector<std::size_t> non_dominated_indices(const ObjectiveMatrix& points);
+
+// Crowding distance (Deb et al. 2002) of the members of one front, in the order of `front`.
+// Boundary members get +infinity; each objective's contribution is normalised by its range in
+// the front (a zero range contributes nothing).
+std::vector<double> crowding_distance(const ObjectiveMatrix& points,
+                                      const std::vector<std::size_t>& front);
+
+}  // namespace moshape

@@ -1,0 +1,151 @@
+#pragma once
+// The Problem concept and its type-erased holder.
+//
+// A user problem is any copyable type with
+//   Bounds bounds() const;                          // box of the decision vector
+//   std::vector<Sense> senses() const;              // one entry per objective
+//   Evaluation evaluate(const Vector& x) const;     // objectives in the problem's own sense
+// and optionally
+//   std::string name() const;                       // default: "unnamed problem"
+//   std::vector<std::string> objective_names() const;  // default: f1, f2, ...
+//   bool thread_safe() const;                       // default: true
+// Problem checks the shapes at construction and at every evaluate() call, so a faulty user type
+// fails early with a message naming it.
+
+#include <concepts>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include <moshape/core/errors.hpp>
+#include <moshape/core/types.hpp>
+
+namespace moshape {
+
+struct Bounds {
+  Vector lower;
+  Vector upper;
+};
+
+// What one evaluation returns: objectives in the problem's own sense, and behaviour samples
+// (rows = samples) for shaping rules. Synthetic problems use one row; a rover policy T rows.
+struct Evaluation {
+  Vector objectives;
+  SampleMatrix behaviour;
+};
+
+template <class T>
+concept ProblemType = std::copy_constructible<T> && requires(const T& p, const Vector& x) {
+  { p.bounds() } -> std::convertible_to<Bounds>;
+  { p.senses() } -> std::convertible_to<std::vector<Sense>>;
+  { p.evaluate(x) } -> std::convertible_to<Evaluation>;
+};
+
+namespace detail {
+template <class T>
+concept HasName = requires(const T& p) {
+  { p.name() } -> std::convertible_to<std::string>;
+};
+template <class T>
+concept HasObjectiveNames = requires(const T& p) {
+  { p.objective_names() } -> std::convertible_to<std::vector<std::string>>;
+};
+template <class T>
+concept HasThreadSafety = requires(const T& p) {
+  { p.thread_safe() } -> std::convertible_to<bool>;
+};
+
+struct ProblemInterface {
+  virtual ~ProblemInterface() = default;
+  virtual std::unique_ptr<ProblemInterface> clone() const = 0;
+  virtual Bounds bounds() const = 0;
+  virtual std::vector<Sense> senses() const = 0;
+  virtual Evaluation evaluate(const Vector& x) const = 0;
+  virtual std::string name() const = 0;
+  virtual std::vector<std::string> objective_names() const = 0;
+  virtual bool thread_safe() const = 0;
+};
+
+template <ProblemType T>
+struct ProblemModel final : ProblemInterface {
+  explicit ProblemModel(T value) : problem(std::move(value)) {}
+  std::unique_ptr<ProblemInterface> clone() const override {
+    return std::make_unique<ProblemModel>(problem);
+  }
+  Bounds bounds() const override { return problem.bounds(); }
+  std::vector<Sense> senses() const override { return problem.senses(); }
+  Evaluation evaluate(const Vector& x) const override { return problem.evaluate(x); }
+  std::string name() const override {
+    if constexpr (HasName<T>) {
+      return problem.name();
+    } else {
+      return "unnamed problem";
+    }
+  }
+  std::vector<std::string> objective_names() const override {
+    if constexpr (HasObjectiveNames<T>) {
+      return problem.objective_names();
+    } else {
+      std::vector<std::string> names;
+      for (std::size_t i = 1; i <= problem.senses().size(); ++i) names.push_back("f" + std::to_string(i));
+      return names;
+    }
+  }
+  bool thread_safe() const override {
+    if constexpr (HasThreadSafety<T>) {
+      return problem.thread_safe();
+    } else {
+      return true;
+    }
+  }
+  T problem;
+};
+}  // namespace detail
+
+// Value-semantic holder of any ProblemType. Caches the shape facts checked at construction.
+class Problem {
+ public:
+  template <ProblemType T>
+    requires(!std::same_as<std::remove_cvref_t<T>, Problem>)
+  Problem(T problem)  // NOLINT(google-explicit-constructor): implicit like pagmo::problem
+      : impl_(std::make_unique<detail::ProblemModel<T>>(std::move(problem))) {
+    cache_and_validate();
+  }
+  Problem(const Problem& other);
+  Problem& operator=(const Problem& other);
+  Problem(Problem&&) noexcept = default;
+  Problem& operator=(Problem&&) noexcept = default;
+  ~Problem() = default;
+
+  const std::string& name() const { return name_; }
+  const Bounds& bounds() const { return bounds_; }
+  Eigen::Index dimension() const { return bounds_.lower.size(); }
+  const std::vector<Sense>& senses() const { return senses_; }
+  std::size_t objective_count() const { return senses_.size(); }
+  const std::vector<std::string>& objective_names() const { return objective_names_; }
+  bool thread_safe() const { return thread_safe_; }
+
+  // Evaluates x (checked against the dimension) and checks the returned shapes.
+  Evaluation evaluate(const Vector& x) const;
+
+  // The held object when it is of type T, else nullptr.
+  template <class T>
+  const T* extract() const {
+    auto* model = dynamic_cast<const detail::ProblemModel<T>*>(impl_.get());
+    return model ? &model->problem : nullptr;
+  }
+
+ private:
+  void cache_and_validate();
+
+  std::unique_ptr<detail::ProblemInterface> impl_;
+  std::string name_;
+  Bounds bounds_;
+  std::vector<Sense> senses_;
+  std::vector<std::string> objective_names_;
+  bool thread_safe_ = true;
+};
+
+}  // namespace moshape

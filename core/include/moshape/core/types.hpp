@@ -1,0 +1,31 @@
+#pragma once
+// Basic value types shared by every moshape unit.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace moshape {
+
+// One row per individual (or point), one column per objective. Row-major so that a point's
+// coordinates are contiguous, which is what every indicator kernel walks over.
+using ObjectiveMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// Behaviour samples of one individual: rows are samples (e.g. time steps), columns features.
+using SampleMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+using Vector = Eigen::VectorXd;
+
+// Every objective is minimised internally; a problem states the sense in which its users read
+// each objective, and I/O converts at the boundary.
+enum class Sense { minimise, maximise };
+
+std::string to_string(Sense sense);
+// Accepts "min", "minimise", "minimize", "max", "maximise", "maximize"; throws otherwise.
+Sense sense_from_string(const std::string& text);
+
+// Converts values between the problem's own sense and the internal (minimised) sense. The map
+// is its own inverse: negation for maximised objectives, identity otherwise.
+void flip_to_minimisation(ObjectiveMatrix& values, const std::vector<Sense>& senses);
+
+}  // namespace moshape

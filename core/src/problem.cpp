@@ -1,0 +1,64 @@
+#include <moshape/core/problem.hpp>
+
+#include <cmath>
+
+namespace moshape {
+
+Problem::Problem(const Problem& other)
+    : impl_(other.impl_->clone()),
+      name_(other.name_),
+      bounds_(other.bounds_),
+      senses_(other.senses_),
+      objective_names_(other.objective_names_),
+      thread_safe_(other.thread_safe_) {}
+
+Problem& Problem::operator=(const Problem& other) {
+  if (this != &other) *this = Problem(other);
+  return *this;
+}
+
+void Problem::cache_and_validate() {
+  name_ = impl_->name();
+  bounds_ = impl_->bounds();
+  senses_ = impl_->senses();
+  objective_names_ = impl_->objective_names();
+  thread_safe_ = impl_->thread_safe();
+  const std::string who = "problem '" + name_ + "': ";
+  if (bounds_.lower.size() == 0) throw InvalidArgument(who + "the decision vector is empty");
+  if (bounds_.lower.size() != bounds_.upper.size()) {
+    throw InvalidArgument(who + "lower bounds have " + std::to_string(bounds_.lower.size()) +
+                          " entries but upper bounds " + std::to_string(bounds_.upper.size()));
+  }
+  for (Eigen::Index i = 0; i < bounds_.lower.size(); ++i) {
+    const double lo = bounds_.lower[i];
+    const double hi = bounds_.upper[i];
+    if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi) {
+      throw InvalidArgument(who + "bounds of variable " + std::to_string(i) + " are [" +
+                            std::to_string(lo) + ", " + std::to_string(hi) +
+                            "]; expected finite values with lower <= upper");
+    }
+  }
+  if (senses_.empty()) throw InvalidArgument(who + "declares no objectives");
+  if (objective_names_.size() != senses_.size()) {
+    throw InvalidArgument(who + std::to_string(objective_names_.size()) +
+                          " objective names for " + std::to_string(senses_.size()) +
+                          " objectives");
+  }
+}
+
+Evaluation Problem::evaluate(const Vector& x) const {
+  if (x.size() != dimension()) {
+    throw InvalidArgument("problem '" + name_ + "': decision vector has " +
+                          std::to_string(x.size()) + " entries, expected " +
+                          std::to_string(dimension()));
+  }
+  Evaluation result = impl_->evaluate(x);
+  if (static_cast<std::size_t>(result.objectives.size()) != senses_.size()) {
+    throw InvalidArgument("problem '" + name_ + "': evaluate returned " +
+                          std::to_string(result.objectives.size()) + " objectives, expected " +
+                          std::to_string(senses_.size()));
+  }
+  return result;
+}
+
+}  // namespace moshape
