@@ -1,0 +1,105 @@
+// moshape hv: exact hypervolume of point sets.
+
+#include <chrono>
+#include <iomanip>
+#include <limits>
+#include <ostream>
+
+#include <moshape/core/errors.hpp>
+#include <moshape/core/hypervolume.hpp>
+
+#include "inputs.hpp"
+#include "options.hpp"
+
+namespace po = boost::program_options;
+
+namespace moshape::cli {
+namespace {
+
+HypervolumeAlgorithm algorithm_from_string(const std::string& text) {
+  for (auto algorithm : {HypervolumeAlgorithm::automatic, HypervolumeAlgorithm::sweep_2d,
+                         HypervolumeAlgorithm::sweep_3d, HypervolumeAlgorithm::hv4d,
+                         HypervolumeAlgorithm::wfg, HypervolumeAlgorithm::brute_force}) {
+    if (to_string(algorithm) == text) return algorithm;
+  }
+  throw Error("--algorithm: '" + text +
+              "' is not one of: automatic, sweep-2d, sweep-3d, hv4d, wfg, brute-force");
+}
+
+void check_dimension(const PointSet& set, const std::string& source, const Vector& reference) {
+  if (set.points.cols() != reference.size()) {
+    throw ParseError(source, set.first_line,
+                     "point has " + std::to_string(set.points.cols()) +
+                         " values but the reference point has " +
+                         std::to_string(reference.size()));
+  }
+}
+
+}  // namespace
+
+int run_hv(const std::vector<std::string>& args, Streams streams) {
+  po::options_description options("options");
+  options.add_options()
+      ("reference,r", po::value<std::string>(), "reference point, e.g. -r \"1.1 1.1\" (required)")
+      ("maximise", po::bool_switch(), "objectives are maximised (points and reference are in "
+                                      "the maximised sense); default: minimised")
+      ("contributions", po::bool_switch(), "print each point's exclusive contribution (one "
+                                           "line per point) instead of one value per set")
+      ("algorithm", po::value<std::string>()->default_value("automatic"),
+       "automatic, sweep-2d, sweep-3d, hv4d, wfg or brute-force")
+      ("time", po::bool_switch(), "print 'seconds: <s>' to stderr: computation only, "
+                                  "parsing excluded")
+      ("input", po::value<std::vector<std::string>>(), "point-set files ('-' = stdin)");
+  const ParsedOptions parsed = parse_options(args, options, "input");
+  if (parsed.help) {
+    print_help(streams.out, "moshape hv -r \"R1 R2 ...\" [--maximise] [--time] [FILE...]",
+               "Exact hypervolume of each point set. Input: whitespace-separated numbers, one\n"
+               "point per line, sets separated by blank lines, '#' comments (moocore/WFG format);\n"
+               "stdin when no FILE or '-'. Prints one value per set, 17 significant digits.",
+               options);
+    return 0;
+  }
+  const po::variables_map& values = parsed.values;
+  if (values.count("reference") == 0) {
+    throw Error("missing reference point: give -r \"R1 R2 ...\" with one value per objective");
+  }
+  Vector reference = parse_point(values["reference"].as<std::string>(), "--reference");
+  const bool maximise = values["maximise"].as<bool>();
+  const bool contributions = values["contributions"].as<bool>();
+  const HypervolumeAlgorithm algorithm =
+      algorithm_from_string(values["algorithm"].as<std::string>());
+  if (maximise) reference = -reference;
+
+  // Parse (and check) everything before computing anything, so a bad file prints nothing.
+  std::vector<InputSets> inputs = read_inputs(input_files(values, "input"), streams);
+  for (InputSets& input : inputs) {
+    for (PointSet& set : input.sets) {
+      check_dimension(set, input.source, reference);
+      if (maximise) set.points = -set.points;
+    }
+  }
+
+  std::chrono::duration<double> seconds{0};
+  streams.out << std::setprecision(17);
+  for (const InputSets& input : inputs) {
+    for (const PointSet& set : input.sets) {
+      const auto start = std::chrono::steady_clock::now();
+      if (contributions) {
+        const Vector values_per_point = hypervolume_contributions(set.points, reference);
+        seconds += std::chrono::steady_clock::now() - start;
+        for (Eigen::Index i = 0; i < values_per_point.size(); ++i) {
+          streams.out << values_per_point[i] << '\n';
+        }
+        streams.out << '\n';
+      } else {
+        const double value = hypervolume(set.points, reference, algorithm);
+        seconds += std::chrono::steady_clock::now() - start;
+        streams.out << value << '\n';
+      }
+    }
+  }
+  if (values["time"].as<bool>()) streams.err << "seconds: " << seconds.count() << '\n';
+  return 0;
+}
+
+}  // namespace moshape::cli

@@ -1,0 +1,23 @@
+#include "inputs.hpp"
+
+#include <fstream>
+
+#include <moshape/core/errors.hpp>
+
+namespace moshape::cli {
+
+std::vector<InputSets> read_inputs(const std::vector<std::string>& files, Streams streams) {
+  std::vector<InputSets> inputs;
+  for (const std::string& file : files) {
+    if (file == "-") {
+      inputs.push_back({"<stdin>", read_point_sets(streams.in, "<stdin>")});
+      continue;
+    }
+    std::ifstream in(file);
+    if (!in) throw Error(file + ": cannot open file for reading");
+    inputs.push_back({file, read_point_sets(in, file)});
+  }
+  return inputs;
+}
+
+}  // namespace moshape::cli

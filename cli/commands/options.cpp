@@ -1,0 +1,46 @@
+#include "options.hpp"
+
+#include <ostream>
+
+#include <moshape/core/errors.hpp>
+
+namespace po = boost::program_options;
+
+namespace moshape::cli {
+
+ParsedOptions parse_options(const std::vector<std::string>& args,
+                            po::options_description& options,
+                            const std::string& positional_name) {
+  options.add_options()("help,h", "show this help and exit");
+  po::positional_options_description positional;
+  positional.add(positional_name.c_str(), -1);
+  ParsedOptions parsed;
+  try {
+    // Negative numbers such as -r "-1 -2" must reach the option as a value, not as a flag.
+    const auto style = po::command_line_style::unix_style ^ po::command_line_style::allow_guessing;
+    po::store(po::command_line_parser(args)
+                  .options(options)
+                  .positional(positional)
+                  .style(style)
+                  .run(),
+              parsed.values);
+    parsed.help = parsed.values.count("help") > 0;
+    if (!parsed.help) po::notify(parsed.values);
+  } catch (const po::error& error) {
+    throw Error(std::string(error.what()) + " (see --help)");
+  }
+  return parsed;
+}
+
+void print_help(std::ostream& out, const std::string& synopsis, const std::string& about,
+                const po::options_description& options) {
+  out << "usage: " << synopsis << "\n\n" << about << "\n\n" << options;
+}
+
+std::vector<std::string> input_files(const po::variables_map& values,
+                                     const std::string& positional_name) {
+  if (values.count(positional_name) == 0) return {"-"};
+  return values[positional_name].as<std::vector<std::string>>();
+}
+
+}  // namespace moshape::cli

@@ -1,0 +1,32 @@
+#pragma once
+// Shared Boost.program_options plumbing for the moshape commands.
+
+#include <boost/program_options.hpp>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include <moshape/cli/cli.hpp>
+
+namespace moshape::cli {
+
+struct ParsedOptions {
+  boost::program_options::variables_map values;
+  bool help = false;  // --help was given; the caller prints usage and returns 0
+};
+
+// Parses args against `options` (a --help flag is added) with `positional_name` collecting
+// the remaining arguments. Unknown options and bad values throw an Error naming the option.
+ParsedOptions parse_options(const std::vector<std::string>& args,
+                            boost::program_options::options_description& options,
+                            const std::string& positional_name);
+
+// Usage text: one synopsis line, a paragraph, then every option.
+void print_help(std::ostream& out, const std::string& synopsis, const std::string& about,
+                const boost::program_options::options_description& options);
+
+// The input files of a command: the positional list, or "-" (stdin) when it is empty.
+std::vector<std::string> input_files(const boost::program_options::variables_map& values,
+                                     const std::string& positional_name);
+
+}  // namespace moshape::cli

@@ -1,0 +1,107 @@
+#include <moshape/core/problem.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace moshape {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+// The minimum a user type must provide.
+struct Minimal {
+  Bounds bounds() const { return {Vector::Zero(2), Vector::Ones(2)}; }
+  std::vector<Sense> senses() const { return {Sense::minimise, Sense::maximise}; }
+  Evaluation evaluate(const Vector& x) const {
+    Evaluation e;
+    e.objectives = Vector(2);
+    e.objectives << x[0], x[0] + x[1];
+    e.behaviour = x.transpose();
+    return e;
+  }
+};
+
+struct Described : Minimal {
+  std::string name() const { return "described"; }
+  std::vector<std::string> objective_names() const { return {"cost", "reward"}; }
+  bool thread_safe() const { return false; }
+};
+
+struct BadBounds : Minimal {
+  Bounds bounds() const {
+    Vector lower(2), upper(2);
+    lower << 0, 2;
+    upper << 1, 1;
+    return {lower, upper};
+  }
+  std::string name() const { return "bad-bounds"; }
+};
+
+struct WrongObjectiveCount : Minimal {
+  Evaluation evaluate(const Vector& x) const { return {Vector::Zero(3), x.transpose()}; }
+};
+
+TEST(Problem, OptionalMethodsHaveDefaults) {
+  const Problem problem = Minimal{};
+  EXPECT_EQ(problem.name(), "unnamed problem");
+  EXPECT_EQ(problem.objective_names(), (std::vector<std::string>{"f1", "f2"}));
+  EXPECT_TRUE(problem.thread_safe());
+  EXPECT_EQ(problem.dimension(), 2);
+  EXPECT_EQ(problem.objective_count(), 2u);
+}
+
+TEST(Problem, OptionalMethodsAreUsedWhenPresent) {
+  const Problem problem = Described{};
+  EXPECT_EQ(problem.name(), "described");
+  EXPECT_EQ(problem.objective_names()[1], "reward");
+  EXPECT_FALSE(problem.thread_safe());
+  ASSERT_NE(problem.extract<Described>(), nullptr);
+  EXPECT_EQ(problem.extract<Minimal>(), nullptr);
+}
+
+TEST(Problem, EvaluatesAndCopiesByValue) {
+  const Problem original = Minimal{};
+  const Problem copy = original;  // NOLINT(performance-unnecessary-copy-initialization)
+  Vector x(2);
+  x << 0.25, 0.5;
+  EXPECT_DOUBLE_EQ(copy.evaluate(x).objectives[1], 0.75);
+  EXPECT_EQ(copy.evaluate(x).behaviour.cols(), 2);
+}
+
+TEST(Problem, InvalidBoundsAreRejectedAtConstruction) {
+  EXPECT_THAT([] { Problem p = BadBounds{}; },
+              ThrowsMessage<InvalidArgument>(
+                  HasSubstr("problem 'bad-bounds': bounds of variable 1 are [2.000000, 1.000000]")));
+}
+
+TEST(Problem, WrongDecisionVectorSizeIsRejected) {
+  const Problem problem = Minimal{};
+  EXPECT_THAT([&] { problem.evaluate(Vector::Zero(3)); },
+              ThrowsMessage<InvalidArgument>(HasSubstr("decision vector has 3 entries, expected 2")));
+}
+
+TEST(Problem, WrongObjectiveCountFromEvaluateIsRejected) {
+  const Problem problem = WrongObjectiveCount{};
+  EXPECT_THAT([&] { problem.evaluate(Vector::Zero(2)); },
+              ThrowsMessage<InvalidArgument>(HasSubstr("evaluate returned 3 objectives, expected 2")));
+}
+
+TEST(Senses, ConvertToAndFromText) {
+  EXPECT_EQ(sense_from_string("max"), Sense::maximise);
+  EXPECT_EQ(sense_from_string("minimize"), Sense::minimise);
+  EXPECT_EQ(to_string(Sense::maximise), "maximise");
+  EXPECT_THAT([] { sense_from_string("up"); },
+              ThrowsMessage<InvalidArgument>(HasSubstr("'up' is not one of: minimise, maximise")));
+}
+
+TEST(Senses, FlipNegatesOnlyMaximisedColumns) {
+  ObjectiveMatrix values(1, 2);
+  values << 1.0, 2.0;
+  flip_to_minimisation(values, {Sense::minimise, Sense::maximise});
+  EXPECT_EQ(values(0, 0), 1.0);
+  EXPECT_EQ(values(0, 1), -2.0);
+}
+
+}  // namespace
+}  // namespace moshape

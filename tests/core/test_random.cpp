@@ -1,0 +1,69 @@
+#include <moshape/core/random.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include <moshape/core/errors.hpp>
+
+namespace moshape {
+namespace {
+
+TEST(Random, SameSeedAndStreamGiveTheSameSequence) {
+  Engine a = make_engine(42, 7);
+  Engine b = make_engine(42, 7);
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(a(), b());
+}
+
+TEST(Random, DistinctStreamsAndSeedsDiffer) {
+  EXPECT_NE(make_engine(1, 0)(), make_engine(1, 1)());
+  EXPECT_NE(make_engine(1, 0)(), make_engine(2, 0)());
+  // Neighbouring (seed, stream) pairs must not alias each other.
+  EXPECT_NE(make_engine(1, 2)(), make_engine(2, 1)());
+}
+
+TEST(Random, Uniform01StaysInRangeWithMeanOneHalf) {
+  Engine engine = make_engine(3);
+  double sum = 0.0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double u = uniform01(engine);
+    ASSERT_GE(u, 0.0);
+    ASSERT_LT(u, 1.0);
+    sum += u;
+  }
+  // Standard error of the mean is 1/sqrt(12 n) ~ 6.5e-4; allow 5 standard errors.
+  EXPECT_NEAR(sum / n, 0.5, 5 * 6.5e-4);
+}
+
+TEST(Random, StandardNormalHasUnitVariance) {
+  Engine engine = make_engine(4);
+  double sum = 0.0;
+  double squares = 0.0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double z = standard_normal(engine);
+    sum += z;
+    squares += z * z;
+  }
+  EXPECT_NEAR(sum / n, 0.0, 0.012);       // 5 standard errors
+  EXPECT_NEAR(squares / n, 1.0, 0.016);   // sd of z^2 is sqrt(2)
+}
+
+TEST(Random, UniformIndexCoversEveryValueEvenly) {
+  Engine engine = make_engine(5);
+  std::vector<int> counts(7, 0);
+  for (int i = 0; i < 70000; ++i) ++counts[uniform_index(engine, 7)];
+  for (int c : counts) EXPECT_NEAR(c, 10000, 500);
+}
+
+TEST(Random, UniformIndexOfZeroIsAnError) {
+  Engine engine = make_engine(6);
+  EXPECT_THAT([&] { uniform_index(engine, 0); },
+              testing::ThrowsMessage<InvalidArgument>(testing::HasSubstr("n must be positive")));
+}
+
+}  // namespace
+}  // namespace moshape
