@@ -26,21 +26,20 @@ NeighbourSearch search_from_string(const std::string& text) {
 
 int run_entropy(const std::vector<std::string>& args, Streams streams) {
   po::options_description options("options");
-  options.add_options()
-      ("k,k", po::value<int>()->default_value(5), "neighbour rank: distance to the k-th nearest "
-                                                  "other sample")
-      ("estimator", po::value<std::string>()->default_value("proxy"),
-       "proxy: mean log k-th distance (the paper's); kl: Kozachenko-Leonenko")
-      ("floor", po::value<double>()->default_value(1e-12),
-       "added to each k-th distance before the log, so duplicates stay finite")
-      ("search", po::value<std::string>()->default_value("auto"),
-       "neighbour search: auto, brute-force or kd-tree")
-      ("time", po::bool_switch(), "print 'seconds: <s>' to stderr: computation only")
-      ("input", po::value<std::vector<std::string>>(), "sample-set files ('-' = stdin)");
+  options.add_options()("k,k", po::value<int>()->default_value(5),
+                        "neighbour rank: distance to the k-th nearest "
+                        "other sample")(
+      "estimator", po::value<std::string>()->default_value("proxy"),
+      "proxy: mean log k-th distance (the paper's); kl: Kozachenko-Leonenko")(
+      "floor", po::value<double>()->default_value(1e-12),
+      "added to each k-th distance before the log, so duplicates stay finite")(
+      "search", po::value<std::string>()->default_value("auto"),
+      "neighbour search: auto, brute-force or kd-tree")(
+      "time", po::bool_switch(), "print 'seconds: <s>' to stderr: computation only")(
+      "input", po::value<std::vector<std::string>>(), "sample-set files ('-' = stdin)");
   const ParsedOptions parsed = parse_options(args, options, "input");
   if (parsed.help) {
-    print_help(streams.out,
-               "moshape entropy [-k K] [--estimator proxy|kl] [--floor F] [FILE...]",
+    print_help(streams.out, "moshape entropy [-k K] [--estimator proxy|kl] [--floor F] [FILE...]",
                "kNN entropy estimate of each sample set (one sample per line, sets separated\n"
                "by blank lines, '#' comments; stdin when no FILE or '-'). A set with no more\n"
                "than k samples has estimate 0. Prints one value per set, 17 significant digits.",

@@ -20,11 +20,13 @@ ObjectiveMatrix sample_set(const std::string& kind, Eigen::Index n, Eigen::Index
   ObjectiveMatrix points(n, m);
   if (kind == "gaussian") {
     for (Eigen::Index i = 0; i < n; ++i) {
-      for (Eigen::Index j = 0; j < m; ++j) points(i, j) = standard_normal(engine);
+      for (Eigen::Index j = 0; j < m; ++j)
+        points(i, j) = standard_normal(engine);
     }
   } else if (kind == "uniform") {
     for (Eigen::Index i = 0; i < n; ++i) {
-      for (Eigen::Index j = 0; j < m; ++j) points(i, j) = uniform01(engine);
+      for (Eigen::Index j = 0; j < m; ++j)
+        points(i, j) = uniform01(engine);
     }
   } else {
     throw Error("--kind: '" + kind + "' is not one of: sphere, gaussian, uniform");
@@ -36,15 +38,15 @@ ObjectiveMatrix sample_set(const std::string& kind, Eigen::Index n, Eigen::Index
 
 int run_generate(const std::vector<std::string>& args, Streams streams) {
   po::options_description options("options");
-  options.add_options()
-      ("kind", po::value<std::string>()->default_value("sphere"),
-       "sphere: |N(0,1)| vectors x mapped to 1 - x/||x|| (mutually non-dominated, the\n"
-       "hypervolume benchmark input); gaussian: N(0,1) samples; uniform: U[0,1) samples")
-      ("points,n", po::value<long>()->default_value(1000), "points per set")
-      ("dimension,m", po::value<long>()->default_value(3), "values per point")
-      ("sets", po::value<long>()->default_value(1), "number of sets")
-      ("seed", po::value<unsigned long>()->default_value(1), "random seed")
-      ("input", po::value<std::vector<std::string>>(), "(no positional arguments)");
+  options.add_options()(
+      "kind", po::value<std::string>()->default_value("sphere"),
+      "sphere: |N(0,1)| vectors x mapped to 1 - x/||x|| (mutually non-dominated, the\n"
+      "hypervolume benchmark input); gaussian: N(0,1) samples; uniform: U[0,1) samples")(
+      "points,n", po::value<long>()->default_value(1000), "points per set")(
+      "dimension,m", po::value<long>()->default_value(3), "values per point")(
+      "sets", po::value<long>()->default_value(1), "number of sets")(
+      "seed", po::value<unsigned long>()->default_value(1), "random seed")(
+      "input", po::value<std::vector<std::string>>(), "(no positional arguments)");
   const ParsedOptions parsed = parse_options(args, options, "input");
   if (parsed.help) {
     print_help(streams.out, "moshape generate [--kind K] [-n N] [-m M] [--sets S] [--seed S]",
@@ -63,7 +65,8 @@ int run_generate(const std::vector<std::string>& args, Streams streams) {
   if (sets < 1) throw Error("--sets = " + std::to_string(sets) + " is invalid; expected >= 1");
   Engine engine = make_engine(values["seed"].as<unsigned long>());
   std::vector<ObjectiveMatrix> output;
-  for (long s = 0; s < sets; ++s) output.push_back(sample_set(values["kind"].as<std::string>(), n, m, engine));
+  for (long s = 0; s < sets; ++s)
+    output.push_back(sample_set(values["kind"].as<std::string>(), n, m, engine));
   write_point_sets(streams.out, output);
   return 0;
 }

@@ -30,8 +30,7 @@ void check_dimension(const PointSet& set, const std::string& source, const Vecto
   if (set.points.cols() != reference.size()) {
     throw ParseError(source, set.first_line,
                      "point has " + std::to_string(set.points.cols()) +
-                         " values but the reference point has " +
-                         std::to_string(reference.size()));
+                         " values but the reference point has " + std::to_string(reference.size()));
   }
 }
 
@@ -39,17 +38,19 @@ void check_dimension(const PointSet& set, const std::string& source, const Vecto
 
 int run_hv(const std::vector<std::string>& args, Streams streams) {
   po::options_description options("options");
-  options.add_options()
-      ("reference,r", po::value<std::string>(), "reference point, e.g. -r \"1.1 1.1\" (required)")
-      ("maximise", po::bool_switch(), "objectives are maximised (points and reference are in "
-                                      "the maximised sense); default: minimised")
-      ("contributions", po::bool_switch(), "print each point's exclusive contribution (one "
-                                           "line per point) instead of one value per set")
-      ("algorithm", po::value<std::string>()->default_value("automatic"),
-       "automatic, sweep-2d, sweep-3d, hv4d, wfg or brute-force")
-      ("time", po::bool_switch(), "print 'seconds: <s>' to stderr: computation only, "
-                                  "parsing excluded")
-      ("input", po::value<std::vector<std::string>>(), "point-set files ('-' = stdin)");
+  options.add_options()("reference,r", po::value<std::string>(),
+                        "reference point, e.g. -r \"1.1 1.1\" (required)")(
+      "maximise", po::bool_switch(),
+      "objectives are maximised (points and reference are in "
+      "the maximised sense); default: minimised")("contributions", po::bool_switch(),
+                                                  "print each point's exclusive contribution (one "
+                                                  "line per point) instead of one value per set")(
+      "algorithm", po::value<std::string>()->default_value("automatic"),
+      "automatic, sweep-2d, sweep-3d, hv4d, wfg or brute-force")(
+      "time", po::bool_switch(),
+      "print 'seconds: <s>' to stderr: computation only, "
+      "parsing excluded")("input", po::value<std::vector<std::string>>(),
+                          "point-set files ('-' = stdin)");
   const ParsedOptions parsed = parse_options(args, options, "input");
   if (parsed.help) {
     print_help(streams.out, "moshape hv -r \"R1 R2 ...\" [--maximise] [--time] [FILE...]",

@@ -8,8 +8,7 @@ namespace po = boost::program_options;
 
 namespace moshape::cli {
 
-ParsedOptions parse_options(const std::vector<std::string>& args,
-                            po::options_description& options,
+ParsedOptions parse_options(const std::vector<std::string>& args, po::options_description& options,
                             const std::string& positional_name) {
   options.add_options()("help,h", "show this help and exit");
   po::positional_options_description positional;
@@ -18,12 +17,9 @@ ParsedOptions parse_options(const std::vector<std::string>& args,
   try {
     // Negative numbers such as -r "-1 -2" must reach the option as a value, not as a flag.
     const auto style = po::command_line_style::unix_style ^ po::command_line_style::allow_guessing;
-    po::store(po::command_line_parser(args)
-                  .options(options)
-                  .positional(positional)
-                  .style(style)
-                  .run(),
-              parsed.values);
+    po::store(
+        po::command_line_parser(args).options(options).positional(positional).style(style).run(),
+        parsed.values);
     parsed.help = parsed.values.count("help") > 0;
     if (!parsed.help) po::notify(parsed.values);
   } catch (const po::error& error) {

@@ -13,7 +13,9 @@
 namespace moshape {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
 
 // Parses one number token fully; std::from_chars is locale-independent and fast.
 bool parse_number(std::string_view token, double& value) {
@@ -57,10 +59,12 @@ std::vector<PointSet> read_point_sets(std::istream& in, const std::string& sourc
     row.clear();
     std::size_t pos = 0;
     while (pos < text.size()) {
-      while (pos < text.size() && is_space(text[pos])) ++pos;
+      while (pos < text.size() && is_space(text[pos]))
+        ++pos;
       if (pos == text.size()) break;
       std::size_t end = pos;
-      while (end < text.size() && !is_space(text[end])) ++end;
+      while (end < text.size() && !is_space(text[end]))
+        ++end;
       const std::string_view token = text.substr(pos, end - pos);
       double value = 0.0;
       if (!parse_number(token, value)) {
@@ -106,7 +110,8 @@ void write_point_sets(std::ostream& out, const std::vector<ObjectiveMatrix>& set
     if (s > 0) out << '\n';
     const ObjectiveMatrix& points = sets[s];
     for (Eigen::Index i = 0; i < points.rows(); ++i) {
-      for (Eigen::Index j = 0; j < points.cols(); ++j) out << (j ? " " : "") << points(i, j);
+      for (Eigen::Index j = 0; j < points.cols(); ++j)
+        out << (j ? " " : "") << points(i, j);
       out << '\n';
     }
   }

@@ -40,9 +40,8 @@ void Problem::cache_and_validate() {
   }
   if (senses_.empty()) throw InvalidArgument(who + "declares no objectives");
   if (objective_names_.size() != senses_.size()) {
-    throw InvalidArgument(who + std::to_string(objective_names_.size()) +
-                          " objective names for " + std::to_string(senses_.size()) +
-                          " objectives");
+    throw InvalidArgument(who + std::to_string(objective_names_.size()) + " objective names for " +
+                          std::to_string(senses_.size()) + " objectives");
   }
 }
 

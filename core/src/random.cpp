@@ -31,7 +31,8 @@ std::uint64_t uniform_index(Engine& engine, std::uint64_t n) {
   // Rejection keeps every index equally likely.
   const std::uint64_t limit = Engine::max() - (Engine::max() % n);
   std::uint64_t draw = engine();
-  while (draw >= limit) draw = engine();
+  while (draw >= limit)
+    draw = engine();
   return draw % n;
 }
 

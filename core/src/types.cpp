@@ -4,7 +4,9 @@
 
 namespace moshape {
 
-std::string to_string(Sense sense) { return sense == Sense::minimise ? "minimise" : "maximise"; }
+std::string to_string(Sense sense) {
+  return sense == Sense::minimise ? "minimise" : "maximise";
+}
 
 Sense sense_from_string(const std::string& text) {
   if (text == "min" || text == "minimise" || text == "minimize") return Sense::minimise;

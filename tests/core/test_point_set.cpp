@@ -36,7 +36,9 @@ TEST(PointSet, AcceptsSignsExponentsAndWindowsLineEnds) {
   EXPECT_DOUBLE_EQ(sets[0].points(1, 0), 0.5);
 }
 
-TEST(PointSet, EmptyInputHasNoSets) { EXPECT_TRUE(read("\n# nothing\n\n").empty()); }
+TEST(PointSet, EmptyInputHasNoSets) {
+  EXPECT_TRUE(read("\n# nothing\n\n").empty());
+}
 
 TEST(PointSet, NonNumberNamesFileLineAndToken) {
   try {
@@ -78,8 +80,9 @@ TEST(PointSet, ParsePointAcceptsSpacesAndCommas) {
 }
 
 TEST(PointSet, ParsePointErrorsNameTheOption) {
-  EXPECT_THAT([] { parse_point("1 a", "--reference"); },
-              testing::ThrowsMessage<InvalidArgument>(HasSubstr("--reference: 'a' is not a number")));
+  EXPECT_THAT(
+      [] { parse_point("1 a", "--reference"); },
+      testing::ThrowsMessage<InvalidArgument>(HasSubstr("--reference: 'a' is not a number")));
   EXPECT_THAT([] { parse_point("  ", "--reference"); },
               testing::ThrowsMessage<InvalidArgument>(HasSubstr("--reference: expected numbers")));
 }

@@ -71,20 +71,22 @@ TEST(Problem, EvaluatesAndCopiesByValue) {
 
 TEST(Problem, InvalidBoundsAreRejectedAtConstruction) {
   EXPECT_THAT([] { Problem p = BadBounds{}; },
-              ThrowsMessage<InvalidArgument>(
-                  HasSubstr("problem 'bad-bounds': bounds of variable 1 are [2.000000, 1.000000]")));
+              ThrowsMessage<InvalidArgument>(HasSubstr(
+                  "problem 'bad-bounds': bounds of variable 1 are [2.000000, 1.000000]")));
 }
 
 TEST(Problem, WrongDecisionVectorSizeIsRejected) {
   const Problem problem = Minimal{};
-  EXPECT_THAT([&] { problem.evaluate(Vector::Zero(3)); },
-              ThrowsMessage<InvalidArgument>(HasSubstr("decision vector has 3 entries, expected 2")));
+  EXPECT_THAT(
+      [&] { problem.evaluate(Vector::Zero(3)); },
+      ThrowsMessage<InvalidArgument>(HasSubstr("decision vector has 3 entries, expected 2")));
 }
 
 TEST(Problem, WrongObjectiveCountFromEvaluateIsRejected) {
   const Problem problem = WrongObjectiveCount{};
-  EXPECT_THAT([&] { problem.evaluate(Vector::Zero(2)); },
-              ThrowsMessage<InvalidArgument>(HasSubstr("evaluate returned 3 objectives, expected 2")));
+  EXPECT_THAT(
+      [&] { problem.evaluate(Vector::Zero(2)); },
+      ThrowsMessage<InvalidArgument>(HasSubstr("evaluate returned 3 objectives, expected 2")));
 }
 
 TEST(Senses, ConvertToAndFromText) {

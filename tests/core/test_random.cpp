@@ -14,7 +14,8 @@ namespace {
 TEST(Random, SameSeedAndStreamGiveTheSameSequence) {
   Engine a = make_engine(42, 7);
   Engine b = make_engine(42, 7);
-  for (int i = 0; i < 100; ++i) EXPECT_EQ(a(), b());
+  for (int i = 0; i < 100; ++i)
+    EXPECT_EQ(a(), b());
 }
 
 TEST(Random, DistinctStreamsAndSeedsDiffer) {
@@ -48,15 +49,17 @@ TEST(Random, StandardNormalHasUnitVariance) {
     sum += z;
     squares += z * z;
   }
-  EXPECT_NEAR(sum / n, 0.0, 0.012);       // 5 standard errors
-  EXPECT_NEAR(squares / n, 1.0, 0.016);   // sd of z^2 is sqrt(2)
+  EXPECT_NEAR(sum / n, 0.0, 0.012);      // 5 standard errors
+  EXPECT_NEAR(squares / n, 1.0, 0.016);  // sd of z^2 is sqrt(2)
 }
 
 TEST(Random, UniformIndexCoversEveryValueEvenly) {
   Engine engine = make_engine(5);
   std::vector<int> counts(7, 0);
-  for (int i = 0; i < 70000; ++i) ++counts[uniform_index(engine, 7)];
-  for (int c : counts) EXPECT_NEAR(c, 10000, 500);
+  for (int i = 0; i < 70000; ++i)
+    ++counts[uniform_index(engine, 7)];
+  for (int c : counts)
+    EXPECT_NEAR(c, 10000, 500);
 }
 
 TEST(Random, UniformIndexOfZeroIsAnError) {

@@ -11,7 +11,7 @@
 namespace moshape {
 
 struct PointSet {
-  ObjectiveMatrix points;     // one row per point
+  ObjectiveMatrix points;      // one row per point
   std::size_t first_line = 0;  // line of the set's first point, for messages
 };
 

@@ -89,7 +89,8 @@ struct ProblemModel final : ProblemInterface {
       return problem.objective_names();
     } else {
       std::vector<std::string> names;
-      for (std::size_t i = 1; i <= problem.senses().size(); ++i) names.push_back("f" + std::to_string(i));
+      for (std::size_t i = 1; i <= problem.senses().size(); ++i)
+        names.push_back("f" + std::to_string(i));
       return names;
     }
   }
@@ -108,8 +109,8 @@ struct ProblemModel final : ProblemInterface {
 class Problem {
  public:
   template <ProblemType T>
-    requires(!std::same_as<std::remove_cvref_t<T>, Problem>)
-  Problem(T problem)  // NOLINT(google-explicit-constructor): implicit like pagmo::problem
+  requires(!std::same_as<std::remove_cvref_t<T>, Problem>)
+      Problem(T problem)  // NOLINT(google-explicit-constructor): implicit like pagmo::problem
       : impl_(std::make_unique<detail::ProblemModel<T>>(std::move(problem))) {
     cache_and_validate();
   }

@@ -15,11 +15,11 @@ namespace moshape {
 // What a shaper sees of one evaluated population. Objectives are in the internal (minimised)
 // sense, so "better" is always "smaller" here.
 struct PopulationView {
-  const ObjectiveMatrix& raw;                    // one row per individual
-  const std::vector<SampleMatrix>& behaviours;   // one sample matrix per individual
-  const std::vector<Sense>& senses;              // each objective's sense for the user
-  std::size_t generation = 0;                    // 0-based index of the current generation
-  double progress = 0.0;                         // fraction of the run's budget used, in [0, 1]
+  const ObjectiveMatrix& raw;                   // one row per individual
+  const std::vector<SampleMatrix>& behaviours;  // one sample matrix per individual
+  const std::vector<Sense>& senses;             // each objective's sense for the user
+  std::size_t generation = 0;                   // 0-based index of the current generation
+  double progress = 0.0;                        // fraction of the run's budget used, in [0, 1]
 };
 
 class Shaper {

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Builds moshape and runs every test: the Release suite (unit tests, benchmark smoke tests,
+# documentation examples, the downstream find_package project) with warnings as errors, then
+# the unit tests once more under AddressSanitizer + UndefinedBehaviorSanitizer.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/lib/setup.sh"
+moshape_ensure_packages
+
+release="$MOSHAPE_ROOT/build/release"
+moshape_build "$release" -DCMAKE_BUILD_TYPE=Release -DMOSHAPE_WARNINGS_AS_ERRORS=ON
+ctest --test-dir "$release" --output-on-failure -j "$MOSHAPE_JOBS"
+
+sanitized="$MOSHAPE_ROOT/build/sanitize"
+moshape_build "$sanitized" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMOSHAPE_SANITIZE=ON \
+  -DMOSHAPE_WARNINGS_AS_ERRORS=ON -DMOSHAPE_BUILD_BENCHMARKS=OFF -DMOSHAPE_BUILD_DOCS=OFF
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir "$sanitized" --output-on-failure -j "$MOSHAPE_JOBS" -L unit
+echo "moshape: all tests passed (Release and ASan+UBSan)"

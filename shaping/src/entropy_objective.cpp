@@ -1,0 +1,44 @@
+// Shaping rule "entropy-objective": the kNN entropy of the behaviour becomes one more objective
+// (maximised), the alternative to the entropy bonus that the paper argues against.
+#include <moshape/shaping/builtin.hpp>
+#include <moshape/shaping/entropy_parameters.hpp>
+
+namespace moshape {
+namespace {
+
+class EntropyObjective final : public Shaper {
+ public:
+  EntropyObjective(std::string spec, EntropySettings settings)
+      : spec_(std::move(spec)), settings_(settings) {}
+
+  std::string spec() const override { return spec_; }
+
+  ObjectiveMatrix shape(const PopulationView& population) override {
+    const Vector entropies = behaviour_entropies(population.behaviours, settings_, workspace_);
+    ObjectiveMatrix shaped(population.raw.rows(), population.raw.cols() + 1);
+    shaped.leftCols(population.raw.cols()) = population.raw;
+    shaped.rightCols(1) = -entropies;  // maximised entropy, minimised internally
+    return shaped;
+  }
+
+  std::unique_ptr<Shaper> clone() const override {
+    return std::make_unique<EntropyObjective>(spec_, settings_);
+  }
+
+ private:
+  std::string spec_;
+  EntropySettings settings_;
+  EntropyWorkspace workspace_;
+};
+
+}  // namespace
+
+void register_entropy_objective(ShaperRegistry& registry) {
+  registry.add({"entropy-objective", "kNN entropy of the behaviour as an extra objective",
+                entropy_parameter_specs(), [](const ShaperParameters& p) {
+                  return std::make_unique<EntropyObjective>(p.canonical_spec(),
+                                                            entropy_settings_from(p));
+                }});
+}
+
+}  // namespace moshape

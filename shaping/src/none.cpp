@@ -1,0 +1,22 @@
+// Shaping rule "none": selection sees the raw objectives.
+#include <moshape/shaping/builtin.hpp>
+
+namespace moshape {
+namespace {
+
+class NoShaping final : public Shaper {
+ public:
+  std::string spec() const override { return "none"; }
+  ObjectiveMatrix shape(const PopulationView& population) override { return population.raw; }
+  std::unique_ptr<Shaper> clone() const override { return std::make_unique<NoShaping>(); }
+};
+
+}  // namespace
+
+void register_none(ShaperRegistry& registry) {
+  registry.add({"none", "selection sees the raw objectives", {}, [](const ShaperParameters&) {
+                  return std::make_unique<NoShaping>();
+                }});
+}
+
+}  // namespace moshape

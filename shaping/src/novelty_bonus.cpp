@@ -1,0 +1,131 @@
+// Shaping rule "novelty-bonus" (Lehman & Stanley style): every objective gets `weight` times the
+// novelty of the individual's behaviour, its mean distance to the k nearest behaviours among
+// the rest of the population and an archive of past behaviours. Behaviours are compared as
+// flattened vectors, so a synthetic problem's one-row behaviour (its decision vector) works.
+#include <algorithm>
+#include <deque>
+#include <numeric>
+
+#include <moshape/core/errors.hpp>
+#include <moshape/shaping/builtin.hpp>
+
+namespace moshape {
+namespace {
+
+using Descriptor = Eigen::RowVectorXd;
+
+Descriptor flatten(const SampleMatrix& behaviour) {
+  return Eigen::Map<const Descriptor>(behaviour.data(), behaviour.size());
+}
+
+class NoveltyBonus final : public Shaper {
+ public:
+  NoveltyBonus(std::string spec, int k, double weight, std::size_t archive_size,
+               std::size_t archive_add)
+      : spec_(std::move(spec)),
+        k_(k),
+        weight_(weight),
+        archive_size_(archive_size),
+        archive_add_(archive_add) {}
+
+  std::string spec() const override { return spec_; }
+
+  ObjectiveMatrix shape(const PopulationView& population) override {
+    const std::vector<Descriptor> descriptors = descriptors_of(population.behaviours);
+    const Vector novelty = novelty_of(descriptors);
+    remember_most_novel(descriptors, novelty);
+    ObjectiveMatrix shaped = population.raw;
+    if (weight_ != 0.0) shaped.colwise() -= weight_ * novelty;
+    return shaped;
+  }
+
+  std::unique_ptr<Shaper> clone() const override { return std::make_unique<NoveltyBonus>(*this); }
+
+ private:
+  std::vector<Descriptor> descriptors_of(const std::vector<SampleMatrix>& behaviours) const {
+    std::vector<Descriptor> descriptors;
+    descriptors.reserve(behaviours.size());
+    for (const SampleMatrix& behaviour : behaviours) {
+      descriptors.push_back(flatten(behaviour));
+      const Eigen::Index size = descriptors.back().size();
+      const Eigen::Index expected =
+          archive_.empty() ? descriptors.front().size() : archive_.front().size();
+      if (size != expected) {
+        throw InvalidArgument("novelty-bonus: behaviours must all have the same size; got " +
+                              std::to_string(size) + " values, expected " +
+                              std::to_string(expected));
+      }
+    }
+    return descriptors;
+  }
+
+  // Mean distance to the k nearest other behaviours (population and archive); fewer when the
+  // pool holds fewer than k.
+  Vector novelty_of(const std::vector<Descriptor>& descriptors) const {
+    const std::size_t n = descriptors.size();
+    Vector novelty = Vector::Zero(static_cast<Eigen::Index>(n));
+    std::vector<double> distances;
+    for (std::size_t i = 0; i < n; ++i) {
+      distances.clear();
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j != i) distances.push_back((descriptors[i] - descriptors[j]).norm());
+      }
+      for (const Descriptor& past : archive_)
+        distances.push_back((descriptors[i] - past).norm());
+      const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(k_), distances.size());
+      if (k == 0) continue;
+      std::nth_element(distances.begin(), distances.begin() + static_cast<std::ptrdiff_t>(k - 1),
+                       distances.end());
+      novelty[static_cast<Eigen::Index>(i)] =
+          std::accumulate(distances.begin(), distances.begin() + static_cast<std::ptrdiff_t>(k),
+                          0.0) /
+          static_cast<double>(k);
+    }
+    return novelty;
+  }
+
+  // The archive keeps the most novel behaviours of each call (ties broken by index, so the
+  // result is deterministic), dropping the oldest when full.
+  void remember_most_novel(const std::vector<Descriptor>& descriptors, const Vector& novelty) {
+    std::vector<std::size_t> order(descriptors.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return novelty[static_cast<Eigen::Index>(a)] > novelty[static_cast<Eigen::Index>(b)];
+    });
+    const std::size_t count = std::min(archive_add_, order.size());
+    for (std::size_t i = 0; i < count; ++i) {
+      archive_.push_back(descriptors[order[i]]);
+      if (archive_.size() > archive_size_) archive_.pop_front();
+    }
+  }
+
+  std::string spec_;
+  int k_;
+  double weight_;
+  std::size_t archive_size_;
+  std::size_t archive_add_;
+  std::deque<Descriptor> archive_;
+};
+
+}  // namespace
+
+void register_novelty_bonus(ShaperRegistry& registry) {
+  registry.add(
+      {"novelty-bonus",
+       "every objective + weight * mean distance to the k nearest behaviours (population and "
+       "archive)",
+       {
+           integer_parameter("k", "15", "number of nearest behaviours averaged", 1),
+           real_parameter("weight", "0.1", "weight of the novelty bonus", 0),
+           integer_parameter("archive", "500",
+                             "most behaviours the archive keeps (oldest first out)", 0),
+           integer_parameter("add", "2", "most novel behaviours archived per generation", 0),
+       },
+       [](const ShaperParameters& p) {
+         return std::make_unique<NoveltyBonus>(p.canonical_spec(), p.integer("k"), p.real("weight"),
+                                               static_cast<std::size_t>(p.integer("archive")),
+                                               static_cast<std::size_t>(p.integer("add")));
+       }});
+}
+
+}  // namespace moshape
