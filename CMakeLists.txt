@@ -34,6 +34,7 @@ add_subdirectory(core)
 add_subdirectory(shaping)
 add_subdirectory(problems)
 add_subdirectory(algorithms)
+add_subdirectory(studies)
 add_subdirectory(cli)
 
 if(MOSHAPE_BUILD_TESTS OR MOSHAPE_BUILD_BENCHMARKS OR MOSHAPE_BUILD_DOCS)

@@ -3,7 +3,7 @@
 file(GLOB MOSHAPE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 add_library(moshape_cli_lib STATIC ${MOSHAPE_CLI_SOURCES})
 target_include_directories(moshape_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(moshape_cli_lib PUBLIC moshape::core PRIVATE Boost::program_options)
+target_link_libraries(moshape_cli_lib PUBLIC moshape::studies PRIVATE Boost::program_options)
 moshape_set_warnings(moshape_cli_lib)
 
 add_executable(moshape main.cpp)

@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <iostream>
 #include <string>
 #include <vector>
@@ -7,5 +9,5 @@
 int main(int argc, char** argv) {
   std::ios::sync_with_stdio(false);
   const std::vector<std::string> args(argv, argv + argc);
-  return moshape::cli::run_cli(args, {std::cin, std::cout, std::cerr});
+  return moshape::cli::run_cli(args, {std::cin, std::cout, std::cerr, isatty(STDERR_FILENO) == 1});
 }

@@ -20,6 +20,8 @@ const std::map<std::string, Command>& commands() {
       {"hv", {run_hv, "exact hypervolume of point sets (moocore/WFG text format)"}},
       {"entropy", {run_entropy, "kNN entropy estimate of sample sets"}},
       {"generate", {run_generate, "write reproducible benchmark point sets"}},
+      {"run", {run_run, "one optimisation run (problem x algorithm x shaping x seed)"}},
+      {"shapers", {run_shapers, "list the fitness-shaping rules and their parameters"}},
   };
   return table;
 }

@@ -12,6 +12,7 @@ struct Streams {
   std::istream& in;
   std::ostream& out;
   std::ostream& err;
+  bool interactive = false;  // stderr is a terminal: commands may show progress there
 };
 
 // args[0] is the program name. Returns 0 on success, 1 on a usage or input error.
@@ -21,5 +22,7 @@ int run_cli(const std::vector<std::string>& args, Streams streams);
 int run_hv(const std::vector<std::string>& args, Streams streams);
 int run_entropy(const std::vector<std::string>& args, Streams streams);
 int run_generate(const std::vector<std::string>& args, Streams streams);
+int run_run(const std::vector<std::string>& args, Streams streams);
+int run_shapers(const std::vector<std::string>& args, Streams streams);
 
 }  // namespace moshape::cli

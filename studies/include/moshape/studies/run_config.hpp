@@ -1,0 +1,67 @@
+#pragma once
+// The full configuration of one optimisation run, as `moshape run` and study specs give it.
+// It is a plain validated struct; run.yaml stores it resolved (every default written out), and
+// reading that file back gives the same configuration, so any run can be repeated exactly.
+
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <moshape/algorithms/algorithm.hpp>
+#include <moshape/core/problem.hpp>
+#include <moshape/shaping/registry.hpp>
+
+namespace moshape {
+
+struct RunConfig {
+  // Problem: a synthetic problem by name (zdt1..zdt6, dtlz1..dtlz7).
+  std::string problem = "zdt1";
+  std::size_t objectives = 0;  // 0 = the problem's standard count
+  std::size_t variables = 0;   // 0 = the problem's standard count
+
+  // Algorithm and its stopping rule: generations, or an evaluation budget when > 0.
+  std::string algorithm = "nsga2";  // nsga2 or spea2
+  std::size_t population = 100;
+  std::size_t archive = 0;  // SPEA2 archive size; 0 = population
+  std::size_t generations = 250;
+  std::size_t evaluations = 0;
+
+  // Variation: crossover sbx|none, mutation polynomial|policy.
+  std::string crossover = "sbx";
+  double crossover_probability = 0.9;
+  double crossover_eta = 20.0;
+  std::string mutation = "polynomial";
+  double mutation_probability = 0.0;  // polynomial, per variable; 0 = 1/n
+  double mutation_eta = 20.0;         // polynomial
+  double mutation_rate = 0.75;        // policy
+  double mutation_scale = 0.5;        // policy
+
+  // Fitness shaping: a registry spec, and plug-ins that add rules.
+  std::string shaping = "none";
+  std::vector<std::string> plugins;
+
+  std::uint64_t seed = 1;
+  std::size_t threads = 1;
+
+  // Hypervolume reference point in the problem's own sense; empty = the problem's default.
+  std::vector<double> reference_point;
+
+  std::string validation_error() const;  // empty when valid; names the field, value and rule
+  void validate() const;                 // throws InvalidArgument(validation_error())
+};
+
+// Writes `config` as YAML (every field). `shaping` should already be canonical.
+void write_run_config(std::ostream& out, const RunConfig& config);
+
+// Reads a run.yaml (or any subset of its keys; missing keys keep their defaults). Throws
+// Error naming the file, the key (and line) and what was expected.
+RunConfig read_run_config(const std::string& path);
+
+// The pieces a configuration resolves to.
+Problem make_run_problem(const RunConfig& config);
+std::unique_ptr<Algorithm> make_run_algorithm(const RunConfig& config, const Problem& problem);
+
+}  // namespace moshape
