@@ -1,0 +1,65 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cli/cli_test_support.hpp"
+
+namespace moshape::cli {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::run;
+
+TEST(CliEntropy, ProxyEstimatePerSet) {
+  // k = 1 on the line {0, 1, 3, 6}: nearest-other distances 1, 1, 2, 3.
+  const auto result = run({"entropy", "-k", "1"}, "0\n1\n3\n6\n\n0\n5\n");
+  ASSERT_EQ(result.status, 0) << result.err;
+  const double expected = (2 * std::log(1 + 1e-12) + std::log(2 + 1e-12) + std::log(3 + 1e-12)) / 4;
+  std::istringstream values(result.out);
+  double first = 0, second = 0;
+  values >> first >> second;
+  EXPECT_NEAR(first, expected, 1e-15);
+  EXPECT_NEAR(second, std::log(5 + 1e-12), 1e-15);
+}
+
+TEST(CliEntropy, TooFewSamplesGiveZero) {
+  EXPECT_EQ(run({"entropy"}, "0 0\n1 1\n2 2\n").out, "0\n");  // N = 3 <= k = 5
+}
+
+TEST(CliEntropy, KlEstimatorDiffersFromProxy) {
+  const std::string samples = "0\n1\n3\n6\n10\n15\n";
+  const auto proxy = run({"entropy", "-k", "2"}, samples);
+  const auto kl = run({"entropy", "-k", "2", "--estimator", "kl"}, samples);
+  ASSERT_EQ(kl.status, 0) << kl.err;
+  EXPECT_NE(proxy.out, kl.out);
+}
+
+TEST(CliEntropy, BadSettingsAreErrorsNamingTheField) {
+  const auto k = run({"entropy", "-k", "0"}, "0\n");
+  EXPECT_EQ(k.status, 1);
+  EXPECT_THAT(k.err, HasSubstr("k = 0"));
+  const auto estimator = run({"entropy", "--estimator", "fast"}, "0\n");
+  EXPECT_EQ(estimator.status, 1);
+  EXPECT_THAT(estimator.err, HasSubstr("fast"));
+  EXPECT_THAT(estimator.err, HasSubstr("proxy"));
+  const auto search = run({"entropy", "--search", "octree"}, "0\n");
+  EXPECT_THAT(search.err,
+              HasSubstr("--search: 'octree' is not one of: auto, brute-force, kd-tree"));
+}
+
+TEST(CliEntropy, NonNumberNamesLine) {
+  const auto result = run({"entropy"}, "1 2\n3 four\n");
+  EXPECT_EQ(result.status, 1);
+  EXPECT_THAT(result.err, HasSubstr("<stdin>:2: 'four' is not a number"));
+}
+
+TEST(CliEntropy, HelpDocumentsEveryOption) {
+  const auto result = run({"entropy", "--help"});
+  for (const char* option : {"-k", "--estimator", "--floor", "--search", "--time"}) {
+    EXPECT_THAT(result.out, HasSubstr(option));
+  }
+}
+
+}  // namespace
+}  // namespace moshape::cli

@@ -1,0 +1,120 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "cli/cli_test_support.hpp"
+
+namespace moshape::cli {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
+using testing::run;
+
+TEST(CliHv, PrintsOneValuePerSetWith17SignificantDigits) {
+  const auto result = run({"hv", "-r", "4 4"}, "1 3\n2 2\n3 1\n\n1 1\n# comment\n\n0.5 3.5\n");
+  EXPECT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(result.out, "6\n9\n1.75\n");
+}
+
+TEST(CliHv, SeventeenDigitsForInexactValues) {
+  const auto result = run({"hv", "-r", "1 1"}, "0.1 0.2\n");
+  EXPECT_EQ(result.out, "0.72000000000000008\n");  // 0.9 * 0.8 in doubles
+}
+
+TEST(CliHv, MaximiseFlipsPointsAndReference) {
+  const auto result = run({"hv", "-r", "0 0", "--maximise"}, "3 1\n1 3\n");
+  EXPECT_EQ(result.out, "5\n");
+}
+
+TEST(CliHv, NegativeReferenceValuesAreNotTakenForFlags) {
+  const auto result = run({"hv", "-r", "-1 -1"}, "-2 -3\n");
+  EXPECT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(result.out, "2\n");
+}
+
+TEST(CliHv, ContributionsPrintOneLinePerPoint) {
+  const auto result = run({"hv", "-r", "4 4", "--contributions"}, "1 3\n2 2\n3 1\n2 2\n");
+  EXPECT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(result.out, "1\n0\n1\n0\n\n");  // the duplicated point owns nothing
+}
+
+TEST(CliHv, TimePrintsSecondsToStderr) {
+  const auto result = run({"hv", "-r", "2 2", "--time"}, "1 1\n");
+  EXPECT_THAT(result.err, MatchesRegex("seconds: [0-9.e-]+\n"));
+}
+
+TEST(CliHv, ReadsFilesInOrder) {
+  const auto dir = std::filesystem::temp_directory_path() / "moshape_cli_hv_files";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "a.txt") << "1 1\n";
+  std::ofstream(dir / "b.txt") << "0 0\n";
+  const auto result = run({"hv", "-r", "2 2", (dir / "a.txt").string(), (dir / "b.txt").string()});
+  EXPECT_EQ(result.out, "1\n4\n");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliHv, MissingReferencePointIsAnError) {
+  const auto result = run({"hv"}, "1 1\n");
+  EXPECT_EQ(result.status, 1);
+  EXPECT_THAT(result.err, HasSubstr("moshape hv: missing reference point"));
+  EXPECT_EQ(result.out, "");
+}
+
+TEST(CliHv, WrongDimensionNamesFileAndLine) {
+  const auto result = run({"hv", "-r", "1 1 1"}, "# header\n0.5 0.5\n");
+  EXPECT_EQ(result.status, 1);
+  EXPECT_THAT(result.err, HasSubstr("<stdin>:2: point has 2 values but the reference point has 3"));
+}
+
+TEST(CliHv, InconsistentPointNamesFileAndLine) {
+  const auto result = run({"hv", "-r", "1 1"}, "0.5 0.5\n0.1 0.2 0.3\n");
+  EXPECT_EQ(result.status, 1);
+  EXPECT_THAT(result.err, HasSubstr("<stdin>:2: point has 3 values, expected 2"));
+}
+
+TEST(CliHv, NonNumberNamesFileLineAndTokenAndPrintsNothing) {
+  const auto result = run({"hv", "-r", "1 1"}, "0.5 0.5\n\n0.1 abc\n");
+  EXPECT_EQ(result.status, 1);
+  EXPECT_THAT(result.err, HasSubstr("<stdin>:3: 'abc' is not a number"));
+  EXPECT_EQ(result.out, "");  // the first set's value is not printed either
+}
+
+TEST(CliHv, MissingFileIsAnError) {
+  const auto result = run({"hv", "-r", "1 1", "/nonexistent/front.txt"});
+  EXPECT_EQ(result.status, 1);
+  EXPECT_THAT(result.err, HasSubstr("/nonexistent/front.txt: cannot open file for reading"));
+}
+
+TEST(CliHv, BadReferenceAndUnknownOptionAreErrors) {
+  EXPECT_THAT(run({"hv", "-r", "1 x"}, "").err, HasSubstr("--reference: 'x' is not a number"));
+  const auto unknown = run({"hv", "-r", "1", "--maximize-all"}, "");
+  EXPECT_EQ(unknown.status, 1);
+  EXPECT_THAT(unknown.err, HasSubstr("--maximize-all"));
+}
+
+TEST(CliHv, HelpDocumentsEveryOption) {
+  const auto result = run({"hv", "--help"});
+  EXPECT_EQ(result.status, 0);
+  for (const char* option :
+       {"--reference", "--maximise", "--time", "--contributions", "--algorithm"}) {
+    EXPECT_THAT(result.out, HasSubstr(option));
+  }
+}
+
+TEST(Cli, TopLevelHelpListsCommandsAndUnknownCommandFails) {
+  const auto help = run({"--help"});
+  EXPECT_EQ(help.status, 0);
+  for (const char* command : {"hv", "entropy", "generate", "run", "shapers"}) {
+    EXPECT_THAT(help.out, HasSubstr(command));
+  }
+  const auto unknown = run({"frobnicate"});
+  EXPECT_EQ(unknown.status, 1);
+  EXPECT_THAT(unknown.err, HasSubstr("unknown command 'frobnicate'"));
+}
+
+}  // namespace
+}  // namespace moshape::cli

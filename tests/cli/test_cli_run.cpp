@@ -1,0 +1,135 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli/cli_test_support.hpp"
+
+namespace moshape::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing::run;
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class CliRun : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("moshape_cli_run_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(CliRun, WritesTheFourFilesWithHeaders) {
+  const auto result = run({"run", "--problem", "zdt1", "--population", "20", "--generations", "10",
+                           "--seed", "1", "--out", (dir_ / "a").string()});
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_THAT(result.out, HasSubstr("hypervolume "));
+  EXPECT_THAT(slurp(dir_ / "a/front.csv"), ::testing::StartsWith("member,f1,f2\n"));
+  EXPECT_THAT(slurp(dir_ / "a/generations.csv"),
+              HasSubstr("generation,evaluations,hypervolume,front_size,seconds\n0,20,"));
+  EXPECT_THAT(slurp(dir_ / "a/genomes.csv"), HasSubstr("member,x0,x1,"));
+  const std::string yaml = slurp(dir_ / "a/run.yaml");
+  EXPECT_THAT(yaml, HasSubstr("problem: zdt1"));
+  EXPECT_THAT(yaml, HasSubstr("shaping: none"));
+  EXPECT_THAT(yaml, HasSubstr("reference_point: [1.1, 1.1]"));
+  // 10 generations after the initial population: 11 rows plus the header.
+  std::istringstream lines(slurp(dir_ / "a/generations.csv"));
+  int count = 0;
+  for (std::string line; std::getline(lines, line);)
+    ++count;
+  EXPECT_EQ(count, 12);
+}
+
+TEST_F(CliRun, ConfigFromRunYamlRepeatsTheRunExactly) {
+  ASSERT_EQ(run({"run", "--problem", "dtlz2", "--population", "12", "--generations", "5",
+                 "--shaping", "novelty-bonus:k=3", "--seed", "9", "--out", (dir_ / "a").string()})
+                .status,
+            0);
+  const auto again = run({"run", "--config", (dir_ / "a/run.yaml").string(), "--threads", "2",
+                          "--out", (dir_ / "b").string()});
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(slurp(dir_ / "a/front.csv"), slurp(dir_ / "b/front.csv"));
+  EXPECT_EQ(slurp(dir_ / "a/genomes.csv"), slurp(dir_ / "b/genomes.csv"));
+}
+
+TEST_F(CliRun, EvaluationBudgetStopsTheRun) {
+  const auto result =
+      run({"run", "--population", "10", "--evaluations", "55", "--out", (dir_ / "a").string()});
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_THAT(result.out, HasSubstr("evaluations 50\n"));
+}
+
+TEST_F(CliRun, ExistingRunIsNeverOverwritten) {
+  const std::string out = (dir_ / "a").string();
+  ASSERT_EQ(run({"run", "--generations", "2", "--population", "8", "--out", out}).status, 0);
+  const std::string before = slurp(dir_ / "a/front.csv");
+  const auto second = run({"run", "--generations", "3", "--population", "8", "--out", out});
+  EXPECT_EQ(second.status, 1);
+  EXPECT_THAT(second.err, HasSubstr("already exists and is not empty"));
+  EXPECT_EQ(slurp(dir_ / "a/front.csv"), before);
+}
+
+TEST_F(CliRun, BadInputLeavesNothingBehind) {
+  const std::string out = (dir_ / "a").string();
+  const auto shaping = run({"run", "--shaping", "entropy-bonus:gamma=1", "--out", out});
+  EXPECT_EQ(shaping.status, 1);
+  EXPECT_THAT(shaping.err, HasSubstr("has no parameter 'gamma'"));
+  const auto problem = run({"run", "--problem", "zdt5", "--out", out});
+  EXPECT_THAT(problem.err, HasSubstr("problem = 'zdt5' is unknown; expected one of: zdt1"));
+  const auto algorithm = run({"run", "--algorithm", "moead", "--out", out});
+  EXPECT_THAT(algorithm.err,
+              HasSubstr("algorithm = 'moead' is unknown; expected one of: nsga2, spea2"));
+  const auto reference = run({"run", "--reference", "1 1 1", "--generations", "1", "--out", out});
+  EXPECT_THAT(reference.err, HasSubstr("reference_point has 3 values"));
+  EXPECT_THAT(run({"run"}).err, HasSubstr("missing --out DIR"));
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out + ".partial"));
+}
+
+TEST_F(CliRun, BadConfigFileNamesFileLineAndKey) {
+  std::ofstream(dir_ / "bad.yaml") << "problem: zdt1\npopulation: many\n";
+  const auto result =
+      run({"run", "--config", (dir_ / "bad.yaml").string(), "--out", (dir_ / "a").string()});
+  EXPECT_EQ(result.status, 1);
+  EXPECT_THAT(result.err, HasSubstr("bad.yaml:2: key 'population': expected a non-negative "
+                                    "integer, got 'many'"));
+  std::ofstream(dir_ / "unknown.yaml") << "populaton: 10\n";
+  EXPECT_THAT(
+      run({"run", "--config", (dir_ / "unknown.yaml").string(), "--out", (dir_ / "a").string()})
+          .err,
+      HasSubstr("unknown.yaml:1: key 'populaton': unknown setting; expected one of:"));
+}
+
+TEST(CliShapers, ListsTheBuiltInRules) {
+  const auto result = run({"shapers"});
+  EXPECT_EQ(result.status, 0);
+  EXPECT_THAT(result.out, HasSubstr("entropy-bonus"));
+  EXPECT_THAT(result.out, HasSubstr("novelty-bonus"));
+}
+
+TEST(CliRunHelp, DocumentsEveryOption) {
+  const auto result = run({"run", "--help"});
+  for (const char* option :
+       {"--problem", "--algorithm", "--population", "--generations", "--evaluations", "--shaping",
+        "--plugin", "--seed", "--threads", "--out", "--config", "--mutation", "--crossover"}) {
+    EXPECT_THAT(result.out, HasSubstr(option));
+  }
+}
+
+}  // namespace
+}  // namespace moshape::cli
