@@ -24,3 +24,15 @@ file(GLOB MOSHAPE_BENCHMARKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench
 foreach(source ${MOSHAPE_BENCHMARKS})
   moshape_add_benchmark(${source})
 endforeach()
+
+# Side-by-side NSGA-II runs against pagmo2 (hypervolume over seeds, whole-process time).
+if(pagmo_FOUND)
+  add_executable(compare_nsga2_pagmo compare_nsga2_pagmo.cpp)
+  target_link_libraries(compare_nsga2_pagmo PRIVATE moshape::algorithms moshape::problems
+                        moshape::shaping Pagmo::pagmo)
+  target_compile_definitions(compare_nsga2_pagmo PRIVATE MOSHAPE_BINARY="$<TARGET_FILE:moshape>")
+  add_dependencies(compare_nsga2_pagmo moshape)
+  moshape_set_warnings(compare_nsga2_pagmo)
+  add_test(NAME compare_nsga2_pagmo_smoke COMMAND compare_nsga2_pagmo --seeds 1)
+  set_tests_properties(compare_nsga2_pagmo_smoke PROPERTIES LABELS benchmark)
+endif()

@@ -1,0 +1,152 @@
+// NSGA-II on ZDT1 (30 variables), moshape against pagmo2, with identical settings: population
+// 100, 250 generations, SBX 0.9 / eta 20, polynomial mutation 1/n / eta 20. Reports
+//  1. the final hypervolume (reference 1.1, 1.1) of each seed and the mean over seeds, and
+//  2. the wall time of whole processes: `moshape run ...` against this program re-invoked as a
+//     process that runs only the pagmo2 algorithm (`--pagmo-process SEED`), median of seeds.
+// Usage: compare_nsga2_pagmo [--seeds N] [--moshape PATH]   (defaults: 10, the built binary)
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <numeric>
+#include <pagmo/algorithm.hpp>
+#include <pagmo/algorithms/nsga2.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+#include <pagmo/problems/zdt.hpp>
+#include <string>
+#include <vector>
+
+#include <moshape/algorithms/nsga2.hpp>
+#include <moshape/core/hypervolume.hpp>
+#include <moshape/core/pareto.hpp>
+#include <moshape/problems/synthetic.hpp>
+#include <moshape/shaping/registry.hpp>
+
+extern char** environ;
+
+namespace {
+
+constexpr unsigned population = 100;
+constexpr unsigned generations = 250;
+
+double front_hypervolume(const moshape::ObjectiveMatrix& objectives) {
+  const moshape::Vector reference = moshape::Vector::Constant(2, 1.1);
+  return moshape::hypervolume(objectives, reference);
+}
+
+double pagmo_hypervolume(unsigned seed) {
+  pagmo::problem problem{pagmo::zdt(1u, 30u)};
+  pagmo::population pop{problem, population, seed};
+  pagmo::algorithm algorithm{pagmo::nsga2(generations, 0.9, 20.0, 1.0 / 30.0, 20.0, seed)};
+  pop = algorithm.evolve(pop);
+  moshape::ObjectiveMatrix objectives(static_cast<Eigen::Index>(pop.size()), 2);
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    objectives(static_cast<Eigen::Index>(i), 0) = pop.get_f()[i][0];
+    objectives(static_cast<Eigen::Index>(i), 1) = pop.get_f()[i][1];
+  }
+  return front_hypervolume(objectives);
+}
+
+double moshape_hypervolume(unsigned seed) {
+  const moshape::Problem problem = moshape::make_synthetic_problem("zdt1");
+  moshape::Nsga2Settings settings;
+  settings.population = population;
+  const moshape::Nsga2 algorithm(settings);
+  auto shaper = moshape::builtin_shaper_registry().make("none");
+  moshape::RunLimits limits;
+  limits.generations = generations;
+  limits.reference_point = moshape::Vector::Constant(2, 1.1);
+  return front_hypervolume(algorithm.run(problem, *shaper, limits, seed).objectives);
+}
+
+// Wall seconds of one child process; throws if it fails.
+double time_process(std::vector<std::string> args) {
+  std::vector<char*> argv;
+  for (std::string& arg : args)
+    argv.push_back(arg.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  const auto start = std::chrono::steady_clock::now();
+  pid_t pid = 0;
+  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) {
+    throw std::runtime_error("cannot start " + args[0]);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  posix_spawn_file_actions_destroy(&actions);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw std::runtime_error(args[0] + " failed");
+  }
+  return seconds;
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+double mean(const std::vector<double>& values) {
+  return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    unsigned seeds = 10;
+    std::string moshape_binary = MOSHAPE_BINARY;
+    for (int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      if (arg == "--pagmo-process" && i + 1 < argc) {
+        std::cout << pagmo_hypervolume(static_cast<unsigned>(std::stoul(argv[++i]))) << '\n';
+        return 0;
+      } else if (arg == "--seeds" && i + 1 < argc) {
+        seeds = static_cast<unsigned>(std::stoul(argv[++i]));
+      } else if (arg == "--moshape" && i + 1 < argc) {
+        moshape_binary = argv[++i];
+      } else {
+        std::cerr << "usage: compare_nsga2_pagmo [--seeds N] [--moshape PATH]\n";
+        return 1;
+      }
+    }
+    std::vector<double> ours, theirs, our_seconds, their_seconds;
+    const std::filesystem::path scratch =
+        std::filesystem::temp_directory_path() / ("moshape_compare_" + std::to_string(getpid()));
+    std::printf("seed  moshape_hv           pagmo2_hv            moshape_s  pagmo2_s\n");
+    for (unsigned seed = 1; seed <= seeds; ++seed) {
+      ours.push_back(moshape_hypervolume(seed));
+      theirs.push_back(pagmo_hypervolume(seed));
+      const std::filesystem::path out = scratch / std::to_string(seed);
+      our_seconds.push_back(time_process({moshape_binary, "run", "--problem", "zdt1", "--algorithm",
+                                          "nsga2", "--population", "100", "--generations", "250",
+                                          "--seed", std::to_string(seed), "--shaping", "none",
+                                          "--threads", "1", "--out", out.string()}));
+      their_seconds.push_back(time_process({argv[0], "--pagmo-process", std::to_string(seed)}));
+      std::printf("%4u  %.17f  %.17f  %9.4f  %8.4f\n", seed, ours.back(), theirs.back(),
+                  our_seconds.back(), their_seconds.back());
+    }
+    std::filesystem::remove_all(scratch);
+    std::printf("mean hypervolume: moshape %.6f  pagmo2 %.6f  (moshape %s)\n", mean(ours),
+                mean(theirs), mean(ours) >= mean(theirs) ? "at least as good" : "WORSE");
+    std::printf(
+        "median process seconds: moshape run %.4f  pagmo2 %.4f  ratio pagmo2/moshape %.2f\n",
+        median(our_seconds), median(their_seconds), median(their_seconds) / median(our_seconds));
+    return 0;
+  } catch (const std::exception& error) {
+    std::cerr << "compare_nsga2_pagmo: " << error.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,103 @@
+#include <moshape/studies/run_config.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <moshape/core/errors.hpp>
+
+namespace moshape {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+fs::path write_file(const std::string& name, const std::string& text) {
+  const fs::path path = fs::temp_directory_path() / ("moshape_run_config_" + name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(RunConfig, DefaultsAreValidAndMatchTheDocumentedRun) {
+  const RunConfig config;
+  EXPECT_EQ(config.validation_error(), "");
+  EXPECT_EQ(config.problem, "zdt1");
+  EXPECT_EQ(config.population, 100u);
+  EXPECT_EQ(config.generations, 250u);
+  EXPECT_EQ(config.shaping, "none");
+}
+
+TEST(RunConfig, ValidationNamesFieldValueAndRule) {
+  RunConfig config;
+  config.algorithm = "moead";
+  EXPECT_THAT(config.validation_error(),
+              HasSubstr("algorithm = 'moead' is unknown; expected one of: nsga2, spea2"));
+  config = RunConfig{};
+  config.generations = 0;
+  EXPECT_THAT(config.validation_error(), HasSubstr("expected a limit"));
+  config = RunConfig{};
+  config.mutation = "gaussian";
+  EXPECT_THAT(config.validation_error(), HasSubstr("mutation = 'gaussian' is unknown"));
+  config = RunConfig{};
+  config.mutation_probability = 2;
+  EXPECT_THAT(config.validation_error(), HasSubstr("expected a value in [0, 1]"));
+  EXPECT_THROW(config.validate(), InvalidArgument);
+}
+
+TEST(RunConfig, YamlRoundTripIsExact) {
+  RunConfig config;
+  config.problem = "dtlz2";
+  config.objectives = 4;
+  config.algorithm = "spea2";
+  config.evaluations = 1234;
+  config.crossover = "none";
+  config.mutation = "policy";
+  config.mutation_rate = 0.1 + 0.2;  // not exactly representable in short decimal
+  config.shaping = "entropy-bonus:beta=0.05,schedule=constant,k=5,estimator=proxy,floor=1e-12";
+  config.plugins = {"/tmp/librules.so"};
+  config.seed = 18446744073709551615ULL;
+  config.reference_point = {1.0 / 3.0, 2.0, 3.5};
+  std::ostringstream yaml;
+  write_run_config(yaml, config);
+  const RunConfig back = read_run_config(write_file("roundtrip.yaml", yaml.str()).string());
+  EXPECT_EQ(back.problem, config.problem);
+  EXPECT_EQ(back.objectives, 4u);
+  EXPECT_EQ(back.algorithm, "spea2");
+  EXPECT_EQ(back.evaluations, 1234u);
+  EXPECT_EQ(back.crossover, "none");
+  EXPECT_EQ(back.mutation_rate, config.mutation_rate);
+  EXPECT_EQ(back.shaping, config.shaping);
+  EXPECT_EQ(back.plugins, config.plugins);
+  EXPECT_EQ(back.seed, config.seed);
+  EXPECT_EQ(back.reference_point, config.reference_point);
+}
+
+TEST(RunConfig, PartialFilesKeepDefaults) {
+  const RunConfig config = read_run_config(write_file("partial.yaml", "population: 8\n").string());
+  EXPECT_EQ(config.population, 8u);
+  EXPECT_EQ(config.problem, "zdt1");
+}
+
+TEST(RunConfig, ReadErrorsNameFileLineKeyAndExpectation) {
+  const std::string negative = write_file("negative.yaml", "seed: 1\nthreads: -2\n").string();
+  EXPECT_THAT([&] { read_run_config(negative); },
+              testing::ThrowsMessage<Error>(HasSubstr(
+                  negative + ":2: key 'threads': expected a non-negative integer, got '-2'")));
+  const std::string list = write_file("list.yaml", "reference_point: 1.1\n").string();
+  EXPECT_THAT([&] { read_run_config(list); },
+              testing::ThrowsMessage<Error>(HasSubstr("key 'reference_point': expected a list")));
+  const std::string broken = write_file("broken.yaml", "problem: [zdt1\n").string();
+  EXPECT_THAT([&] { read_run_config(broken); },
+              testing::ThrowsMessage<Error>(HasSubstr("not valid YAML")));
+  const std::string invalid = write_file("invalid.yaml", "algorithm: moead\n").string();
+  EXPECT_THAT([&] { read_run_config(invalid); },
+              testing::ThrowsMessage<Error>(HasSubstr(invalid + ": algorithm = 'moead'")));
+  EXPECT_THAT([] { read_run_config("/nonexistent/run.yaml"); },
+              testing::ThrowsMessage<Error>(HasSubstr("/nonexistent/run.yaml: cannot open")));
+}
+
+}  // namespace
+}  // namespace moshape
