@@ -1,0 +1,240 @@
+#pragma once
+// Private interface shared by the hypervolume translation units (not installed).
+//
+// Conventions: all objectives are minimised; a point "is inside" when it strictly dominates the
+// reference point, i.e. its box [p, ref] has positive volume. Kernels named *_presorted expect
+// inside points already sorted by ascending last coordinate; the others skip outside points
+// themselves. A k-objective kernel reads the first k values of each row.
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include <moshape/core/types.hpp>
+
+namespace moshape::hv_detail {
+
+// n rows of `stride` doubles, row-major (an ObjectiveMatrix's storage, or a scratch buffer).
+struct PointsView {
+  const double* data = nullptr;
+  std::size_t size = 0;
+  std::size_t stride = 0;
+  const double* operator[](std::size_t i) const { return data + i * stride; }
+};
+
+inline bool is_inside(const double* point, const double* reference, std::size_t dim) {
+  for (std::size_t k = 0; k < dim; ++k) {
+    if (!(point[k] < reference[k])) return false;
+  }
+  return true;
+}
+
+// Volume of the box [point, reference] in the first `dim` coordinates.
+inline double box_volume(const double* point, const double* reference, std::size_t dim) {
+  double volume = 1.0;
+  for (std::size_t k = 0; k < dim; ++k)
+    volume *= reference[k] - point[k];
+  return volume;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Sorting: an LSD radix sort on 64-bit keys that order like the doubles they come from. It is
+// several times faster than std::sort on the 10^5..10^6 element inputs the sweeps see.
+
+// Monotone map double -> uint64 (so -x < x and -0.0 == +0.0).
+inline std::uint64_t order_key(double value) {
+  const auto bits = std::bit_cast<std::uint64_t>(value + 0.0);
+  constexpr std::uint64_t sign = 1ULL << 63;
+  return (bits & sign) != 0 ? ~bits : bits | sign;
+}
+
+// Sorts `items` (each with a member `std::uint64_t key`) by ascending key; `scratch` is reused.
+template <class Item>
+void radix_sort(std::vector<Item>& items, std::vector<Item>& scratch) {
+  constexpr int kBits = 11;
+  constexpr int kPasses = (64 + kBits - 1) / kBits;
+  constexpr std::size_t kBuckets = std::size_t{1} << kBits;
+  const std::size_t n = items.size();
+  if (n < 256) {
+    std::sort(items.begin(), items.end(),
+              [](const Item& a, const Item& b) { return a.key < b.key; });
+    return;
+  }
+  std::vector<std::array<std::uint32_t, kBuckets>> counts(kPasses);
+  for (auto& c : counts)
+    c.fill(0);
+  for (const Item& item : items) {
+    for (int pass = 0; pass < kPasses; ++pass) {
+      ++counts[pass][(item.key >> (pass * kBits)) & (kBuckets - 1)];
+    }
+  }
+  scratch.resize(n);
+  for (int pass = 0; pass < kPasses; ++pass) {
+    auto& count = counts[pass];
+    // A digit shared by every key leaves the order unchanged: skip the pass.
+    if (count[(items[0].key >> (pass * kBits)) & (kBuckets - 1)] == n) continue;
+    std::uint32_t offset = 0;
+    for (auto& c : count) {
+      const std::uint32_t here = c;
+      c = offset;
+      offset += here;
+    }
+    for (const Item& item : items) {
+      scratch[count[(item.key >> (pass * kBits)) & (kBuckets - 1)]++] = item;
+    }
+    items.swap(scratch);
+  }
+}
+
+// Throws InvalidArgument unless the reference matches the columns (>= 1), the reference is
+// finite and no point value is NaN or -inf. `caller` prefixes the message.
+void validate_input(const ObjectiveMatrix& points, const Vector& reference, const char* caller);
+PointsView view_of(const ObjectiveMatrix& points);
+
+// ---------------------------------------------------------------------------------------------
+// Kernels.
+
+double hv_2d(PointsView points, const double* reference);
+double hv_3d(PointsView points, const double* reference);
+double hv_4d(PointsView points, const double* reference);
+double hv_wfg(PointsView points, std::size_t dim, const double* reference);
+double hv_brute_force(PointsView points, std::size_t dim, const double* reference);
+
+// Largest input hv_brute_force accepts (it enumerates all 2^n subsets).
+inline constexpr std::size_t kBruteForceMaxPoints = 20;
+
+// Reusable storage of the 3-D sweep (a hierarchical bit set over x ranks).
+class RankSet {
+ public:
+  static constexpr std::size_t npos = ~std::size_t{0};
+  void reset(std::size_t universe);
+  void insert(std::size_t rank);
+  void erase(std::size_t rank);
+  // Smallest member > rank / largest member < rank, or npos.
+  std::size_t next(std::size_t rank) const;
+  std::size_t previous(std::size_t rank) const;
+
+ private:
+  std::size_t next_in_level(std::size_t level, std::size_t index) const;
+  std::size_t previous_in_level(std::size_t level, std::size_t index) const;
+  std::vector<std::vector<std::uint64_t>> levels_;
+};
+
+struct Sweep3dWorkspace {
+  struct KeyIndex {
+    std::uint64_t key;
+    std::uint32_t index;
+  };
+  std::vector<KeyIndex> order, scratch;
+  std::vector<std::uint32_t> rank_of;  // point index -> x rank
+  std::vector<double> x_by_rank, y_by_rank;
+  RankSet staircase;
+};
+
+// 3-D volume of inside points sorted by ascending third coordinate.
+double hv_3d_presorted(PointsView points, const double* reference, Sweep3dWorkspace& work);
+
+// ---------------------------------------------------------------------------------------------
+// Exclusive 3-D contribution of one point against a set, in time linear in the set's size.
+
+// A set of 3-D points kept sorted by x and, separately, by z (structure of arrays).
+struct OrderedSet3d {
+  struct Column {
+    std::vector<double> x, y, z;
+    std::vector<std::uint32_t> id;
+    std::size_t size() const { return x.size(); }
+    void clear();
+    void reserve(std::size_t n);
+    void push_back(double px, double py, double pz, std::uint32_t pid);
+    void insert(std::size_t at, double px, double py, double pz, std::uint32_t pid);
+  };
+  Column by_x, by_z;
+  std::size_t size() const { return by_x.size(); }
+  void clear();
+  void reserve(std::size_t n);
+};
+
+// The 2-D staircase inside the contributing point's box, reused between calls.
+struct ContributionWorkspace {
+  struct Step {
+    double x, y;
+  };
+  std::vector<Step> steps;
+};
+
+struct Contribution3d {
+  double volume = 0.0;
+  bool dominated = false;  // some point of the set weakly dominates p (volume is then 0)
+};
+
+inline constexpr std::uint32_t kNoId = ~std::uint32_t{0};
+
+// Volume dominated by p (inside the box [p, reference]) and by no point of `set` other than the
+// one whose id is `skip`. Unless p is dominated, `dominated_by_p` (if given) receives the
+// ascending by_z indices of the points of `set` that p weakly dominates.
+Contribution3d contribution_3d(const double* p, const OrderedSet3d& set, std::uint32_t skip,
+                               const double* reference, ContributionWorkspace& work,
+                               std::vector<std::uint32_t>* dominated_by_p = nullptr);
+
+struct Hv4dWorkspace {
+  OrderedSet3d set;
+  ContributionWorkspace contribution;
+  std::vector<std::uint32_t> removed;
+};
+
+// 4-D volume of inside points sorted by ascending fourth coordinate.
+double hv_4d_presorted(PointsView points, const double* reference, Hv4dWorkspace& work);
+
+// ---------------------------------------------------------------------------------------------
+// Exclusive contributions (points outside the reference box get 0).
+
+Vector contributions_1d(PointsView points, const double* reference);
+Vector contributions_2d(PointsView points, const double* reference);
+Vector contributions_3d(PointsView points, const double* reference);
+Vector contributions_wfg(PointsView points, std::size_t dim, const double* reference);
+
+// The WFG machinery, reusable by the contributions: its per-level buffers persist between calls.
+class WfgSolver {
+ public:
+  // Volume of the inside points of `points` (first `dim` coordinates). The top level always
+  // runs the WFG recursion itself (so it is an independent check of the fast kernels); the
+  // levels below use the 4-D, 3-D and 2-D kernels.
+  double hypervolume(PointsView points, std::size_t dim, const double* reference);
+  // Volume of n inside points (n x dim, any order, dominated ones allowed) by the fastest route.
+  double hypervolume_of_any(const double* points, std::size_t n, std::size_t dim,
+                            const double* reference);
+
+ private:
+  struct Level {
+    std::vector<double> front, limits, sorted, kept;
+    std::vector<std::uint32_t> order;
+  };
+  double recurse(const double* sorted, std::size_t n, std::size_t dim, const double* reference,
+                 std::size_t depth, bool allow_base);
+  double base_case(const double* sorted, std::size_t n, std::size_t dim, const double* reference);
+  static std::size_t add_to_front(const double* p, std::size_t dim, double* front,
+                                  std::size_t size);
+  Level& level(std::size_t depth);
+
+  std::deque<Level> levels_;  // a deque: growing it keeps references to shallower levels valid
+  std::vector<double> input_, input_sorted_;
+  std::vector<std::uint32_t> input_order_;
+  Sweep3dWorkspace sweep3d_;
+  Hv4dWorkspace hv4d_;
+};
+
+// Sorts the rows of `points` (n x dim) by ascending last coordinate, ties broken
+// lexicographically from the first coordinate, so a weakly dominating row comes first.
+void sort_rows_by_last(const double* points, std::size_t n, std::size_t dim,
+                       std::vector<std::uint32_t>& order, std::vector<double>& out);
+
+// Keeps the rows not weakly dominated by an earlier kept row (rows sorted as above, so this
+// removes every dominated row and all but one copy of each duplicate). Returns the kept count.
+std::size_t keep_nondominated_sorted(const double* sorted, std::size_t n, std::size_t dim,
+                                     std::vector<double>& kept);
+
+}  // namespace moshape::hv_detail

@@ -1,0 +1,273 @@
+#include <moshape/core/hypervolume.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <moshape/core/benchmark_sets.hpp>
+#include <moshape/core/errors.hpp>
+#include <moshape/core/random.hpp>
+
+namespace moshape {
+namespace {
+
+using ::testing::HasSubstr;
+using Algo = HypervolumeAlgorithm;
+
+ObjectiveMatrix matrix(std::initializer_list<std::initializer_list<double>> rows) {
+  const auto n = static_cast<Eigen::Index>(rows.size());
+  const auto m = n == 0 ? 0 : static_cast<Eigen::Index>(rows.begin()->size());
+  ObjectiveMatrix result(n, m);
+  Eigen::Index i = 0;
+  for (const auto& row : rows) {
+    Eigen::Index k = 0;
+    for (double v : row)
+      result(i, k++) = v;
+    ++i;
+  }
+  return result;
+}
+
+Vector filled(Eigen::Index m, double value) {
+  return Vector::Constant(m, value);
+}
+
+// Points on a coarse grid in [0, 1.2]: many ties, duplicates, dominated points and, against the
+// reference 1 in every objective, points outside the box.
+ObjectiveMatrix grid_points(Engine& engine, Eigen::Index n, Eigen::Index m) {
+  ObjectiveMatrix points(n, m);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index k = 0; k < m; ++k) {
+      points(i, k) = 0.2 * static_cast<double>(uniform_index(engine, 7));
+    }
+  }
+  return points;
+}
+
+ObjectiveMatrix uniform_points(Engine& engine, Eigen::Index n, Eigen::Index m) {
+  ObjectiveMatrix points(n, m);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index k = 0; k < m; ++k)
+      points(i, k) = uniform(engine, 0.0, 1.05);
+  }
+  return points;
+}
+
+// The fast algorithms that apply to m objectives (WFG applies to all).
+std::vector<Algo> algorithms_for(Eigen::Index m) {
+  std::vector<Algo> result = {Algo::automatic, Algo::wfg};
+  if (m == 2) result.push_back(Algo::sweep_2d);
+  if (m == 3) result.push_back(Algo::sweep_3d);
+  if (m == 4) result.push_back(Algo::hv4d);
+  return result;
+}
+
+void expect_close(double actual, double expected, double relative, const std::string& what) {
+  EXPECT_NEAR(actual, expected, relative * std::max(1.0, std::abs(expected))) << what;
+}
+
+TEST(Hypervolume, EmptySetIsZeroForEveryAlgorithm) {
+  for (Eigen::Index m = 1; m <= 6; ++m) {
+    const ObjectiveMatrix none(0, m);
+    for (Algo algorithm : algorithms_for(m)) {
+      if (m == 1 && algorithm != Algo::automatic && algorithm != Algo::wfg) continue;
+      EXPECT_EQ(hypervolume(none, filled(m, 1.0), algorithm), 0.0) << to_string(algorithm);
+    }
+    EXPECT_EQ(hypervolume(none, filled(m, 1.0), Algo::brute_force), 0.0);
+  }
+}
+
+TEST(Hypervolume, OneObjectiveIsDistanceFromMinimumToReference) {
+  EXPECT_DOUBLE_EQ(hypervolume(matrix({{3.0}, {1.5}, {2.0}}), filled(1, 4.0)), 2.5);
+  EXPECT_EQ(hypervolume(matrix({{5.0}, {4.0}}), filled(1, 4.0)), 0.0);
+  EXPECT_DOUBLE_EQ(hypervolume(matrix({{-1.0}}), filled(1, 1.0), Algo::brute_force), 2.0);
+}
+
+TEST(Hypervolume, HandComputedTwoDimensionalStaircase) {
+  const ObjectiveMatrix points = matrix({{1, 3}, {2, 2}, {3, 1}});
+  for (Algo algorithm : algorithms_for(2)) {
+    EXPECT_DOUBLE_EQ(hypervolume(points, filled(2, 4.0), algorithm), 6.0) << to_string(algorithm);
+  }
+}
+
+TEST(Hypervolume, HandComputedThreeAndFourDimensionalSets) {
+  // Boxes of volume 4 and 2 overlapping in a unit cube.
+  const ObjectiveMatrix three = matrix({{0, 0, 1}, {1, 1, 0}});
+  for (Algo algorithm : algorithms_for(3)) {
+    EXPECT_DOUBLE_EQ(hypervolume(three, filled(3, 2.0), algorithm), 5.0) << to_string(algorithm);
+  }
+  // Unit boxes of the 4 axis-shifted corners: each 1 x 2 x 2 x 2 = 8, pairwise overlaps of 4,
+  // triple overlaps of 2, the quadruple one 1: 4*8 - 6*4 + 4*2 - 1 = 15.
+  const ObjectiveMatrix four = matrix({{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}});
+  for (Algo algorithm : algorithms_for(4)) {
+    EXPECT_DOUBLE_EQ(hypervolume(four, filled(4, 2.0), algorithm), 15.0) << to_string(algorithm);
+  }
+  EXPECT_DOUBLE_EQ(hypervolume(matrix({{0, 0, 0, 0, 0}}), Vector::LinSpaced(5, 1, 5)), 120.0);
+}
+
+TEST(Hypervolume, PointsOutsideTheBoxContributeNothing) {
+  // On the boundary (not strictly better) or beyond it in one objective.
+  const ObjectiveMatrix points = matrix({{1, 0, 0}, {0, 2, 0}, {0, 0, 5}});
+  for (Algo algorithm : algorithms_for(3)) {
+    EXPECT_EQ(hypervolume(points, filled(3, 1.0), algorithm), 0.0) << to_string(algorithm);
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_DOUBLE_EQ(hypervolume(matrix({{inf, 0.0}, {0.5, 0.5}}), filled(2, 1.0)), 0.25);
+}
+
+TEST(Hypervolume, MatchesBruteForceOnSmallRandomSets) {
+  Engine engine = make_engine(20240601);
+  for (Eigen::Index m = 2; m <= 8; ++m) {
+    const int trials = m <= 4 ? 40 : 12;
+    for (int trial = 0; trial < trials; ++trial) {
+      const auto n = static_cast<Eigen::Index>(1 + uniform_index(engine, m <= 5 ? 14 : 10));
+      const ObjectiveMatrix points =
+          trial % 2 == 0 ? grid_points(engine, n, m) : uniform_points(engine, n, m);
+      const double expected = hypervolume(points, filled(m, 1.0), Algo::brute_force);
+      for (Algo algorithm : algorithms_for(m)) {
+        expect_close(hypervolume(points, filled(m, 1.0), algorithm), expected, 1e-12,
+                     "m=" + std::to_string(m) + " trial=" + std::to_string(trial) + " " +
+                         to_string(algorithm));
+      }
+    }
+  }
+}
+
+TEST(Hypervolume, AddingDominatedOrDuplicatePointsChangesNothing) {
+  Engine engine = make_engine(7);
+  for (Eigen::Index m = 2; m <= 6; ++m) {
+    const ObjectiveMatrix base = sphere_front_sample(30, m, engine);
+    ObjectiveMatrix extended(base.rows() + 3, m);
+    extended.topRows(base.rows()) = base;
+    extended.row(base.rows()) = base.row(3);                                // duplicate
+    extended.row(base.rows() + 1) = (base.row(5).array() + 0.01).matrix();  // dominated
+    extended.row(base.rows() + 2) = base.row(7);                            // weakly
+    extended(base.rows() + 2, 0) += 0.02;                                   // dominated
+    for (Algo algorithm : algorithms_for(m)) {
+      expect_close(hypervolume(extended, filled(m, 1.1), algorithm),
+                   hypervolume(base, filled(m, 1.1), algorithm), 1e-13,
+                   "m=" + std::to_string(m) + " " + to_string(algorithm));
+    }
+  }
+}
+
+TEST(Hypervolume, FastAlgorithmsAgreeWithWfgOnMediumSets) {
+  Engine engine = make_engine(99);
+  const std::vector<std::pair<Eigen::Index, Eigen::Index>> cases = {{2, 1000}, {3, 300}, {4, 200}};
+  for (const auto& [m, n] : cases) {
+    for (int kind = 0; kind < 3; ++kind) {
+      const ObjectiveMatrix points = kind == 0   ? sphere_front_sample(n, m, engine)
+                                     : kind == 1 ? uniform_points(engine, n, m)
+                                                 : grid_points(engine, n, m);
+      const Vector reference = filled(m, kind == 0 ? 1.1 : 1.0);
+      const double wfg = hypervolume(points, reference, Algo::wfg);
+      for (Algo algorithm : algorithms_for(m)) {
+        expect_close(hypervolume(points, reference, algorithm), wfg, 1e-12,
+                     "m=" + std::to_string(m) + " kind=" + std::to_string(kind) + " " +
+                         to_string(algorithm));
+      }
+    }
+  }
+}
+
+TEST(Hypervolume, FourDimensionalKernelHandlesHeavyTies) {
+  // Coarse grids make many points equal in some of x, y, z: the staircase edge cases.
+  Engine engine = make_engine(31);
+  for (int trial = 0; trial < 40; ++trial) {
+    const ObjectiveMatrix points = grid_points(engine, 80, 4);
+    expect_close(hypervolume(points, filled(4, 1.0), Algo::hv4d),
+                 hypervolume(points, filled(4, 1.0), Algo::wfg), 1e-12,
+                 "trial=" + std::to_string(trial));
+  }
+}
+
+TEST(Hypervolume, FiveObjectiveSlicesAgreeWithFourDimensionalKernel) {
+  // With a constant fifth objective the 5-D volume is the 4-D one times its extent.
+  Engine engine = make_engine(5);
+  const ObjectiveMatrix four = sphere_front_sample(120, 4, engine);
+  ObjectiveMatrix five(four.rows(), 5);
+  five.leftCols(4) = four;
+  five.col(4).setConstant(0.6);
+  expect_close(hypervolume(five, filled(5, 1.1)),
+               0.5 * hypervolume(four, filled(4, 1.1), Algo::hv4d), 1e-12, "5-D slab");
+}
+
+TEST(Hypervolume, SphereFrontSampleIsMutuallyNonDominatedOnTheUnitSphere) {
+  Engine engine = make_engine(3);
+  const ObjectiveMatrix points = sphere_front_sample(50, 4, engine);
+  ASSERT_EQ(points.rows(), 50);
+  ASSERT_EQ(points.cols(), 4);
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    EXPECT_NEAR((1.0 - points.row(i).array()).matrix().norm(), 1.0, 1e-12);
+    EXPECT_GE(points.row(i).minCoeff(), 0.0);
+    EXPECT_LE(points.row(i).maxCoeff(), 1.0);
+    for (Eigen::Index j = 0; j < points.rows(); ++j) {
+      if (i == j) continue;
+      EXPECT_FALSE((points.row(j).array() <= points.row(i).array()).all());
+    }
+  }
+  Engine again = make_engine(3);
+  EXPECT_EQ(sphere_front_sample(50, 4, again), points);
+  EXPECT_THROW(sphere_front_sample(3, 0, engine), InvalidArgument);
+}
+
+TEST(Hypervolume, RejectsMismatchedReference) {
+  try {
+    hypervolume(matrix({{1, 2, 3}}), filled(2, 4.0));
+    FAIL() << "expected InvalidArgument";
+  } catch (const InvalidArgument& error) {
+    EXPECT_THAT(error.what(), HasSubstr("reference point has 2 values"));
+    EXPECT_THAT(error.what(), HasSubstr("3 objective columns"));
+  }
+}
+
+TEST(Hypervolume, RejectsNaNAndNamesItsPlace) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  try {
+    hypervolume(matrix({{1, 2}, {0.5, nan}}), filled(2, 4.0));
+    FAIL() << "expected InvalidArgument";
+  } catch (const InvalidArgument& error) {
+    EXPECT_THAT(error.what(), HasSubstr("point 1, objective 1 is NaN"));
+  }
+  try {
+    hypervolume(matrix({{1, 2}}), Vector::Constant(2, nan));
+    FAIL() << "expected InvalidArgument";
+  } catch (const InvalidArgument& error) {
+    EXPECT_THAT(error.what(), HasSubstr("reference[0] is NaN"));
+    EXPECT_THAT(error.what(), HasSubstr("must be finite"));
+  }
+}
+
+TEST(Hypervolume, RejectsZeroColumnsAndWrongAlgorithmDimension) {
+  try {
+    hypervolume(ObjectiveMatrix(3, 0), Vector(0));
+    FAIL() << "expected InvalidArgument";
+  } catch (const InvalidArgument& error) {
+    EXPECT_THAT(error.what(), HasSubstr("at least 1 objective column, got 0"));
+  }
+  try {
+    hypervolume(matrix({{1, 2}}), filled(2, 4.0), Algo::hv4d);
+    FAIL() << "expected InvalidArgument";
+  } catch (const InvalidArgument& error) {
+    EXPECT_THAT(error.what(), HasSubstr("hv4d needs exactly 4 objectives, got 2"));
+  }
+  Engine engine = make_engine(1);
+  try {
+    hypervolume(uniform_points(engine, 40, 3), filled(3, 2.0), Algo::brute_force);
+    FAIL() << "expected InvalidArgument";
+  } catch (const InvalidArgument& error) {
+    EXPECT_THAT(error.what(), HasSubstr("at most 20 points"));
+  }
+}
+
+TEST(Hypervolume, AlgorithmNames) {
+  EXPECT_EQ(to_string(Algo::automatic), "automatic");
+  EXPECT_EQ(to_string(Algo::sweep_3d), "sweep_3d");
+  EXPECT_EQ(to_string(Algo::brute_force), "brute_force");
+}
+
+}  // namespace
+}  // namespace moshape

@@ -1,0 +1,146 @@
+#include <moshape/core/hypervolume.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <moshape/core/benchmark_sets.hpp>
+#include <moshape/core/errors.hpp>
+#include <moshape/core/random.hpp>
+
+namespace moshape {
+namespace {
+
+using ::testing::HasSubstr;
+
+ObjectiveMatrix without_row(const ObjectiveMatrix& points, Eigen::Index row) {
+  ObjectiveMatrix result(points.rows() - 1, points.cols());
+  result.topRows(row) = points.topRows(row);
+  result.bottomRows(points.rows() - row - 1) = points.bottomRows(points.rows() - row - 1);
+  return result;
+}
+
+// The definition: HV(all) - HV(all but i), each by brute force when small enough.
+Vector contributions_by_definition(const ObjectiveMatrix& points, const Vector& reference) {
+  const auto algorithm =
+      points.rows() <= 20 ? HypervolumeAlgorithm::brute_force : HypervolumeAlgorithm::automatic;
+  const double all = hypervolume(points, reference, algorithm);
+  Vector result(points.rows());
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    result[i] = all - hypervolume(without_row(points, i), reference, algorithm);
+  }
+  return result;
+}
+
+ObjectiveMatrix grid_points(Engine& engine, Eigen::Index n, Eigen::Index m) {
+  ObjectiveMatrix points(n, m);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index k = 0; k < m; ++k) {
+      points(i, k) = 0.2 * static_cast<double>(uniform_index(engine, 7));
+    }
+  }
+  return points;
+}
+
+ObjectiveMatrix uniform_points(Engine& engine, Eigen::Index n, Eigen::Index m) {
+  ObjectiveMatrix points(n, m);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index k = 0; k < m; ++k)
+      points(i, k) = uniform(engine, 0.0, 1.05);
+  }
+  return points;
+}
+
+void expect_all_close(const Vector& actual, const Vector& expected, const std::string& what) {
+  ASSERT_EQ(actual.size(), expected.size()) << what;
+  const double scale = std::max(1.0, expected.cwiseAbs().maxCoeff());
+  for (Eigen::Index i = 0; i < actual.size(); ++i) {
+    EXPECT_NEAR(actual[i], expected[i], 1e-12 * scale) << what << " point " << i;
+  }
+}
+
+TEST(HypervolumeContributions, HandComputedStaircase) {
+  ObjectiveMatrix points(3, 2);
+  points << 1, 3, 2, 2, 3, 1;
+  const Vector c = hypervolume_contributions(points, Vector::Constant(2, 4.0));
+  EXPECT_DOUBLE_EQ(c[0], 1.0);
+  EXPECT_DOUBLE_EQ(c[1], 1.0);
+  EXPECT_DOUBLE_EQ(c[2], 1.0);
+}
+
+TEST(HypervolumeContributions, DominatedPointsShrinkTheirDominatorsShare) {
+  for (Eigen::Index m = 1; m <= 5; ++m) {
+    ObjectiveMatrix points(2, m);
+    points.row(0).setZero();
+    points.row(1).setOnes();
+    const Vector c = hypervolume_contributions(points, Vector::Constant(m, 2.0));
+    EXPECT_DOUBLE_EQ(c[0], std::pow(2.0, static_cast<double>(m)) - 1.0) << "m=" << m;
+    EXPECT_EQ(c[1], 0.0) << "m=" << m;
+  }
+}
+
+TEST(HypervolumeContributions, DuplicatesBothContributeZero) {
+  for (Eigen::Index m = 1; m <= 5; ++m) {
+    ObjectiveMatrix points(3, m);
+    points.row(0).setConstant(0.5);
+    points.row(1).setConstant(0.5);
+    points.row(2).setConstant(0.25);
+    points(2, 0) = 0.75;  // keeps the third point non-dominated
+    const Vector c = hypervolume_contributions(points, Vector::Constant(m, 1.0));
+    EXPECT_EQ(c[0], 0.0) << "m=" << m;
+    EXPECT_EQ(c[1], 0.0) << "m=" << m;
+  }
+}
+
+TEST(HypervolumeContributions, MatchDefinitionOnSmallRandomSets) {
+  Engine engine = make_engine(4242);
+  for (Eigen::Index m = 1; m <= 6; ++m) {
+    const int trials = m <= 3 ? 40 : 10;
+    for (int trial = 0; trial < trials; ++trial) {
+      const auto n = static_cast<Eigen::Index>(1 + uniform_index(engine, m <= 4 ? 14 : 9));
+      const ObjectiveMatrix points =
+          trial % 2 == 0 ? grid_points(engine, n, m) : uniform_points(engine, n, m);
+      const Vector reference = Vector::Constant(m, 1.0);
+      expect_all_close(hypervolume_contributions(points, reference),
+                       contributions_by_definition(points, reference),
+                       "m=" + std::to_string(m) + " trial=" + std::to_string(trial));
+    }
+  }
+}
+
+TEST(HypervolumeContributions, MatchDefinitionOnMediumSets) {
+  Engine engine = make_engine(77);
+  for (Eigen::Index m = 2; m <= 4; ++m) {
+    const ObjectiveMatrix front = sphere_front_sample(60, m, engine);
+    ObjectiveMatrix points(front.rows() + 20, m);
+    points.topRows(front.rows()) = front;
+    points.bottomRows(20) = grid_points(engine, 20, m);
+    const Vector reference = Vector::Constant(m, 1.1);
+    expect_all_close(hypervolume_contributions(points, reference),
+                     contributions_by_definition(points, reference), "m=" + std::to_string(m));
+  }
+}
+
+TEST(HypervolumeContributions, RejectsBadInput) {
+  try {
+    hypervolume_contributions(ObjectiveMatrix::Zero(2, 3), Vector::Constant(4, 1.0));
+    FAIL() << "expected InvalidArgument";
+  } catch (const InvalidArgument& error) {
+    EXPECT_THAT(error.what(), HasSubstr("hypervolume_contributions"));
+    EXPECT_THAT(error.what(), HasSubstr("reference point has 4 values"));
+  }
+  ObjectiveMatrix points = ObjectiveMatrix::Zero(2, 2);
+  points(0, 1) = std::numeric_limits<double>::quiet_NaN();
+  try {
+    hypervolume_contributions(points, Vector::Constant(2, 1.0));
+    FAIL() << "expected InvalidArgument";
+  } catch (const InvalidArgument& error) {
+    EXPECT_THAT(error.what(), HasSubstr("point 0, objective 1 is NaN"));
+  }
+}
+
+}  // namespace
+}  // namespace moshape
