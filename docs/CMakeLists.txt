@@ -3,7 +3,7 @@ file(GLOB MOSHAPE_DOC_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exa
 foreach(source ${MOSHAPE_DOC_EXAMPLES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(example_${name} ${source})
-  target_link_libraries(example_${name} PRIVATE moshape::core)
+  target_link_libraries(example_${name} PRIVATE moshape::studies)
   moshape_set_warnings(example_${name})
   add_test(NAME example_${name} COMMAND example_${name})
   set_tests_properties(example_${name} PROPERTIES LABELS docs)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job (for now): builds the moshape command and demonstrates `moshape hv` and
-# `moshape entropy` on generated data, timing the computation. Output lands in demo-output/.
+# `moshape entropy` on generated data, timing the computation, then two short `moshape run`s.
+# Output lands in demo-output/.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib/setup.sh"
 moshape_ensure_packages
@@ -38,5 +39,15 @@ echo "== Kozachenko-Leonenko estimator vs the analytic entropy of N(0, I_3), N =
 estimate="$("$moshape" entropy --estimator kl -k 5 --time "$out/gaussian-3d.txt" 2> "$out/entropy-time.txt")"
 analytic="$(python3 -c 'import math; print(1.5 * math.log(2 * math.pi * math.e))')"
 echo "estimate=$estimate  analytic=$analytic  $(cat "$out/entropy-time.txt")"
+
+echo
+echo "== NSGA-II on ZDT1 (population 100, 250 generations, seed 1): no shaping vs novelty bonus"
+for shaping in none novelty-bonus:k=15,weight=0.1; do
+  run_dir="$out/run-zdt1-${shaping%%:*}"
+  rm -rf "$run_dir"
+  "$moshape" run --problem zdt1 --algorithm nsga2 --population 100 --generations 250 --seed 1 \
+    --shaping "$shaping" --threads 1 --out "$run_dir" | tr '\n' ' '
+  echo " ($shaping; files in $run_dir)"
+done
 echo
 echo "moshape: demo done; inputs and outputs are in $out"

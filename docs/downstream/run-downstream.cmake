@@ -14,4 +14,15 @@ run_step(${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}/build"
          -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
 run_step(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
 run_step("${WORK_DIR}/build/downstream")
+# The installed moshape runs a rule from the plug-in built against the installed package.
+run_step("${WORK_DIR}/prefix/bin/moshape" run --plugin "${WORK_DIR}/build/libmy_rules.so"
+         --shaping inverted --problem zdt1 --population 8 --generations 3
+         --out "${WORK_DIR}/run")
+if(NOT EXISTS "${WORK_DIR}/run/front.csv")
+  message(FATAL_ERROR "the plug-in run wrote no front.csv")
+endif()
+file(READ "${WORK_DIR}/run/run.yaml" run_yaml)
+if(NOT run_yaml MATCHES "shaping: inverted")
+  message(FATAL_ERROR "run.yaml does not record the plug-in rule:\n${run_yaml}")
+endif()
 message(STATUS "downstream project built and ran against ${WORK_DIR}/prefix")
