@@ -48,3 +48,16 @@ file(GLOB MOSHAPE_ALGORITHMS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 foreach(source ${MOSHAPE_ALGORITHMS_TESTS})
   moshape_add_test(${source} LIBS moshape::algorithms moshape::problems)
 endforeach()
+
+file(GLOB MOSHAPE_STUDIES_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/studies/test_*.cpp)
+foreach(source ${MOSHAPE_STUDIES_TESTS})
+  moshape_add_test(${source} LIBS moshape::studies)
+endforeach()
+
+file(GLOB MOSHAPE_ROVER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rover/test_*.cpp)
+foreach(source ${MOSHAPE_ROVER_TESTS})
+  moshape_add_test(${source} LIBS moshape::rover moshape::algorithms)
+  get_filename_component(name ${source} NAME_WE)
+  target_compile_definitions(${name} PRIVATE
+    MOSHAPE_ROVER_SCENARIOS="${PROJECT_SOURCE_DIR}/problems/rover/scenarios")
+endforeach()

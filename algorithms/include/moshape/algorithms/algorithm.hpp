@@ -1,0 +1,63 @@
+#pragma once
+// The interface every multi-objective algorithm implements, and what a run takes and returns.
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <moshape/core/problem.hpp>
+#include <moshape/core/types.hpp>
+#include <moshape/shaping/shaper.hpp>
+
+namespace moshape {
+
+// When a run stops, and what its observer measures against.
+struct RunLimits {
+  // Number of generations after the initial population (generation 0); 0 = no limit.
+  std::size_t generations = 0;
+  // Evaluation budget, initial population included: a generation runs only if all of its
+  // offspring fit in the budget; 0 = no limit. At least one of the two limits must be set.
+  std::size_t evaluations = 0;
+  // Hypervolume reference point in the internal (minimised) sense, one value per objective;
+  // empty = the observer reports NaN hypervolume.
+  Vector reference_point = Vector();
+
+  std::string validation_error() const;  // empty when valid
+  void validate() const;                 // throws InvalidArgument(validation_error())
+};
+
+// Statistics of one generation's population (NSGA-II) or archive (SPEA2), of RAW objectives.
+struct GenerationStats {
+  std::size_t generation = 0;   // 0 = the initial population
+  std::size_t evaluations = 0;  // so far, this generation's included
+  double hypervolume = 0.0;     // of the raw objectives w.r.t. RunLimits::reference_point
+  std::size_t front_size = 0;   // raw non-dominated members
+  double seconds = 0.0;         // wall time since the run started
+};
+
+// Called once per generation, generation 0 included, from the thread that called run().
+using Observer = std::function<void(const GenerationStats&)>;
+
+struct RunResult {
+  std::vector<Vector> genomes{};           // final population (NSGA-II) or archive (SPEA2)
+  ObjectiveMatrix objectives{};            // their raw objectives, internal (minimised) sense
+  std::vector<SampleMatrix> behaviours{};  // their behaviours
+  std::size_t evaluations = 0;             // used by the run
+  std::size_t generations = 0;             // completed after generation 0
+};
+
+class Algorithm {
+ public:
+  virtual ~Algorithm() = default;
+  // Canonical name and settings, e.g. "nsga2:population=100", for logs and run.yaml.
+  virtual std::string description() const = 0;
+  // One run. Deterministic: the same arguments give the same result and the same observer
+  // calls (but for `seconds`), for any thread count. Selection uses shaper.shape() of each
+  // evaluated population; statistics and the result use raw objectives.
+  virtual RunResult run(const Problem& problem, Shaper& shaper, const RunLimits& limits,
+                        std::uint64_t seed, const Observer& observer) const = 0;
+};
+
+}  // namespace moshape

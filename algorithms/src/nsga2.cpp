@@ -1,0 +1,112 @@
+#include <moshape/algorithms/nsga2.hpp>
+
+#include <algorithm>
+#include <numeric>
+
+#include <moshape/core/errors.hpp>
+#include <moshape/core/pareto.hpp>
+
+#include "messages.hpp"
+#include "run_support.hpp"
+
+namespace moshape {
+namespace {
+
+// Crowded comparison (Deb et al. 2002): lower rank wins, then larger crowding distance; a tie
+// is broken by a coin flip.
+std::size_t crowded_tournament(const CrowdedRanking& ranking, Engine& engine) {
+  const std::size_t size = ranking.rank.size();
+  const std::size_t a = uniform_index(engine, size);
+  const std::size_t b = uniform_index(engine, size);
+  if (ranking.rank[a] != ranking.rank[b]) return ranking.rank[a] < ranking.rank[b] ? a : b;
+  if (ranking.crowding[a] != ranking.crowding[b]) {
+    return ranking.crowding[a] > ranking.crowding[b] ? a : b;
+  }
+  return uniform01(engine) < 0.5 ? a : b;
+}
+
+}  // namespace
+
+std::string Nsga2Settings::validation_error() const {
+  if (population < 4 || population % 2 != 0) {
+    return detail::invalid_field("nsga2", "population", population, "an even number >= 4");
+  }
+  return {};
+}
+
+void Nsga2Settings::validate() const {
+  if (auto error = validation_error(); !error.empty()) throw InvalidArgument(error);
+}
+
+Nsga2::Nsga2(Nsga2Settings settings) : settings_(std::move(settings)) {
+  settings_.validate();
+}
+
+std::string Nsga2::description() const {
+  return "nsga2:population=" + std::to_string(settings_.population) + ";" +
+         settings_.variation.description();
+}
+
+CrowdedRanking crowded_ranking(const ObjectiveMatrix& points) {
+  const auto size = static_cast<std::size_t>(points.rows());
+  CrowdedRanking ranking{std::vector<std::size_t>(size, 0), std::vector<double>(size, 0.0)};
+  const auto fronts = non_dominated_sort(points);
+  for (std::size_t f = 0; f < fronts.size(); ++f) {
+    const std::vector<double> distances = crowding_distance(points, fronts[f]);
+    for (std::size_t j = 0; j < fronts[f].size(); ++j) {
+      ranking.rank[fronts[f][j]] = f;
+      ranking.crowding[fronts[f][j]] = distances[j];
+    }
+  }
+  return ranking;
+}
+
+std::vector<std::size_t> nsga2_survivors(const ObjectiveMatrix& points, std::size_t count) {
+  std::vector<std::size_t> survivors;
+  for (const std::vector<std::size_t>& front : non_dominated_sort(points)) {
+    if (survivors.size() + front.size() <= count) {
+      survivors.insert(survivors.end(), front.begin(), front.end());
+      if (survivors.size() == count) break;
+      continue;
+    }
+    const std::vector<double> distances = crowding_distance(points, front);
+    std::vector<std::size_t> order(front.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    // Stable: equal distances keep the front's ascending index order.
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return distances[a] > distances[b]; });
+    for (std::size_t j = 0; survivors.size() < count; ++j)
+      survivors.push_back(front[order[j]]);
+    break;
+  }
+  std::sort(survivors.begin(), survivors.end());
+  return survivors;
+}
+
+RunResult Nsga2::run(const Problem& problem, Shaper& shaper, const RunLimits& limits,
+                     std::uint64_t seed, const Observer& observer) const {
+  const std::size_t size = settings_.population;
+  detail::check_run_arguments("nsga2", problem, limits, size);
+  detail::RunContext context(problem, shaper, limits, seed, observer, settings_.threads);
+
+  detail::Population population = context.initial_population(size);
+  CrowdedRanking ranking = crowded_ranking(context.shape(population, 0));
+  context.observe(0, population.raw);
+
+  std::size_t generation = 0;
+  while (context.may_run(generation + 1, size)) {
+    ++generation;
+    const std::vector<Vector> children = detail::make_offspring(
+        population.genomes, size, [&] { return crowded_tournament(ranking, context.engine()); },
+        settings_.variation, context.bounds(), context.engine());
+    const detail::Population merged = detail::concatenate(population, context.evaluate(children));
+    const ObjectiveMatrix shaped = context.shape(merged, generation);
+    const std::vector<std::size_t> survivors = nsga2_survivors(shaped, size);
+    population = detail::select(merged, survivors);
+    ranking = crowded_ranking(detail::select_rows(shaped, survivors));
+    context.observe(generation, population.raw);
+  }
+  return detail::to_result(std::move(population), context.evaluations(), generation);
+}
+
+}  // namespace moshape

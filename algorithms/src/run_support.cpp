@@ -1,0 +1,171 @@
+#include "run_support.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <moshape/core/errors.hpp>
+#include <moshape/core/hypervolume.hpp>
+#include <moshape/core/pareto.hpp>
+
+namespace moshape::detail {
+
+Population concatenate(const Population& first, const Population& second) {
+  Population merged;
+  merged.genomes = first.genomes;
+  merged.genomes.insert(merged.genomes.end(), second.genomes.begin(), second.genomes.end());
+  merged.raw.resize(first.raw.rows() + second.raw.rows(),
+                    std::max(first.raw.cols(), second.raw.cols()));
+  merged.raw.topRows(first.raw.rows()) = first.raw;
+  merged.raw.bottomRows(second.raw.rows()) = second.raw;
+  merged.behaviours = first.behaviours;
+  merged.behaviours.insert(merged.behaviours.end(), second.behaviours.begin(),
+                           second.behaviours.end());
+  return merged;
+}
+
+ObjectiveMatrix select_rows(const ObjectiveMatrix& matrix, const std::vector<std::size_t>& rows) {
+  ObjectiveMatrix selected(static_cast<Eigen::Index>(rows.size()), matrix.cols());
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    selected.row(static_cast<Eigen::Index>(r)) = matrix.row(static_cast<Eigen::Index>(rows[r]));
+  }
+  return selected;
+}
+
+Population select(const Population& population, const std::vector<std::size_t>& indices) {
+  Population selected;
+  selected.raw = select_rows(population.raw, indices);
+  for (const std::size_t i : indices) {
+    selected.genomes.push_back(population.genomes[i]);
+    selected.behaviours.push_back(population.behaviours[i]);
+  }
+  return selected;
+}
+
+RunResult to_result(Population population, std::size_t evaluations, std::size_t generations) {
+  RunResult result;
+  result.genomes = std::move(population.genomes);
+  result.objectives = std::move(population.raw);
+  result.behaviours = std::move(population.behaviours);
+  result.evaluations = evaluations;
+  result.generations = generations;
+  return result;
+}
+
+void check_run_arguments(const std::string& who, const Problem& problem, const RunLimits& limits,
+                         std::size_t initial_size) {
+  limits.validate();
+  const auto objectives = static_cast<Eigen::Index>(problem.objective_count());
+  if (limits.reference_point.size() != 0 && limits.reference_point.size() != objectives) {
+    throw InvalidArgument(who + ": reference_point has " +
+                          std::to_string(limits.reference_point.size()) +
+                          " values; expected one per objective of '" + problem.name() + "' (" +
+                          std::to_string(objectives) + ")");
+  }
+  if (limits.evaluations != 0 && limits.evaluations < initial_size) {
+    throw InvalidArgument(who + ": evaluations = " + std::to_string(limits.evaluations) +
+                          " is invalid; expected at least the initial population (" +
+                          std::to_string(initial_size) + ")");
+  }
+}
+
+RunContext::RunContext(const Problem& problem, Shaper& shaper, const RunLimits& limits,
+                       std::uint64_t seed, const Observer& observer, std::size_t threads)
+    : problem_(problem),
+      shaper_(shaper),
+      limits_(limits),
+      observer_(observer),
+      evaluator_(problem, threads),
+      engine_(make_engine(seed, 0)),
+      start_(std::chrono::steady_clock::now()) {}
+
+Population RunContext::initial_population(std::size_t size) {
+  const Bounds& box = bounds();
+  std::vector<Vector> genomes(size, Vector(box.lower.size()));
+  for (Vector& genome : genomes) {
+    for (Eigen::Index i = 0; i < genome.size(); ++i) {
+      genome[i] = uniform(engine_, box.lower[i], box.upper[i]);
+    }
+  }
+  return evaluate(std::move(genomes));
+}
+
+Population RunContext::evaluate(std::vector<Vector> genomes) {
+  EvaluatedPopulation evaluated = evaluator_.evaluate(genomes);
+  evaluations_ += genomes.size();
+  return Population{std::move(genomes), std::move(evaluated.raw), std::move(evaluated.behaviours)};
+}
+
+bool RunContext::may_run(std::size_t generation, std::size_t offspring) const {
+  if (limits_.generations != 0 && generation > limits_.generations) return false;
+  return limits_.evaluations == 0 || evaluations_ + offspring <= limits_.evaluations;
+}
+
+double RunContext::progress(std::size_t generation) const {
+  double fraction = 0.0;
+  if (limits_.generations != 0) {
+    fraction = static_cast<double>(generation) / static_cast<double>(limits_.generations);
+  }
+  if (limits_.evaluations != 0) {
+    fraction = std::max(
+        fraction, static_cast<double>(evaluations_) / static_cast<double>(limits_.evaluations));
+  }
+  return std::clamp(fraction, 0.0, 1.0);
+}
+
+ObjectiveMatrix RunContext::shape(const Population& population, std::size_t generation) {
+  const PopulationView view{population.raw, population.behaviours, problem_.senses(), generation,
+                            progress(generation)};
+  ObjectiveMatrix shaped = shaper_.shape(view);
+  const std::string who = "shaper '" + shaper_.spec() + "': ";
+  if (shaped.rows() != population.raw.rows()) {
+    throw InvalidArgument(who + "returned " + std::to_string(shaped.rows()) + " rows for " +
+                          std::to_string(population.raw.rows()) + " individuals");
+  }
+  if (shaped.cols() < population.raw.cols()) {
+    throw InvalidArgument(who + "returned " + std::to_string(shaped.cols()) +
+                          " objectives; expected at least the " +
+                          std::to_string(population.raw.cols()) + " raw ones");
+  }
+  if (shaped.hasNaN()) throw InvalidArgument(who + "returned NaN selection objectives");
+  return shaped;
+}
+
+void RunContext::observe(std::size_t generation, const ObjectiveMatrix& raw) const {
+  if (!observer_) return;
+  GenerationStats stats;
+  stats.generation = generation;
+  stats.evaluations = evaluations_;
+  stats.hypervolume = limits_.reference_point.size() == 0
+                          ? std::numeric_limits<double>::quiet_NaN()
+                          : hypervolume(raw, limits_.reference_point);
+  stats.front_size = non_dominated_indices(raw).size();
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  observer_(stats);
+}
+
+std::vector<Vector> make_offspring(const std::vector<Vector>& parents, std::size_t count,
+                                   const std::function<std::size_t()>& pick_parent,
+                                   const VariationSettings& variation, const Bounds& bounds,
+                                   Engine& engine) {
+  std::vector<Vector> children;
+  children.reserve(count + 1);
+  while (children.size() < count) {
+    // Both parents are drawn before any variation draw, so the order of draws is fixed.
+    const std::size_t a = pick_parent();
+    const std::size_t b = pick_parent();
+    Vector first = parents[a];
+    Vector second = parents[b];
+    if (variation.crossover) variation.crossover->cross(first, second, bounds, engine);
+    if (variation.mutation) {
+      variation.mutation->mutate(first, bounds, engine);
+      variation.mutation->mutate(second, bounds, engine);
+    }
+    children.push_back(std::move(first));
+    children.push_back(std::move(second));
+  }
+  children.resize(count);
+  return children;
+}
+
+}  // namespace moshape::detail

@@ -1,0 +1,82 @@
+#pragma once
+// Machinery NSGA-II and SPEA2 share (private to moshape_algorithms): the population record,
+// the run context (budget, evaluation, shaping, observer) and offspring production.
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <moshape/algorithms/algorithm.hpp>
+#include <moshape/algorithms/evaluation.hpp>
+#include <moshape/algorithms/variation.hpp>
+#include <moshape/core/random.hpp>
+
+namespace moshape::detail {
+
+struct Population {
+  std::vector<Vector> genomes;
+  ObjectiveMatrix raw;  // internal (minimised) sense
+  std::vector<SampleMatrix> behaviours;
+
+  std::size_t size() const { return genomes.size(); }
+};
+
+Population concatenate(const Population& first, const Population& second);
+Population select(const Population& population, const std::vector<std::size_t>& indices);
+ObjectiveMatrix select_rows(const ObjectiveMatrix& matrix, const std::vector<std::size_t>& rows);
+RunResult to_result(Population population, std::size_t evaluations, std::size_t generations);
+
+// Checks the arguments of a run that the settings alone cannot: the reference point's size and
+// an evaluation budget that holds the initial population. `who` prefixes messages.
+void check_run_arguments(const std::string& who, const Problem& problem, const RunLimits& limits,
+                         std::size_t initial_size);
+
+// One run's state that is not the algorithm's own: the engine every variation and selection
+// draw comes from (serially), the evaluation counter, the shaper and the observer.
+class RunContext {
+ public:
+  RunContext(const Problem& problem, Shaper& shaper, const RunLimits& limits, std::uint64_t seed,
+             const Observer& observer, std::size_t threads);
+
+  Engine& engine() { return engine_; }
+  const Bounds& bounds() const { return problem_.bounds(); }
+  std::size_t evaluations() const { return evaluations_; }
+
+  // Genomes uniform in the bounds, evaluated.
+  Population initial_population(std::size_t size);
+  Population evaluate(std::vector<Vector> genomes);
+
+  // Whether generation `generation` (1-based), which evaluates `offspring` genomes, fits in
+  // the limits.
+  bool may_run(std::size_t generation, std::size_t offspring) const;
+
+  // The shaper's selection objectives of `population`, checked for shape and NaN.
+  ObjectiveMatrix shape(const Population& population, std::size_t generation);
+
+  // Reports raw statistics of `raw` to the observer (nothing is computed without one).
+  void observe(std::size_t generation, const ObjectiveMatrix& raw) const;
+
+ private:
+  double progress(std::size_t generation) const;
+
+  const Problem& problem_;
+  Shaper& shaper_;
+  const RunLimits& limits_;
+  const Observer& observer_;
+  PopulationEvaluator evaluator_;
+  Engine engine_;
+  std::size_t evaluations_ = 0;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// `count` children: pairs of parents from `pick_parent` (index into `parents`), crossed and
+// each child mutated; the second child of the last pair is dropped when `count` is odd.
+std::vector<Vector> make_offspring(const std::vector<Vector>& parents, std::size_t count,
+                                   const std::function<std::size_t()>& pick_parent,
+                                   const VariationSettings& variation, const Bounds& bounds,
+                                   Engine& engine);
+
+}  // namespace moshape::detail

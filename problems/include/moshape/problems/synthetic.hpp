@@ -1,0 +1,34 @@
+#pragma once
+// Name-based access to the synthetic problems (ZDT, DTLZ): the factory the CLI and study specs
+// use, and the true front / reference point of a type-erased synthetic Problem.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <moshape/core/problem.hpp>
+#include <moshape/core/types.hpp>
+
+namespace moshape {
+
+struct SyntheticOptions {
+  std::size_t objectives = 0;  // 0 = standard (2 for ZDT, 3 for DTLZ); ZDT accepts only 2
+  std::size_t variables = 0;   // 0 = the problem's standard count
+};
+
+// "zdt1", "zdt2", "zdt3", "zdt4", "zdt6", "dtlz1", ..., "dtlz7".
+std::vector<std::string> synthetic_problem_names();
+
+// The problem called `name` (case-insensitive). Throws InvalidArgument for an unknown name
+// (the message lists the names that exist) or options the problem does not accept.
+Problem make_synthetic_problem(const std::string& name, const SyntheticOptions& options = {});
+
+// True when `problem` holds a ZdtProblem or a DtlzProblem.
+bool is_synthetic(const Problem& problem);
+
+// The true front and the default hypervolume reference point of a synthetic problem (see
+// ZdtProblem / DtlzProblem). Throw InvalidArgument when `problem` is not synthetic.
+ObjectiveMatrix synthetic_pareto_front(const Problem& problem, std::size_t points);
+Vector synthetic_reference_point(const Problem& problem);
+
+}  // namespace moshape

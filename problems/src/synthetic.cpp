@@ -1,0 +1,77 @@
+#include <moshape/problems/synthetic.hpp>
+
+#include <algorithm>
+#include <cctype>
+
+#include <moshape/core/errors.hpp>
+#include <moshape/problems/dtlz.hpp>
+#include <moshape/problems/zdt.hpp>
+
+namespace moshape {
+namespace {
+
+constexpr ZdtFunction zdt_functions[] = {ZdtFunction::zdt1, ZdtFunction::zdt2, ZdtFunction::zdt3,
+                                         ZdtFunction::zdt4, ZdtFunction::zdt6};
+
+std::string lower_case(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+std::string joined_names() {
+  std::string text;
+  for (const std::string& name : synthetic_problem_names()) {
+    text += (text.empty() ? "" : ", ") + name;
+  }
+  return text;
+}
+
+}  // namespace
+
+std::vector<std::string> synthetic_problem_names() {
+  std::vector<std::string> names;
+  for (const ZdtFunction function : zdt_functions)
+    names.push_back(to_string(function));
+  for (int number = 1; number <= 7; ++number)
+    names.push_back("dtlz" + std::to_string(number));
+  return names;
+}
+
+Problem make_synthetic_problem(const std::string& name, const SyntheticOptions& options) {
+  const std::string key = lower_case(name);
+  for (const ZdtFunction function : zdt_functions) {
+    if (key != to_string(function)) continue;
+    if (options.objectives != 0 && options.objectives != 2) {
+      throw InvalidArgument(key + ": objectives = " + std::to_string(options.objectives) +
+                            " is invalid; ZDT problems have exactly 2 objectives");
+    }
+    return ZdtProblem(function, options.variables);
+  }
+  for (int number = 1; number <= 7; ++number) {
+    if (key != "dtlz" + std::to_string(number)) continue;
+    return DtlzProblem(number, options.objectives == 0 ? 3 : options.objectives, options.variables);
+  }
+  throw InvalidArgument("unknown synthetic problem '" + name +
+                        "'; known problems: " + joined_names());
+}
+
+bool is_synthetic(const Problem& problem) {
+  return problem.extract<ZdtProblem>() != nullptr || problem.extract<DtlzProblem>() != nullptr;
+}
+
+ObjectiveMatrix synthetic_pareto_front(const Problem& problem, std::size_t points) {
+  if (const auto* zdt = problem.extract<ZdtProblem>()) return zdt->pareto_front(points);
+  if (const auto* dtlz = problem.extract<DtlzProblem>()) return dtlz->pareto_front(points);
+  throw InvalidArgument("problem '" + problem.name() +
+                        "' is not a synthetic problem, so it has no analytic Pareto front");
+}
+
+Vector synthetic_reference_point(const Problem& problem) {
+  if (const auto* zdt = problem.extract<ZdtProblem>()) return zdt->reference_point();
+  if (const auto* dtlz = problem.extract<DtlzProblem>()) return dtlz->reference_point();
+  throw InvalidArgument("problem '" + problem.name() +
+                        "' is not a synthetic problem, so it has no default reference point");
+}
+
+}  // namespace moshape

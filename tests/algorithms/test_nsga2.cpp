@@ -1,0 +1,231 @@
+#include <moshape/algorithms/nsga2.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+
+#include <moshape/core/errors.hpp>
+#include <moshape/core/indicators.hpp>
+#include <moshape/core/pareto.hpp>
+#include <moshape/problems/dtlz.hpp>
+#include <moshape/problems/zdt.hpp>
+
+#include "algorithms/test_support.hpp"
+
+namespace moshape {
+namespace {
+
+using testing_support::identical;
+using testing_support::IdentityShaper;
+using testing_support::ObserverLog;
+
+RunLimits zdt_limits(std::size_t generations) {
+  RunLimits limits{.generations = generations};
+  limits.reference_point = Vector::Constant(2, 1.1);
+  return limits;
+}
+
+TEST(Nsga2, CrowdedRankingAndSurvivorsOnAHandExample) {
+  ObjectiveMatrix points(6, 2);
+  points << 0, 3,  // front 0
+      1, 2,        // front 0 (interior)
+      3, 0,        // front 0
+      1, 3,        // front 1
+      2, 2,        // front 1
+      4, 4;        // front 2
+  const CrowdedRanking ranking = crowded_ranking(points);
+  EXPECT_THAT(ranking.rank, ::testing::ElementsAre(0, 0, 0, 1, 1, 2));
+  EXPECT_TRUE(std::isinf(ranking.crowding[0]));
+  EXPECT_NEAR(ranking.crowding[1], 3.0 / 3.0 + 3.0 / 3.0, 1e-12);
+  // Front 0 fits, one member of front 1 is needed: both are boundary (infinite) -> lower index.
+  EXPECT_THAT(nsga2_survivors(points, 4), ::testing::ElementsAre(0, 1, 2, 3));
+  EXPECT_THAT(nsga2_survivors(points, 2), ::testing::ElementsAre(0, 2));  // boundaries first
+}
+
+TEST(Nsga2, ObserverSeesEveryGenerationWithRawStatistics) {
+  const Problem problem = ZdtProblem(ZdtFunction::zdt1);
+  IdentityShaper shaper;
+  ObserverLog log;
+  const RunResult result =
+      Nsga2(Nsga2Settings{.population = 20}).run(problem, shaper, zdt_limits(5), 1, log.observer());
+  ASSERT_EQ(log.rows.size(), 6u);
+  for (std::size_t g = 0; g < log.rows.size(); ++g) {
+    EXPECT_EQ(log.rows[g].generation, g);
+    EXPECT_EQ(log.rows[g].evaluations, 20 * (g + 1));
+    EXPECT_GE(log.rows[g].front_size, 1u);
+    EXPECT_LE(log.rows[g].front_size, 20u);
+  }
+  EXPECT_EQ(result.generations, 5u);
+  EXPECT_EQ(result.evaluations, 120u);
+  ASSERT_EQ(result.genomes.size(), 20u);
+  EXPECT_EQ(result.objectives.rows(), 20);
+  EXPECT_EQ(result.behaviours.size(), 20u);
+  EXPECT_EQ(problem.evaluate(result.genomes[7]).objectives, result.objectives.row(7).transpose());
+  EXPECT_EQ(log.rows.back().front_size, non_dominated_indices(result.objectives).size());
+}
+
+TEST(Nsga2, SameSeedSameResultAndLogDifferentSeedDifferentResult) {
+  const Problem problem = ZdtProblem(ZdtFunction::zdt2);
+  const Nsga2 algorithm(Nsga2Settings{.population = 24});
+  IdentityShaper shaper;
+  ObserverLog first, second, other;
+  const RunResult a = algorithm.run(problem, shaper, zdt_limits(20), 42, first.observer());
+  const RunResult b = algorithm.run(problem, shaper, zdt_limits(20), 42, second.observer());
+  const RunResult c = algorithm.run(problem, shaper, zdt_limits(20), 43, other.observer());
+  EXPECT_TRUE(identical(a, b));
+  EXPECT_EQ(first.rows, second.rows);
+  EXPECT_FALSE(identical(a, c));
+  EXPECT_NE(first.rows, other.rows);
+}
+
+TEST(Nsga2, OneAndTwoThreadsGiveIdenticalRuns) {
+  const Problem problem = DtlzProblem(2, 3);
+  IdentityShaper shaper;
+  ObserverLog one_log, two_log;
+  RunLimits limits{.generations = 15};
+  limits.reference_point = Vector::Constant(3, 1.1);
+  const RunResult one = Nsga2(Nsga2Settings{.population = 40, .threads = 1})
+                            .run(problem, shaper, limits, 5, one_log.observer());
+  const RunResult two = Nsga2(Nsga2Settings{.population = 40, .threads = 2})
+                            .run(problem, shaper, limits, 5, two_log.observer());
+  EXPECT_TRUE(identical(one, two));
+  EXPECT_EQ(one_log.rows, two_log.rows);
+}
+
+TEST(Nsga2, EvaluationBudgetStopsBeforeOverspending) {
+  const Problem problem = ZdtProblem(ZdtFunction::zdt1);
+  IdentityShaper shaper;
+  ObserverLog log;
+  const RunResult result = Nsga2(Nsga2Settings{.population = 10})
+                               .run(problem, shaper, {.evaluations = 95}, 3, log.observer());
+  EXPECT_EQ(result.evaluations, 90u);  // 10 initial + 8 generations; a 9th would need 100
+  EXPECT_EQ(result.generations, 8u);
+  EXPECT_TRUE(std::isnan(log.rows.back().hypervolume));  // no reference point given
+  // With both limits the first one reached wins.
+  const RunResult both = Nsga2(Nsga2Settings{.population = 10})
+                             .run(problem, shaper, {.generations = 3, .evaluations = 95}, 3, {});
+  EXPECT_EQ(both.generations, 3u);
+}
+
+TEST(Nsga2, RunArgumentErrorsNameTheProblem) {
+  const Problem problem = ZdtProblem(ZdtFunction::zdt1);
+  IdentityShaper shaper;
+  const Nsga2 algorithm(Nsga2Settings{.population = 10});
+  RunLimits limits{.generations = 2};
+  limits.reference_point = Vector::Constant(3, 1.1);
+  try {
+    algorithm.run(problem, shaper, limits, 1, {});
+    FAIL();
+  } catch (const InvalidArgument& error) {
+    EXPECT_STREQ(error.what(),
+                 "nsga2: reference_point has 3 values; expected one per objective of 'zdt1' (2)");
+  }
+  try {
+    algorithm.run(problem, shaper, {.evaluations = 5}, 1, {});
+    FAIL();
+  } catch (const InvalidArgument& error) {
+    EXPECT_STREQ(error.what(),
+                 "nsga2: evaluations = 5 is invalid; expected at least the initial population "
+                 "(10)");
+  }
+  EXPECT_THROW(algorithm.run(problem, shaper, {}, 1, {}), InvalidArgument);
+}
+
+// Records what it is shown and returns the raw objectives with a chosen number of rows.
+class RecordingShaper final : public Shaper {
+ public:
+  explicit RecordingShaper(Eigen::Index drop_rows = 0) : drop_rows_(drop_rows) {}
+  std::string spec() const override { return "recording"; }
+  ObjectiveMatrix shape(const PopulationView& population) override {
+    rows.push_back(population.raw.rows());
+    behaviours.push_back(population.behaviours.size());
+    generations.push_back(population.generation);
+    progress.push_back(population.progress);
+    return population.raw.topRows(population.raw.rows() - drop_rows_);
+  }
+  std::unique_ptr<Shaper> clone() const override {
+    return std::make_unique<RecordingShaper>(*this);
+  }
+  std::vector<Eigen::Index> rows;
+  std::vector<std::size_t> behaviours;
+  std::vector<std::size_t> generations;
+  std::vector<double> progress;
+
+ private:
+  Eigen::Index drop_rows_;
+};
+
+TEST(Nsga2, ShaperSeesTheMergedPopulationEveryGeneration) {
+  const Problem problem = ZdtProblem(ZdtFunction::zdt1);
+  RecordingShaper shaper;
+  Nsga2(Nsga2Settings{.population = 8}).run(problem, shaper, {.generations = 4}, 1, {});
+  EXPECT_THAT(shaper.rows, ::testing::ElementsAre(8, 16, 16, 16, 16));
+  EXPECT_THAT(shaper.behaviours, ::testing::ElementsAre(8, 16, 16, 16, 16));
+  EXPECT_THAT(shaper.generations, ::testing::ElementsAre(0, 1, 2, 3, 4));
+  EXPECT_THAT(shaper.progress, ::testing::ElementsAre(0.0, 0.25, 0.5, 0.75, 1.0));
+}
+
+TEST(Nsga2, MisshapenShaperOutputIsAnErrorNamingTheShaper) {
+  const Problem problem = ZdtProblem(ZdtFunction::zdt1);
+  RecordingShaper shaper(1);
+  try {
+    Nsga2(Nsga2Settings{.population = 8}).run(problem, shaper, {.generations = 4}, 1, {});
+    FAIL();
+  } catch (const InvalidArgument& error) {
+    EXPECT_STREQ(error.what(), "shaper 'recording': returned 7 rows for 8 individuals");
+  }
+}
+
+// Selection maximises what it is shown: the raw front must move away from the optimum.
+class NegatingShaper final : public Shaper {
+ public:
+  std::string spec() const override { return "negate"; }
+  ObjectiveMatrix shape(const PopulationView& population) override { return -population.raw; }
+  std::unique_ptr<Shaper> clone() const override { return std::make_unique<NegatingShaper>(); }
+};
+
+TEST(Nsga2, SelectionUsesShapedObjectivesAndStatisticsUseRawOnes) {
+  const Problem problem = ZdtProblem(ZdtFunction::zdt1);
+  NegatingShaper negating;
+  IdentityShaper identity;
+  ObserverLog log;
+  const Nsga2 algorithm(Nsga2Settings{.population = 20});
+  const RunResult worse = algorithm.run(problem, negating, zdt_limits(30), 2, log.observer());
+  const RunResult better = algorithm.run(problem, identity, zdt_limits(30), 2, {});
+  EXPECT_GT(worse.objectives.col(1).mean(), 2.0 * better.objectives.col(1).mean());
+  // Raw statistics: the log's front size is that of the raw objectives, not the shaped ones.
+  EXPECT_EQ(log.rows.back().front_size, non_dominated_indices(worse.objectives).size());
+}
+
+TEST(Nsga2, ConvergesOnZdt1) {
+  // Population 100, 250 generations (25 100 evaluations), as pagmo2's comparison run.
+  const Problem problem = ZdtProblem(ZdtFunction::zdt1);
+  IdentityShaper shaper;
+  ObserverLog log;
+  const auto start = std::chrono::steady_clock::now();
+  const RunResult result = Nsga2().run(problem, shaper, zdt_limits(250), 1, log.observer());
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(result.evaluations, 25100u);
+  EXPECT_GT(log.rows.back().hypervolume, 0.86);
+  RecordProperty("hypervolume", std::to_string(log.rows.back().hypervolume));
+  RecordProperty("seconds", std::to_string(seconds));
+}
+
+TEST(Nsga2, ConvergesOnDtlz2WithThreeObjectives) {
+  // IGD against a 1000-point sample (Das-Dennis lattice on the sphere) below 0.08: NSGA-II's
+  // 3-objective spread is uneven but every member is near the sphere.
+  const DtlzProblem dtlz2(2, 3);
+  const Problem problem = dtlz2;
+  IdentityShaper shaper;
+  const RunResult result =
+      Nsga2(Nsga2Settings{.population = 100}).run(problem, shaper, {.generations = 250}, 1, {});
+  const double distance = igd(result.objectives, dtlz2.pareto_front(1000));
+  RecordProperty("igd", std::to_string(distance));
+  EXPECT_LT(distance, 0.08);
+}
+
+}  // namespace
+}  // namespace moshape

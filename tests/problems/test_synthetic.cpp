@@ -1,0 +1,83 @@
+#include <moshape/problems/synthetic.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <moshape/core/errors.hpp>
+#include <moshape/problems/dtlz.hpp>
+#include <moshape/problems/zdt.hpp>
+
+namespace moshape {
+namespace {
+
+using ::testing::HasSubstr;
+
+struct NotSynthetic {
+  Bounds bounds() const { return {Vector::Zero(1), Vector::Ones(1)}; }
+  std::vector<Sense> senses() const { return {Sense::minimise}; }
+  Evaluation evaluate(const Vector& x) const { return {x, x.transpose()}; }
+};
+
+TEST(Synthetic, ListsEveryProblem) {
+  EXPECT_THAT(synthetic_problem_names(),
+              ::testing::ElementsAre("zdt1", "zdt2", "zdt3", "zdt4", "zdt6", "dtlz1", "dtlz2",
+                                     "dtlz3", "dtlz4", "dtlz5", "dtlz6", "dtlz7"));
+}
+
+TEST(Synthetic, MakesEveryListedProblemWithStandardSizes) {
+  for (const std::string& name : synthetic_problem_names()) {
+    const Problem problem = make_synthetic_problem(name);
+    EXPECT_EQ(problem.name(), name);
+    EXPECT_TRUE(is_synthetic(problem));
+    EXPECT_EQ(synthetic_reference_point(problem).size(),
+              static_cast<Eigen::Index>(problem.objective_count()));
+    EXPECT_EQ(synthetic_pareto_front(problem, 20).cols(),
+              static_cast<Eigen::Index>(problem.objective_count()));
+  }
+  EXPECT_EQ(make_synthetic_problem("ZDT1").dimension(), 30);
+  EXPECT_EQ(make_synthetic_problem("dtlz2").objective_count(), 3u);
+  const Problem custom = make_synthetic_problem("dtlz2", {.objectives = 5, .variables = 8});
+  EXPECT_EQ(custom.objective_count(), 5u);
+  EXPECT_EQ(custom.dimension(), 8);
+  EXPECT_EQ(make_synthetic_problem("zdt4", {.variables = 4}).dimension(), 4);
+}
+
+TEST(Synthetic, UnknownNameListsTheKnownOnes) {
+  try {
+    make_synthetic_problem("zdt5");
+    FAIL();
+  } catch (const InvalidArgument& error) {
+    EXPECT_STREQ(error.what(),
+                 "unknown synthetic problem 'zdt5'; known problems: zdt1, zdt2, zdt3, zdt4, "
+                 "zdt6, dtlz1, dtlz2, dtlz3, dtlz4, dtlz5, dtlz6, dtlz7");
+  }
+}
+
+TEST(Synthetic, ZdtWithOtherThanTwoObjectivesIsAnError) {
+  try {
+    make_synthetic_problem("zdt2", {.objectives = 3});
+    FAIL();
+  } catch (const InvalidArgument& error) {
+    EXPECT_STREQ(error.what(),
+                 "zdt2: objectives = 3 is invalid; ZDT problems have exactly 2 objectives");
+  }
+}
+
+TEST(Synthetic, NonSyntheticProblemHasNoFront) {
+  const Problem problem = NotSynthetic{};
+  EXPECT_FALSE(is_synthetic(problem));
+  EXPECT_THROW(
+      {
+        try {
+          synthetic_pareto_front(problem, 10);
+        } catch (const InvalidArgument& error) {
+          EXPECT_THAT(error.what(), HasSubstr("'unnamed problem' is not a synthetic problem"));
+          throw;
+        }
+      },
+      InvalidArgument);
+  EXPECT_THROW(synthetic_reference_point(problem), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace moshape
