@@ -14,15 +14,33 @@ namespace {
 
 // Crowded comparison (Deb et al. 2002): lower rank wins, then larger crowding distance; a tie
 // is broken by a coin flip.
-std::size_t crowded_tournament(const CrowdedRanking& ranking, Engine& engine) {
-  const std::size_t size = ranking.rank.size();
-  const std::size_t a = uniform_index(engine, size);
-  const std::size_t b = uniform_index(engine, size);
+std::size_t crowded_winner(const CrowdedRanking& ranking, std::size_t a, std::size_t b,
+                           Engine& engine) {
   if (ranking.rank[a] != ranking.rank[b]) return ranking.rank[a] < ranking.rank[b] ? a : b;
   if (ranking.crowding[a] != ranking.crowding[b]) {
     return ranking.crowding[a] > ranking.crowding[b] ? a : b;
   }
   return uniform01(engine) < 0.5 ? a : b;
+}
+
+// The mating pool as in Deb's reference code (and pagmo2): two random permutations of the
+// population, each split into consecutive pairs that meet in a tournament. Every individual
+// enters exactly two tournaments, which keeps selection noise lower than drawing pairs with
+// replacement.
+std::vector<std::size_t> tournament_winners(const CrowdedRanking& ranking, Engine& engine) {
+  const std::size_t size = ranking.rank.size();
+  std::vector<std::size_t> winners;
+  winners.reserve(size);
+  std::vector<std::size_t> order(size);
+  for (int round = 0; round < 2; ++round) {
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    for (std::size_t i = size - 1; i > 0; --i)
+      std::swap(order[i], order[uniform_index(engine, i + 1)]);
+    for (std::size_t i = 0; i + 1 < size; i += 2) {
+      winners.push_back(crowded_winner(ranking, order[i], order[i + 1], engine));
+    }
+  }
+  return winners;
 }
 
 }  // namespace
@@ -96,8 +114,10 @@ RunResult Nsga2::run(const Problem& problem, Shaper& shaper, const RunLimits& li
   std::size_t generation = 0;
   while (context.may_run(generation + 1, size)) {
     ++generation;
+    const std::vector<std::size_t> winners = tournament_winners(ranking, context.engine());
+    std::size_t next = 0;
     const std::vector<Vector> children = detail::make_offspring(
-        population.genomes, size, [&] { return crowded_tournament(ranking, context.engine()); },
+        population.genomes, size, [&] { return winners[next++ % winners.size()]; },
         settings_.variation, context.bounds(), context.engine());
     const detail::Population merged = detail::concatenate(population, context.evaluate(children));
     const ObjectiveMatrix shaped = context.shape(merged, generation);

@@ -1,6 +1,7 @@
 #pragma once
 // NSGA-II (Deb, Pratap, Agarwal and Meyarivan 2002): parents and offspring merged, survival by
-// non-domination rank then crowding distance, binary tournament on the crowded comparison, all
+// non-domination rank then crowding distance, binary tournaments on the crowded comparison over
+// two random permutations (every member enters two, as in Deb's reference code), all
 // on the shaped objectives.
 
 #include <cstddef>
