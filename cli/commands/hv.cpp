@@ -16,14 +16,21 @@ namespace po = boost::program_options;
 namespace moshape::cli {
 namespace {
 
+constexpr HypervolumeAlgorithm all_algorithms[] = {
+    HypervolumeAlgorithm::automatic, HypervolumeAlgorithm::sweep_2d, HypervolumeAlgorithm::sweep_3d,
+    HypervolumeAlgorithm::hv4d,      HypervolumeAlgorithm::wfg,      HypervolumeAlgorithm::brute_force};
+
+std::string algorithm_names() {
+  std::string names;
+  for (auto algorithm : all_algorithms) names += (names.empty() ? "" : ", ") + to_string(algorithm);
+  return names;
+}
+
 HypervolumeAlgorithm algorithm_from_string(const std::string& text) {
-  for (auto algorithm : {HypervolumeAlgorithm::automatic, HypervolumeAlgorithm::sweep_2d,
-                         HypervolumeAlgorithm::sweep_3d, HypervolumeAlgorithm::hv4d,
-                         HypervolumeAlgorithm::wfg, HypervolumeAlgorithm::brute_force}) {
+  for (auto algorithm : all_algorithms) {
     if (to_string(algorithm) == text) return algorithm;
   }
-  throw Error("--algorithm: '" + text +
-              "' is not one of: automatic, sweep-2d, sweep-3d, hv4d, wfg, brute-force");
+  throw Error("--algorithm: '" + text + "' is not one of: " + algorithm_names());
 }
 
 void check_dimension(const PointSet& set, const std::string& source, const Vector& reference) {
@@ -46,7 +53,7 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
                                                   "print each point's exclusive contribution (one "
                                                   "line per point) instead of one value per set")(
       "algorithm", po::value<std::string>()->default_value("automatic"),
-      "automatic, sweep-2d, sweep-3d, hv4d, wfg or brute-force")(
+      ("one of: " + algorithm_names()).c_str())(
       "time", po::bool_switch(),
       "print 'seconds: <s>' to stderr: computation only, "
       "parsing excluded")("input", po::value<std::vector<std::string>>(),

@@ -118,3 +118,20 @@ TEST(Cli, TopLevelHelpListsCommandsAndUnknownCommandFails) {
 
 }  // namespace
 }  // namespace moshape::cli
+
+namespace moshape::cli {
+namespace {
+
+TEST(CliHvAlgorithm, EveryAlgorithmGivesTheSameValueAndUnknownOnesAreListed) {
+  const std::string front = "0.1 0.5 0.7\n0.4 0.2 0.6\n0.8 0.3 0.1\n0.5 0.5 0.5\n";
+  const std::string expected = testing::run({"hv", "-r", "1 1 1"}, front).out;
+  for (const char* algorithm : {"sweep_3d", "wfg", "brute_force"}) {
+    EXPECT_EQ(testing::run({"hv", "-r", "1 1 1", "--algorithm", algorithm}, front).out, expected)
+        << algorithm;
+  }
+  EXPECT_THAT(testing::run({"hv", "-r", "1 1 1", "--algorithm", "qhv"}, front).err,
+              ::testing::HasSubstr("--algorithm: 'qhv' is not one of: automatic, sweep_2d"));
+}
+
+}  // namespace
+}  // namespace moshape::cli
