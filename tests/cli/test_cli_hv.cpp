@@ -124,10 +124,13 @@ namespace {
 
 TEST(CliHvAlgorithm, EveryAlgorithmGivesTheSameValueAndUnknownOnesAreListed) {
   const std::string front = "0.1 0.5 0.7\n0.4 0.2 0.6\n0.8 0.3 0.1\n0.5 0.5 0.5\n";
-  const std::string expected = testing::run({"hv", "-r", "1 1 1"}, front).out;
+  // Different summation orders: equal to rounding, not bit for bit.
+  const double expected = std::stod(testing::run({"hv", "-r", "1 1 1"}, front).out);
+  EXPECT_NEAR(expected, 0.322, 1e-15);
   for (const char* algorithm : {"sweep_3d", "wfg", "brute_force"}) {
-    EXPECT_EQ(testing::run({"hv", "-r", "1 1 1", "--algorithm", algorithm}, front).out, expected)
-        << algorithm;
+    const auto result = testing::run({"hv", "-r", "1 1 1", "--algorithm", algorithm}, front);
+    ASSERT_EQ(result.status, 0) << result.err;
+    EXPECT_NEAR(std::stod(result.out), expected, 1e-15) << algorithm;
   }
   EXPECT_THAT(testing::run({"hv", "-r", "1 1 1", "--algorithm", "qhv"}, front).err,
               ::testing::HasSubstr("--algorithm: 'qhv' is not one of: automatic, sweep_2d"));
