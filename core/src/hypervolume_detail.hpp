@@ -210,14 +210,24 @@ class WfgSolver {
 
  private:
   struct Level {
-    std::vector<double> front, limits, sorted, kept;
-    std::vector<std::uint32_t> order;
+    std::vector<double> front, kept;      // the (d-1)-D front so far; the current limit set
+    std::vector<std::uint64_t> masks;     // per kept row (see limit_set)
+    std::vector<std::uint8_t> dominated;  // per front row: weakly dominated by the new point
+    std::vector<double> columns;          // with 4-D slices: kept x, y, z column-wise
+  };
+  struct LimitSet {
+    std::size_t size;
+    bool covered;  // the new point is weakly dominated by the front
   };
   double recurse(const double* sorted, std::size_t n, std::size_t dim, const double* reference,
                  std::size_t depth, bool allow_base);
   double base_case(const double* sorted, std::size_t n, std::size_t dim, const double* reference);
-  static std::size_t add_to_front(const double* p, std::size_t dim, double* front,
-                                  std::size_t size);
+  // The non-dominated limit set of p (dim values) against the level's front, into `kept`.
+  static LimitSet limit_set(const double* p, std::size_t dim, std::size_t front_size, Level& here);
+  template <std::size_t kDim>  // 0: any dimension
+  static LimitSet limit_set_of(const double* p, std::size_t runtime_dim, std::size_t front_size,
+                               Level& here);
+  static std::size_t add_to_front(const double* p, std::size_t dim, std::size_t size, Level& here);
   Level& level(std::size_t depth);
 
   std::deque<Level> levels_;  // a deque: growing it keeps references to shallower levels valid

@@ -2,8 +2,9 @@
 // sweep along the last objective: with the points in ascending last objective, each point adds
 // (ref_d - p_d) times its exclusive (d-1)-D contribution against the points before it, and that
 // contribution is inclhv(p) - HV(nondominated(limit set)). Only the (d-1)-D non-dominated points
-// seen so far are kept for the limit sets (the others cannot change the union). Below the top
-// level the recursion stops at the fast 4-D, 3-D and 2-D kernels.
+// seen so far are kept for the limit sets (the others cannot change the union), and the limit
+// set is filtered while it is built, in one pass over that front. Below the top level the
+// recursion stops at the fast 4-D, 3-D and 2-D kernels.
 
 #include <algorithm>
 #include <cstdint>
@@ -43,6 +44,30 @@ inline bool weakly_dominates(const double* q, const double* p, std::size_t count
     if (q[k] > p[k]) return false;
   }
   return true;
+}
+
+// Whether some row i in [begin, end) of the x, y, z columns (each `stride` long) is <= v
+// (any_at_most) or >= v (any_at_least) in all three: branch-free scans of the few kept rows.
+inline bool any_at_most(const double* columns, std::size_t stride, std::size_t begin,
+                        std::size_t end, const double* v) {
+  const double* cx = columns;
+  const double* cy = columns + stride;
+  const double* cz = columns + 2 * stride;
+  bool hit = false;
+  for (std::size_t i = begin; i < end; ++i)
+    hit |= (cx[i] <= v[0]) & (cy[i] <= v[1]) & (cz[i] <= v[2]);
+  return hit;
+}
+
+inline bool any_at_least(const double* columns, std::size_t stride, std::size_t begin,
+                         std::size_t end, const double* v) {
+  const double* cx = columns;
+  const double* cy = columns + stride;
+  const double* cz = columns + 2 * stride;
+  bool hit = false;
+  for (std::size_t i = begin; i < end; ++i)
+    hit |= (cx[i] >= v[0]) & (cy[i] >= v[1]) & (cz[i] >= v[2]);
+  return hit;
 }
 
 }  // namespace
@@ -160,60 +185,137 @@ double WfgSolver::recurse(const double* sorted, std::size_t n, std::size_t dim,
   const std::size_t low = dim - 1;  // dimension of the slices
   Level& here = level(depth);       // stable: levels_ is a deque
   here.front.resize(n * low);
-  here.limits.resize(n * low);
+  here.kept.resize(n * low);
+  here.masks.resize(n);
+  here.dominated.resize(n);
+  if (low == 4) here.columns.resize(3 * n);
   std::size_t front_size = 0;
   double total = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const double* p = sorted + k * dim;
-    double* front = here.front.data();
-    double* limits = here.limits.data();
-    // Limit set: the front points clipped to p's box. A limit point equal to p means a front
-    // point weakly dominates p, which then adds nothing.
-    bool covered = false;
-    for (std::size_t j = 0; j < front_size && !covered; ++j) {
-      const double* q = front + j * low;
-      double* out = limits + j * low;
-      bool same = true;
-      for (std::size_t c = 0; c < low; ++c) {
-        const double v = q[c] > p[c] ? q[c] : p[c];
-        out[c] = v;
-        same = same && v == p[c];
-      }
-      covered = same;
-    }
-    if (covered) continue;
-    double exclusive = box_volume(p, reference, low);
-    if (front_size > 0) {
-      // The front is kept in ascending last coordinate, so the limit set is in that order too
-      // (max with p is monotone) and needs no sort before the non-dominated filter.
-      // The cheap 2-D/3-D kernels skip dominated points themselves; the others get less work.
-      if (front_size <= 3) {
-        exclusive -= small_union(here.limits.data(), front_size, low, reference);
-      } else if (low <= 3) {
-        exclusive -= base_case(here.limits.data(), front_size, low, reference);
-      } else {
-        const std::size_t kept =
-            keep_nondominated_sorted(here.limits.data(), front_size, low, here.kept);
-        exclusive -= recurse(here.kept.data(), kept, low, reference, depth + 1, true);
-      }
-    }
+    const LimitSet limits = limit_set(p, low, front_size, here);
+    if (limits.covered) continue;
+    const double exclusive =
+        box_volume(p, reference, low) -
+        recurse(here.kept.data(), limits.size, low, reference, depth + 1, true);
     total += exclusive * (reference[dim - 1] - p[dim - 1]);
-    front_size = add_to_front(p, low, here.front.data(), front_size);
+    front_size = add_to_front(p, low, front_size, here);
   }
   return total;
 }
 
-std::size_t WfgSolver::add_to_front(const double* p, std::size_t dim, double* front,
-                                    std::size_t size) {
-  // p is not weakly dominated by the front: drop the points it weakly dominates and insert p
-  // where it keeps the front in ascending last coordinate.
+WfgSolver::LimitSet WfgSolver::limit_set(const double* p, std::size_t dim, std::size_t front_size,
+                                         Level& here) {
+  // Four values (the slices of a 5-D level) is the hot case: fixed loops and a SoA test.
+  return dim == 4 ? limit_set_of<4>(p, 4, front_size, here)
+                  : limit_set_of<0>(p, dim, front_size, here);
+}
+
+template <std::size_t kDim>
+WfgSolver::LimitSet WfgSolver::limit_set_of(const double* p, std::size_t runtime_dim,
+                                            std::size_t front_size, Level& here) {
+  // The front rows clipped to p's box, filtered as they are produced: the front ascends in its
+  // last coordinate, so do the clipped rows (max with p is monotone), and a row can only be
+  // weakly dominated by an earlier one or by a kept row tied with it in the last coordinate.
+  // masks[i] has bit c set when kept row i equals p in coordinate c (c < min(last, 64)): a row
+  // can only be weakly dominated by rows that have all its bits, a one-instruction test. With
+  // four values, the kept rows' first three coordinates are also mirrored column-wise, so the
+  // test against all of them is a short branch-free loop.
+  const std::size_t dim = kDim != 0 ? kDim : runtime_dim;
   const std::size_t last = dim - 1;
-  std::size_t out = 0;
-  std::size_t at = 0;  // points before `at` (in the output) have last coordinate <= p's
-  for (std::size_t j = 0; j < size; ++j) {
+  const std::size_t masked = std::min<std::size_t>(last, 64);
+  const double* front = here.front.data();
+  double* kept = here.kept.data();
+  std::uint64_t* masks = here.masks.data();
+  std::uint8_t* dominated = here.dominated.data();
+  double* columns = here.columns.data();
+  const std::size_t stride = here.masks.size();
+  std::size_t count = 0;
+  std::size_t hint = 0;  // the row that dominated the previous candidate
+  std::size_t tie = 0;   // the first kept row tied with the last one in the last coordinate
+  for (std::size_t j = 0; j < front_size; ++j) {
     const double* q = front + j * dim;
-    if (weakly_dominates(p, q, dim)) continue;
-    if (out != j) std::memmove(front + out * dim, q, dim * sizeof(double));
+    double* v = kept + count * dim;
+    std::uint64_t mask = 0;
+    bool p_dominates_q = true;
+    std::size_t clipped = 0;
+    for (std::size_t c = 0; c < dim; ++c) {
+      const bool clip = q[c] <= p[c];
+      v[c] = clip ? p[c] : q[c];
+      p_dominates_q = p_dominates_q && p[c] <= q[c];
+      clipped += clip ? 1 : 0;
+      if (clip && c < masked) mask |= std::uint64_t{1} << c;
+    }
+    // A clipped row equal to p: a front row weakly dominates p, which then adds nothing.
+    if (clipped == dim) return {0, true};
+    dominated[j] = p_dominates_q ? 1 : 0;
+    const auto dominates_v = [&](std::size_t i) {
+      return (mask & ~masks[i]) == 0 && weakly_dominates(kept + i * dim, v, last);
+    };
+    bool is_dominated = false;
+    if constexpr (kDim == 4) {
+      is_dominated = any_at_most(columns, stride, 0, count, v);
+    } else {
+      if (hint < count && dominates_v(hint)) continue;
+      for (std::size_t i = 0; i < count; ++i) {
+        if (dominates_v(i)) {
+          is_dominated = true;
+          hint = i;
+          break;
+        }
+      }
+    }
+    if (is_dominated) continue;
+    // Kept rows tied with v in the last coordinate (from `tie` on) may be weakly dominated by v.
+    if (count == 0 || kept[(count - 1) * dim + last] != v[last]) tie = count;
+    std::size_t write = count;
+    if (kDim != 4 || any_at_least(columns, stride, tie, count, v)) {
+      write = tie;
+      for (std::size_t i = tie; i < count; ++i) {
+        const double* r = kept + i * dim;
+        if ((masks[i] & ~mask) == 0 && weakly_dominates(v, r, last)) continue;
+        if (write != i) {
+          std::memcpy(kept + write * dim, r, dim * sizeof(double));
+          masks[write] = masks[i];
+          if constexpr (kDim == 4) {
+            for (std::size_t c = 0; c < 3; ++c)
+              columns[c * stride + write] = r[c];
+          }
+        }
+        ++write;
+      }
+      if (write != count) std::memmove(kept + write * dim, v, dim * sizeof(double));
+    }
+    masks[write] = mask;
+    if constexpr (kDim == 4) {
+      for (std::size_t c = 0; c < 3; ++c)
+        columns[c * stride + write] = v[c];
+    }
+    count = write + 1;
+    // v equals p but for its last coordinate: it weakly dominates every later candidate, and
+    // only the rows p dominates remain to be marked.
+    if (clipped == last && q[last] > p[last]) {
+      for (std::size_t r = j + 1; r < front_size; ++r)
+        dominated[r] = weakly_dominates(p, front + r * dim, dim) ? 1 : 0;
+      break;
+    }
+  }
+  return {count, false};
+}
+
+std::size_t WfgSolver::add_to_front(const double* p, std::size_t dim, std::size_t size,
+                                    Level& here) {
+  // p is not weakly dominated by the front: drop the rows it weakly dominates (marked by
+  // limit_set) and insert p where it keeps the front in ascending last coordinate.
+  const std::size_t last = dim - 1;
+  double* front = here.front.data();
+  const std::uint8_t* dominated = here.dominated.data();
+  std::size_t out = 0;
+  std::size_t at = 0;  // rows before `at` (in the output) have last coordinate <= p's
+  for (std::size_t j = 0; j < size; ++j) {
+    if (dominated[j] != 0) continue;
+    const double* q = front + j * dim;
+    if (out != j) std::memcpy(front + out * dim, q, dim * sizeof(double));
     ++out;
     if (q[last] <= p[last]) at = out;
   }

@@ -184,6 +184,23 @@ TEST(Hypervolume, FourDimensionalKernelHandlesHeavyTies) {
   }
 }
 
+TEST(Hypervolume, WfgLimitSetFilterHandlesTiesAndDuplicates) {
+  // Coarse grids in 5 and 6 objectives: limit sets full of rows tied in their last coordinate,
+  // equal rows and rows clipped to the new point in every coordinate but one (the cases the
+  // fused limit-set filter treats specially), checked against inclusion-exclusion.
+  Engine engine = make_engine(55);
+  for (Eigen::Index m = 5; m <= 6; ++m) {
+    for (int trial = 0; trial < 60; ++trial) {
+      const auto n = static_cast<Eigen::Index>(8 + uniform_index(engine, 7));
+      ObjectiveMatrix points = grid_points(engine, n, m);
+      points.row(n - 1) = points.row(0);  // an exact duplicate
+      const double expected = hypervolume(points, filled(m, 1.0), Algo::brute_force);
+      expect_close(hypervolume(points, filled(m, 1.0), Algo::wfg), expected, 1e-12,
+                   "m=" + std::to_string(m) + " trial=" + std::to_string(trial));
+    }
+  }
+}
+
 TEST(Hypervolume, FiveObjectiveSlicesAgreeWithFourDimensionalKernel) {
   // With a constant fifth objective the 5-D volume is the 4-D one times its extent.
   Engine engine = make_engine(5);
