@@ -36,3 +36,10 @@ if(pagmo_FOUND)
   add_test(NAME compare_nsga2_pagmo_smoke COMMAND compare_nsga2_pagmo --seeds 1)
   set_tests_properties(compare_nsga2_pagmo_smoke PROPERTIES LABELS benchmark)
 endif()
+
+# The rover benchmark runs NSGA-II with shaping on the rover problem.
+if(TARGET bench_rover)
+  target_link_libraries(bench_rover PRIVATE moshape::rover moshape::algorithms moshape::shaping)
+  target_compile_definitions(bench_rover PRIVATE
+    MOSHAPE_ROVER_SCENARIOS="${PROJECT_SOURCE_DIR}/problems/rover/scenarios")
+endif()

@@ -1,0 +1,136 @@
+// The rover domain's speed: one rollout, one NSGA-II generation with the entropy-bonus shaper,
+// the split of a generation (rollouts, entropy, selection), and a whole 10,000-generation trial
+// of Table 1 settings on exp1-wall.yaml (the target: at most 5 s on one core).
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <moshape/algorithms/nsga2.hpp>
+#include <moshape/core/entropy.hpp>
+#include <moshape/problems/rover/rover.hpp>
+#include <moshape/shaping/registry.hpp>
+
+namespace {
+
+using moshape::rover::RoverProblem;
+
+const RoverProblem& exp1() {
+  static const RoverProblem problem(moshape::rover::load_rover_scenario(
+      std::string(MOSHAPE_ROVER_SCENARIOS) + "/exp1-wall.yaml"));
+  return problem;
+}
+
+std::vector<moshape::Vector> genomes(std::size_t count) {
+  moshape::Engine engine = moshape::make_engine(7);
+  std::vector<moshape::Vector> out;
+  for (std::size_t i = 0; i < count; ++i)
+    out.push_back(exp1().sample_initial(engine));
+  return out;
+}
+
+moshape::Nsga2 table1_nsga2() {
+  moshape::Nsga2Settings settings;
+  // Table 1 says 75; Nsga2 currently requires an even population, so the nearest even size.
+  settings.population = moshape::rover::rover_defaults.population + 1;
+  settings.threads = 1;
+  settings.variation = moshape::policy_variation({moshape::rover::rover_defaults.mutation_rate,
+                                                  moshape::rover::rover_defaults.mutation_scale});
+  return moshape::Nsga2(settings);
+}
+
+void BM_RoverRollout(benchmark::State& state) {
+  const auto population = genomes(64);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(exp1().evaluate(population[i++ % population.size()]));
+  }
+  const double rover_steps =
+      static_cast<double>(exp1().scenario().steps * exp1().scenario().rovers.size());
+  state.counters["ns_per_rover_step"] =
+      benchmark::Counter(rover_steps * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_rover_step"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * rover_steps,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
+}
+BENCHMARK(BM_RoverRollout);
+
+// Split of one generation: the 75 offspring rollouts...
+void BM_RoverGenerationRollouts(benchmark::State& state) {
+  const auto population = genomes(75);
+  for (auto _ : state) {
+    for (const auto& genome : population)
+      benchmark::DoNotOptimize(exp1().evaluate(genome));
+  }
+}
+BENCHMARK(BM_RoverGenerationRollouts)->Unit(benchmark::kMicrosecond);
+
+// ...the entropy bonus of the merged 150 (one kNN entropy per individual)...
+void BM_RoverGenerationEntropy(benchmark::State& state) {
+  const auto population = genomes(150);
+  moshape::ObjectiveMatrix raw(150, 2);
+  std::vector<moshape::SampleMatrix> behaviours;
+  for (std::size_t i = 0; i < population.size(); ++i) {
+    const moshape::Evaluation e = exp1().evaluate(population[i]);
+    raw.row(static_cast<Eigen::Index>(i)) = -e.objectives.transpose();
+    behaviours.push_back(e.behaviour);
+  }
+  const std::vector<moshape::Sense> senses = exp1().senses();
+  const auto shaper = moshape::builtin_shaper_registry().make("entropy-bonus:beta=0.05,k=5");
+  for (auto _ : state) {
+    const moshape::PopulationView view{raw, behaviours, senses, 1, 0.5};
+    benchmark::DoNotOptimize(shaper->shape(view));
+  }
+}
+BENCHMARK(BM_RoverGenerationEntropy)->Unit(benchmark::kMicrosecond);
+
+// ...and NSGA-II's survival selection and ranking of the merged 150.
+void BM_RoverGenerationSelection(benchmark::State& state) {
+  const auto population = genomes(150);
+  moshape::ObjectiveMatrix shaped(150, 2);
+  for (std::size_t i = 0; i < population.size(); ++i) {
+    shaped.row(static_cast<Eigen::Index>(i)) =
+        -exp1().evaluate(population[i]).objectives.transpose();
+    shaped(static_cast<Eigen::Index>(i), 0) -= 0.01 * static_cast<double>(i % 7);
+  }
+  for (auto _ : state) {
+    const auto survivors = moshape::nsga2_survivors(shaped, 75);
+    moshape::ObjectiveMatrix kept(75, 2);
+    for (std::size_t i = 0; i < survivors.size(); ++i)
+      kept.row(static_cast<Eigen::Index>(i)) = shaped.row(static_cast<Eigen::Index>(survivors[i]));
+    benchmark::DoNotOptimize(moshape::crowded_ranking(kept));
+  }
+}
+BENCHMARK(BM_RoverGenerationSelection)->Unit(benchmark::kMicrosecond);
+
+// Whole generations of a Table 1 run (entropy-bonus shaping), averaged over `range(0)`.
+void run_trial(benchmark::State& state, std::size_t generations) {
+  const moshape::Nsga2 nsga2 = table1_nsga2();
+  moshape::RunLimits limits;
+  limits.generations = generations;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    const auto shaper = moshape::builtin_shaper_registry().make("entropy-bonus:beta=0.05,k=5");
+    benchmark::DoNotOptimize(nsga2.run(exp1(), *shaper, limits, seed++, {}));
+  }
+  state.counters["seconds_per_generation"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * generations),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_RoverGeneration(benchmark::State& state) {
+  run_trial(state, 100);
+}
+BENCHMARK(BM_RoverGeneration)->Unit(benchmark::kMillisecond);
+
+// The target: one 10,000-generation trial, one iteration.
+void BM_RoverTrial10k(benchmark::State& state) {
+  run_trial(state, 10000);
+}
+BENCHMARK(BM_RoverTrial10k)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,22 @@
+# moshape::rover: the multi-rover domain (world, walls, POIs, sensors, MLP policies, scenarios).
+find_package(yaml-cpp REQUIRED)
+file(GLOB MOSHAPE_ROVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/../src/rover/*.cpp)
+add_library(moshape_rover ${MOSHAPE_ROVER_SOURCES})
+add_library(moshape::rover ALIAS moshape_rover)
+set_target_properties(moshape_rover PROPERTIES EXPORT_NAME rover OUTPUT_NAME moshape_rover)
+target_include_directories(moshape_rover PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(moshape_rover PUBLIC moshape::core PRIVATE yaml-cpp)
+target_compile_features(moshape_rover PUBLIC cxx_std_20)
+# No fused multiply-add contraction: the policy kernel must compute identically in its AVX2 and
+# baseline clones (and under -march=native), so runs are reproducible.
+target_compile_options(moshape_rover PRIVATE -ffp-contract=off)
+moshape_set_warnings(moshape_rover)
+
+install(TARGETS moshape_rover EXPORT moshapeTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Headers are installed with moshape_problems (same include/ directory); scenarios as data.
+install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/moshape/scenarios)

@@ -1,0 +1,134 @@
+// RoverProblem as a moshape problem: shapes, bounds, initial genomes, the policy kernel,
+// determinism of whole runs and independence of the thread count.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <moshape/algorithms/nsga2.hpp>
+#include <moshape/problems/rover/rover.hpp>
+#include <moshape/shaping/registry.hpp>
+
+#include "scripted.hpp"
+
+namespace moshape::rover {
+namespace {
+
+static_assert(ProblemType<RoverProblem>);
+
+RoverProblem exp1() {
+  return RoverProblem(load_rover_scenario(testing::scenario_path("exp1-wall.yaml")));
+}
+
+TEST(RoverProblem, ShapesBoundsAndBlocks) {
+  const RoverProblem problem = exp1();
+  // Per rover: (12 + 1) * 16 + (16 + 1) * 16 + (16 + 1) * 2 = 514 parameters.
+  EXPECT_EQ(problem.dimension(), 1028u);
+  const Problem erased(problem);
+  EXPECT_EQ(erased.dimension(), 1028);
+  EXPECT_EQ(erased.senses(), (std::vector<Sense>{Sense::maximise, Sense::maximise}));
+  EXPECT_EQ(erased.objective_names(), (std::vector<std::string>{"reward-a", "reward-b"}));
+  EXPECT_EQ(erased.name(), "rover:exp1-wall");
+  EXPECT_EQ(erased.bounds().upper[0], 1e6);
+  const auto blocks = problem.agent_blocks();
+  ASSERT_EQ(blocks.size(), 2u);
+  EXPECT_EQ(blocks[0], (std::pair<std::size_t, std::size_t>{0, 514}));
+  EXPECT_EQ(blocks[1], (std::pair<std::size_t, std::size_t>{514, 1028}));
+}
+
+TEST(RoverProblem, InitialGenomesAreUniformWithinTheInitLimits) {
+  Engine engine = make_engine(3);
+  const Vector genome = exp1().sample_initial(engine);
+  EXPECT_LE(genome.cwiseAbs().maxCoeff(), 0.2);
+  EXPECT_GT(genome.cwiseAbs().maxCoeff(), 0.19);
+}
+
+TEST(RoverProblem, EvaluationIsDeterministicAndRecordsPositionsBeforeEachMove) {
+  const RoverProblem problem = exp1();
+  Engine engine = make_engine(5);
+  const Vector genome = problem.sample_initial(engine);
+  const Evaluation a = problem.evaluate(genome);
+  const Evaluation b = problem.evaluate(genome);
+  EXPECT_EQ(a.objectives, b.objectives);
+  EXPECT_EQ(a.behaviour, b.behaviour);
+  ASSERT_EQ(a.behaviour.rows(), 25);
+  ASSERT_EQ(a.behaviour.cols(), 4);
+  EXPECT_EQ(a.behaviour(0, 0), 5.0);
+  EXPECT_EQ(a.behaviour(0, 3), 10.5);
+  const Rollout full = problem.trajectory(genome);
+  EXPECT_EQ(full.positions.rows(), 26);
+  EXPECT_EQ(full.positions.topRows(25), a.behaviour);
+  EXPECT_EQ(full.objectives, a.objectives);
+  // Every move has length max_step (rescale mode) unless a wall or the border stops it.
+  for (Eigen::Index t = 0; t < 25; ++t) {
+    const double dx = full.positions(t + 1, 0) - full.positions(t, 0);
+    const double dy = full.positions(t + 1, 1) - full.positions(t, 1);
+    EXPECT_LE(std::hypot(dx, dy), 1.0 + 1e-12);
+  }
+  EXPECT_THROW(problem.evaluate(Vector::Zero(3)), InvalidArgument);
+}
+
+TEST(RoverPolicy, FastTanhMatchesTanh) {
+  for (double x = -10; x <= 10; x += 0.01) {
+    EXPECT_NEAR(fast_tanh(static_cast<float>(x)), std::tanh(x), 2e-6) << x;
+  }
+  EXPECT_EQ(fast_tanh(0.0f), 0.0f);
+  EXPECT_LE(fast_tanh(100.0f), 1.0f);
+}
+
+TEST(RoverPolicy, NetworkMatchesAReferenceForwardPass) {
+  PolicySettings settings;
+  settings.hidden = {5, 3};
+  const NetworkShape shape = network_shape(4, settings);
+  const PolicyNetworks networks({shape});
+  Engine engine = make_engine(9);
+  const Vector genome = sample_policy_genome({shape}, settings, engine) * 4.0;
+  std::vector<float> storage(networks.storage_size());
+  networks.load(genome.data(), storage.data());
+  const float input[4] = {0.5f, -0.25f, 1.0f, 0.0f};
+  float output[2];
+  networks.forward(0, storage.data(), input, output);
+  // Reference: genome layout is per layer W[out][in] then b, double precision, std::tanh.
+  std::vector<double> x(input, input + 4);
+  std::size_t k = 0;
+  for (std::size_t l = 0; l + 1 < shape.sizes.size(); ++l) {
+    const std::size_t in = shape.sizes[l], out = shape.sizes[l + 1];
+    std::vector<double> y(out, 0.0);
+    for (std::size_t o = 0; o < out; ++o)
+      for (std::size_t i = 0; i < in; ++i)
+        y[o] += genome[static_cast<Eigen::Index>(k + o * in + i)] * x[i];
+    k += in * out;
+    for (std::size_t o = 0; o < out; ++o)
+      y[o] = std::tanh(y[o] + genome[static_cast<Eigen::Index>(k + o)]);
+    k += out;
+    x = y;
+  }
+  EXPECT_NEAR(output[0], x[0], 1e-5);
+  EXPECT_NEAR(output[1], x[1], 1e-5);
+}
+
+RunResult short_run(std::size_t threads, std::uint64_t seed) {
+  Nsga2Settings settings;
+  settings.population = 8;
+  settings.threads = threads;
+  settings.variation = policy_variation({0.75, 0.5});
+  RunLimits limits;
+  limits.generations = 4;
+  const auto shaper = builtin_shaper_registry().make("entropy-bonus:beta=0.05,k=5");
+  return Nsga2(settings).run(exp1(), *shaper, limits, seed, {});
+}
+
+TEST(RoverProblem, WholeRunsAreDeterministicForAnyThreadCount) {
+  const RunResult one = short_run(1, 11);
+  const RunResult again = short_run(1, 11);
+  const RunResult two = short_run(2, 11);
+  EXPECT_EQ(one.objectives, again.objectives);
+  EXPECT_EQ(one.objectives, two.objectives);
+  ASSERT_EQ(one.genomes.size(), two.genomes.size());
+  for (std::size_t i = 0; i < one.genomes.size(); ++i) {
+    EXPECT_EQ(one.genomes[i], two.genomes[i]);
+    EXPECT_EQ(one.behaviours[i], two.behaviours[i]);
+  }
+}
+
+}  // namespace
+}  // namespace moshape::rover
