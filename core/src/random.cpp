@@ -14,6 +14,16 @@ std::uint64_t mix_seed(std::uint64_t value) {
   return value ^ (value >> 31);
 }
 
+Xoshiro256pp::Xoshiro256pp(std::uint64_t seed) {
+  for (std::uint64_t& word : state_) {
+    seed += 0x9e3779b97f4a7c15ULL;  // SplitMix64 step; never yields an all-zero state
+    std::uint64_t z = seed;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    word = z ^ (z >> 31);
+  }
+}
+
 Engine make_engine(std::uint64_t seed, std::uint64_t stream) {
   // Two rounds of mixing keep (seed, stream) pairs from colliding for small integers.
   return Engine(mix_seed(mix_seed(seed) ^ mix_seed(stream + 0x632be59bd9b4e019ULL)));

@@ -70,3 +70,34 @@ TEST(Random, UniformIndexOfZeroIsAnError) {
 
 }  // namespace
 }  // namespace moshape
+
+namespace moshape {
+namespace {
+
+static_assert(std::uniform_random_bit_generator<Engine>);
+
+TEST(Random, EngineCopiesContinueIdentically) {
+  Engine a = make_engine(8);
+  a();
+  Engine b = a;
+  EXPECT_EQ(a, b);
+  for (int i = 0; i < 10; ++i)
+    EXPECT_EQ(a(), b());
+}
+
+TEST(Random, EngineBitsAreBalanced) {
+  // Each of the 64 output bits is set about half the time.
+  Engine engine = make_engine(9);
+  std::vector<int> ones(64, 0);
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const std::uint64_t x = engine();
+    for (int b = 0; b < 64; ++b)
+      ones[b] += static_cast<int>((x >> b) & 1u);
+  }
+  for (int count : ones)
+    EXPECT_NEAR(count, n / 2, 5 * 71);  // sd = sqrt(n)/2 ~ 71
+}
+
+}  // namespace
+}  // namespace moshape

@@ -3,11 +3,42 @@
 // derived from the run's seed and passed by reference.
 
 #include <cstdint>
-#include <random>
+#include <limits>
 
 namespace moshape {
 
-using Engine = std::mt19937_64;
+// xoshiro256++ (Blackman and Vigna 2019): 256 bits of state, period 2^256 - 1, passes BigCrush,
+// and about three times faster than std::mt19937_64, which matters where every one of a rover
+// genome's ~1000 parameters is mutated each generation. A UniformRandomBitGenerator.
+class Xoshiro256pp {
+ public:
+  using result_type = std::uint64_t;
+  // The state is filled from `seed` with SplitMix64, as the authors recommend.
+  explicit Xoshiro256pp(std::uint64_t seed = 0);
+
+  static constexpr result_type min() { return 0; }
+  static constexpr result_type max() { return std::numeric_limits<result_type>::max(); }
+
+  result_type operator()() {
+    const std::uint64_t result = rotl(state_[0] + state_[3], 23) + state_[0];
+    const std::uint64_t t = state_[1] << 17;
+    state_[2] ^= state_[0];
+    state_[3] ^= state_[1];
+    state_[1] ^= state_[2];
+    state_[0] ^= state_[3];
+    state_[2] ^= t;
+    state_[3] = rotl(state_[3], 45);
+    return result;
+  }
+
+  friend bool operator==(const Xoshiro256pp&, const Xoshiro256pp&) = default;
+
+ private:
+  static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  std::uint64_t state_[4];
+};
+
+using Engine = Xoshiro256pp;
 
 // SplitMix64 finaliser: a bijective mix used to derive independent stream seeds.
 std::uint64_t mix_seed(std::uint64_t value);
