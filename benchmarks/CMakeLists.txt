@@ -43,3 +43,11 @@ if(TARGET bench_rover)
   target_compile_definitions(bench_rover PRIVATE
     MOSHAPE_ROVER_SCENARIOS="${PROJECT_SOURCE_DIR}/problems/rover/scenarios")
 endif()
+
+# NSGA-II with NLopt refinement against NSGA-II alone at equal evaluations (docs/results/refinement.md).
+add_executable(compare_refinement compare_refinement.cpp)
+target_link_libraries(compare_refinement PRIVATE moshape::algorithms moshape::problems
+                      moshape::shaping)
+moshape_set_warnings(compare_refinement)
+add_test(NAME compare_refinement_smoke COMMAND compare_refinement --seeds 1 --evaluations 3000)
+set_tests_properties(compare_refinement_smoke PROPERTIES LABELS benchmark)

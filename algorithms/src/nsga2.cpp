@@ -49,7 +49,7 @@ std::string Nsga2Settings::validation_error() const {
   if (population < 4 || population % 2 != 0) {
     return detail::invalid_field("nsga2", "population", population, "an even number >= 4");
   }
-  return {};
+  return detail::in_run_refinement_error("nsga2", refinement);
 }
 
 void Nsga2Settings::validate() const {
@@ -62,7 +62,7 @@ Nsga2::Nsga2(Nsga2Settings settings) : settings_(std::move(settings)) {
 
 std::string Nsga2::description() const {
   return "nsga2:population=" + std::to_string(settings_.population) + ";" +
-         settings_.variation.description();
+         settings_.variation.description() + detail::refinement_description(settings_.refinement);
 }
 
 CrowdedRanking crowded_ranking(const ObjectiveMatrix& points) {
@@ -119,14 +119,20 @@ RunResult Nsga2::run(const Problem& problem, Shaper& shaper, const RunLimits& li
     const std::vector<Vector> children = detail::make_offspring(
         population.genomes, size, [&] { return winners[next++ % winners.size()]; },
         settings_.variation, context.bounds(), context.engine());
-    const detail::Population merged = detail::concatenate(population, context.evaluate(children));
+    detail::Population merged = detail::concatenate(population, context.evaluate(children));
+    if (detail::RunContext::refinement_due(settings_.refinement, generation)) {
+      merged =
+          detail::concatenate(merged, context.refine(*settings_.refinement, merged, generation));
+    }
     const ObjectiveMatrix shaped = context.shape(merged, generation);
     const std::vector<std::size_t> survivors = nsga2_survivors(shaped, size);
     population = detail::select(merged, survivors);
     ranking = crowded_ranking(detail::select_rows(shaped, survivors));
     context.observe(generation, population.raw);
   }
-  return detail::to_result(std::move(population), context.evaluations(), generation);
+  RunResult result = detail::to_result(std::move(population), context.evaluations(), generation);
+  result.refinement = context.refinement_report();
+  return result;
 }
 
 }  // namespace moshape

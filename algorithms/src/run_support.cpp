@@ -69,6 +69,22 @@ void check_run_arguments(const std::string& who, const Problem& problem, const R
   }
 }
 
+std::string in_run_refinement_error(const std::string& who,
+                                    const std::optional<RefinementSettings>& settings) {
+  if (!settings) return {};
+  if (settings->every == 0) {
+    return who +
+           ": refinement.every = 0 is invalid; expected >= 1 inside a run (refine a "
+           "finished run with refine_result)";
+  }
+  const std::string error = settings->validation_error();
+  return error.empty() ? error : who + ": " + error;
+}
+
+std::string refinement_description(const std::optional<RefinementSettings>& settings) {
+  return settings ? ";refine=" + settings->to_spec() : std::string();
+}
+
 RunContext::RunContext(const Problem& problem, Shaper& shaper, const RunLimits& limits,
                        std::uint64_t seed, const Observer& observer, std::size_t threads)
     : problem_(problem),
@@ -77,16 +93,16 @@ RunContext::RunContext(const Problem& problem, Shaper& shaper, const RunLimits& 
       observer_(observer),
       evaluator_(problem, threads),
       engine_(make_engine(seed, 0)),
+      seed_(seed),
       start_(std::chrono::steady_clock::now()) {}
 
 Population RunContext::initial_population(std::size_t size) {
-  const Bounds& box = bounds();
-  std::vector<Vector> genomes(size, Vector(box.lower.size()));
-  for (Vector& genome : genomes) {
-    for (Eigen::Index i = 0; i < genome.size(); ++i) {
-      genome[i] = uniform(engine_, box.lower[i], box.upper[i]);
-    }
-  }
+  // The problem's own sampler when it has one (a policy network's initialisation), else
+  // uniform in the bounds; serial draws from the run's engine.
+  std::vector<Vector> genomes;
+  genomes.reserve(size);
+  for (std::size_t i = 0; i < size; ++i)
+    genomes.push_back(problem_.sample_initial(engine_));
   return evaluate(std::move(genomes));
 }
 
@@ -141,7 +157,40 @@ void RunContext::observe(std::size_t generation, const ObjectiveMatrix& raw) con
                           : hypervolume(raw, limits_.reference_point);
   stats.front_size = non_dominated_indices(raw).size();
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  stats.refinement_evaluations = refinement_.evaluations;
+  stats.refinement_nonfinite = refinement_.nonfinite;
   observer_(stats);
+}
+
+bool RunContext::refinement_due(const std::optional<RefinementSettings>& settings,
+                                std::size_t generation) {
+  return settings && settings->every != 0 && generation % settings->every == 0;
+}
+
+Population RunContext::refine(const RefinementSettings& settings, const Population& population,
+                              std::size_t generation) {
+  std::optional<std::size_t> left;
+  if (limits_.evaluations != 0)
+    left = limits_.evaluations - std::min(evaluations_, limits_.evaluations);
+  // Stream 1 + generation of the run seed: each round's NLopt seeds differ and repeat.
+  const RefinementRequest request{
+      problem_, population.genomes, population.raw,       population.behaviours,
+      &shaper_, generation,         progress(generation), make_engine(seed_, 1 + generation)(),
+      left};
+  RefinementRound round = refine_members(settings, request);
+  evaluations_ += round.report.evaluations;
+  refinement_.evaluations += round.report.evaluations;
+  refinement_.members += round.report.members;
+  refinement_.improved += round.report.improved;
+  refinement_.nonfinite += round.report.nonfinite;
+  Population points;
+  points.raw.resize(static_cast<Eigen::Index>(round.points.size()), population.raw.cols());
+  for (std::size_t i = 0; i < round.points.size(); ++i) {
+    points.raw.row(static_cast<Eigen::Index>(i)) = round.points[i].raw.transpose();
+    points.genomes.push_back(std::move(round.points[i].genome));
+    points.behaviours.push_back(std::move(round.points[i].behaviour));
+  }
+  return points;
 }
 
 std::vector<Vector> make_offspring(const std::vector<Vector>& parents, std::size_t count,

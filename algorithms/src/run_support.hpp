@@ -6,11 +6,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <moshape/algorithms/algorithm.hpp>
 #include <moshape/algorithms/evaluation.hpp>
+#include <moshape/algorithms/refinement.hpp>
 #include <moshape/algorithms/variation.hpp>
 #include <moshape/core/random.hpp>
 
@@ -33,6 +35,12 @@ RunResult to_result(Population population, std::size_t evaluations, std::size_t 
 // an evaluation budget that holds the initial population. `who` prefixes messages.
 void check_run_arguments(const std::string& who, const Problem& problem, const RunLimits& limits,
                          std::size_t initial_size);
+
+// Validation of an algorithm's in-run refinement settings (empty when valid or absent).
+std::string in_run_refinement_error(const std::string& who,
+                                    const std::optional<RefinementSettings>& settings);
+// ";refine=<spec>" when set, else empty: appended to an algorithm's description.
+std::string refinement_description(const std::optional<RefinementSettings>& settings);
 
 // One run's state that is not the algorithm's own: the engine every variation and selection
 // draw comes from (serially), the evaluation counter, the shaper and the observer.
@@ -59,6 +67,15 @@ class RunContext {
   // Reports raw statistics of `raw` to the observer (nothing is computed without one).
   void observe(std::size_t generation, const ObjectiveMatrix& raw) const;
 
+  // Whether `settings` asks for a refinement round at `generation` (>= 1).
+  static bool refinement_due(const std::optional<RefinementSettings>& settings,
+                             std::size_t generation);
+  // One refinement round on `population` (within the evaluation budget left); returns the
+  // improved points for selection to consider. Counts their evaluations.
+  Population refine(const RefinementSettings& settings, const Population& population,
+                    std::size_t generation);
+  const RefinementReport& refinement_report() const { return refinement_; }
+
  private:
   double progress(std::size_t generation) const;
 
@@ -69,6 +86,8 @@ class RunContext {
   PopulationEvaluator evaluator_;
   Engine engine_;
   std::size_t evaluations_ = 0;
+  std::uint64_t seed_;
+  RefinementReport refinement_;
   std::chrono::steady_clock::time_point start_;
 };
 

@@ -174,7 +174,7 @@ std::string Spea2Settings::validation_error() const {
   if (population < 2) {
     return detail::invalid_field("spea2", "population", population, "a number >= 2");
   }
-  return {};
+  return detail::in_run_refinement_error("spea2", refinement);
 }
 
 void Spea2Settings::validate() const {
@@ -188,7 +188,7 @@ Spea2::Spea2(Spea2Settings settings) : settings_(std::move(settings)) {
 std::string Spea2::description() const {
   return "spea2:population=" + std::to_string(settings_.population) +
          ",archive=" + std::to_string(settings_.archive_size()) + ";" +
-         settings_.variation.description();
+         settings_.variation.description() + detail::refinement_description(settings_.refinement);
 }
 
 std::vector<double> spea2_fitness(const ObjectiveMatrix& points, std::size_t k) {
@@ -239,8 +239,14 @@ RunResult Spea2::run(const Problem& problem, Shaper& shaper, const RunLimits& li
         [&] { return fitness_tournament(archive_fitness, context.engine()); }, settings_.variation,
         context.bounds(), context.engine());
     candidates = detail::concatenate(context.evaluate(children), archive);
+    if (detail::RunContext::refinement_due(settings_.refinement, generation)) {
+      candidates = detail::concatenate(
+          candidates, context.refine(*settings_.refinement, candidates, generation));
+    }
   }
-  return detail::to_result(std::move(archive), context.evaluations(), generation);
+  RunResult result = detail::to_result(std::move(archive), context.evaluations(), generation);
+  result.refinement = context.refinement_report();
+  return result;
 }
 
 }  // namespace moshape

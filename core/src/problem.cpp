@@ -60,4 +60,28 @@ Evaluation Problem::evaluate(const Vector& x) const {
   return result;
 }
 
+Vector Problem::sample_initial(Engine& engine) const {
+  Vector x = impl_->sample_initial(engine, bounds_);
+  if (x.size() != dimension()) {
+    throw InvalidArgument("problem '" + name_ + "': sample_initial returned " +
+                          std::to_string(x.size()) + " entries, expected " +
+                          std::to_string(dimension()));
+  }
+  if ((x.array() < bounds_.lower.array()).any() || (x.array() > bounds_.upper.array()).any()) {
+    throw InvalidArgument("problem '" + name_ +
+                          "': sample_initial returned a genome outside "
+                          "the bounds");
+  }
+  return x;
+}
+
+namespace detail {
+Vector sample_uniform_in_bounds(Engine& engine, const Bounds& bounds) {
+  Vector x(bounds.lower.size());
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    x[i] = uniform(engine, bounds.lower[i], bounds.upper[i]);
+  return x;
+}
+}  // namespace detail
+
 }  // namespace moshape

@@ -107,3 +107,36 @@ TEST(Senses, FlipNegatesOnlyMaximisedColumns) {
 
 }  // namespace
 }  // namespace moshape
+
+namespace moshape {
+namespace {
+
+struct WithSampler : Minimal {
+  Vector sample_initial(Engine&) const { return Vector::Constant(2, 0.25); }
+};
+struct SamplerOutOfBounds : Minimal {
+  Vector sample_initial(Engine&) const { return Vector::Constant(2, 7.0); }
+  std::string name() const { return "wild"; }
+};
+
+TEST(ProblemSampling, DefaultIsUniformInTheBoundsAndReproducible) {
+  const Problem problem = Minimal{};
+  Engine a = make_engine(3);
+  Engine b = make_engine(3);
+  for (int i = 0; i < 100; ++i) {
+    const Vector x = problem.sample_initial(a);
+    ASSERT_TRUE((x.array() >= 0.0).all() && (x.array() < 1.0).all());
+    EXPECT_EQ(x, problem.sample_initial(b));
+  }
+}
+
+TEST(ProblemSampling, TheProblemsOwnSamplerIsUsedAndChecked) {
+  Engine engine = make_engine(1);
+  EXPECT_EQ(Problem(WithSampler{}).sample_initial(engine), Vector::Constant(2, 0.25));
+  EXPECT_THAT([&] { Problem(SamplerOutOfBounds{}).sample_initial(engine); },
+              ThrowsMessage<InvalidArgument>(HasSubstr(
+                  "problem 'wild': sample_initial returned a genome outside the bounds")));
+}
+
+}  // namespace
+}  // namespace moshape

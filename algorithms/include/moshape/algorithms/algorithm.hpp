@@ -28,6 +28,14 @@ struct RunLimits {
   void validate() const;                 // throws InvalidArgument(validation_error())
 };
 
+// What local refinement (refinement.hpp) did, summed over its rounds.
+struct RefinementReport {
+  std::size_t evaluations = 0;  // problem evaluations used by refinement
+  std::size_t members = 0;      // member refinements started
+  std::size_t improved = 0;     // of which found a better scalarised value
+  std::size_t nonfinite = 0;    // of which were ended by a NaN or infinite objective
+};
+
 // Statistics of one generation's population (NSGA-II) or archive (SPEA2), of RAW objectives.
 struct GenerationStats {
   std::size_t generation = 0;   // 0 = the initial population
@@ -35,6 +43,9 @@ struct GenerationStats {
   double hypervolume = 0.0;     // of the raw objectives w.r.t. RunLimits::reference_point
   std::size_t front_size = 0;   // raw non-dominated members
   double seconds = 0.0;         // wall time since the run started
+  // Refinement so far (its evaluations are included in `evaluations`).
+  std::size_t refinement_evaluations = 0;
+  std::size_t refinement_nonfinite = 0;  // member refinements ended by NaN / infinity
 };
 
 // Called once per generation, generation 0 included, from the thread that called run().
@@ -46,6 +57,7 @@ struct RunResult {
   std::vector<SampleMatrix> behaviours{};  // their behaviours
   std::size_t evaluations = 0;             // used by the run
   std::size_t generations = 0;             // completed after generation 0
+  RefinementReport refinement{};           // included in `evaluations`
 };
 
 class Algorithm {

@@ -5,10 +5,12 @@
 // on the shaped objectives.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <moshape/algorithms/algorithm.hpp>
+#include <moshape/algorithms/refinement.hpp>
 #include <moshape/algorithms/variation.hpp>
 
 namespace moshape {
@@ -17,6 +19,9 @@ struct Nsga2Settings {
   std::size_t population = 100;   // even, >= 4
   std::size_t threads = 1;        // evaluation threads; 0 = every hardware thread
   VariationSettings variation{};  // default: SBX (0.9, 20) + polynomial mutation (1/n, 20)
+  // Memetic run: every `every` (>= 1) generations, the non-dominated members of parents +
+  // offspring are refined and the improved points join them before survival.
+  std::optional<RefinementSettings> refinement = std::nullopt;
 
   std::string validation_error() const;  // empty when valid
   void validate() const;                 // throws InvalidArgument(validation_error())

@@ -5,10 +5,12 @@
 // objectives.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <moshape/algorithms/algorithm.hpp>
+#include <moshape/algorithms/refinement.hpp>
 #include <moshape/algorithms/variation.hpp>
 
 namespace moshape {
@@ -18,6 +20,9 @@ struct Spea2Settings {
   std::size_t archive = 0;        // archive size; 0 = population
   std::size_t threads = 1;        // evaluation threads; 0 = every hardware thread
   VariationSettings variation{};  // default: SBX (0.9, 20) + polynomial mutation (1/n, 20)
+  // Memetic run: every `every` (>= 1) generations, the non-dominated members of offspring +
+  // archive are refined and the improved points join them before environmental selection.
+  std::optional<RefinementSettings> refinement = std::nullopt;
 
   std::size_t archive_size() const { return archive == 0 ? population : archive; }
   std::string validation_error() const;  // empty when valid

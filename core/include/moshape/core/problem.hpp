@@ -9,6 +9,7 @@
 //   std::string name() const;                       // default: "unnamed problem"
 //   std::vector<std::string> objective_names() const;  // default: f1, f2, ...
 //   bool thread_safe() const;                       // default: true
+//   Vector sample_initial(Engine& engine) const;    // default: uniform in the bounds
 // Problem checks the shapes at construction and at every evaluate() call, so a faulty user type
 // fails early with a message naming it.
 
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/core/random.hpp>
 #include <moshape/core/types.hpp>
 
 namespace moshape {
@@ -53,6 +55,10 @@ concept HasObjectiveNames = requires(const T& p) {
   { p.objective_names() } -> std::convertible_to<std::vector<std::string>>;
 };
 template <class T>
+concept HasInitialSampler = requires(const T& p, Engine& engine) {
+  { p.sample_initial(engine) } -> std::convertible_to<Vector>;
+};
+template <class T>
 concept HasThreadSafety = requires(const T& p) {
   { p.thread_safe() } -> std::convertible_to<bool>;
 };
@@ -66,7 +72,11 @@ struct ProblemInterface {
   virtual std::string name() const = 0;
   virtual std::vector<std::string> objective_names() const = 0;
   virtual bool thread_safe() const = 0;
+  virtual Vector sample_initial(Engine& engine, const Bounds& bounds) const = 0;
 };
+
+// Uniform in the box: the initial genome of a problem that does not say otherwise.
+Vector sample_uniform_in_bounds(Engine& engine, const Bounds& bounds);
 
 template <ProblemType T>
 struct ProblemModel final : ProblemInterface {
@@ -101,6 +111,13 @@ struct ProblemModel final : ProblemInterface {
       return true;
     }
   }
+  Vector sample_initial(Engine& engine, const Bounds& bounds) const override {
+    if constexpr (HasInitialSampler<T>) {
+      return problem.sample_initial(engine);
+    } else {
+      return sample_uniform_in_bounds(engine, bounds);
+    }
+  }
   T problem;
 };
 }  // namespace detail
@@ -130,6 +147,10 @@ class Problem {
 
   // Evaluates x (checked against the dimension) and checks the returned shapes.
   Evaluation evaluate(const Vector& x) const;
+
+  // A genome for an initial population: the problem's own sampler (e.g. a policy network's
+  // initialisation) or uniform in the bounds; checked against the dimension and the bounds.
+  Vector sample_initial(Engine& engine) const;
 
   // The held object when it is of type T, else nullptr.
   template <class T>
