@@ -46,8 +46,9 @@ std::vector<std::size_t> tournament_winners(const CrowdedRanking& ranking, Engin
 }  // namespace
 
 std::string Nsga2Settings::validation_error() const {
-  if (population < 4 || population % 2 != 0) {
-    return detail::invalid_field("nsga2", "population", population, "an even number >= 4");
+  // Odd sizes are fine (the paper's Table 1 uses 75): the last pair's second child is dropped.
+  if (population < 4) {
+    return detail::invalid_field("nsga2", "population", population, "a number >= 4");
   }
   return detail::in_run_refinement_error("nsga2", refinement);
 }

@@ -80,6 +80,17 @@ TEST(Nsga2, SameSeedSameResultAndLogDifferentSeedDifferentResult) {
   EXPECT_NE(first.rows, other.rows);
 }
 
+TEST(Nsga2, OddPopulationKeepsItsSizeEveryGeneration) {
+  const Problem problem = ZdtProblem(ZdtFunction::zdt1);
+  IdentityShaper shaper;
+  ObserverLog log;
+  const RunResult result =
+      Nsga2(Nsga2Settings{.population = 75}).run(problem, shaper, zdt_limits(6), 3, log.observer());
+  EXPECT_EQ(result.genomes.size(), 75u);
+  EXPECT_EQ(result.evaluations, 75u * 7u);
+  EXPECT_EQ(log.rows.back().evaluations, 75u * 7u);
+}
+
 TEST(Nsga2, OneAndTwoThreadsGiveIdenticalRuns) {
   const Problem problem = DtlzProblem(2, 3);
   IdentityShaper shaper;

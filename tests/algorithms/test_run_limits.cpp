@@ -29,17 +29,16 @@ TEST(RunLimits, ReferencePointMustBeFinite) {
                                     "finite value"));
 }
 
-TEST(AlgorithmSettings, Nsga2PopulationMustBeEvenAndAtLeastFour) {
-  EXPECT_EQ((Nsga2Settings{.population = 3}).validation_error(),
-            "nsga2: population = 3 is invalid; expected an even number >= 4");
+TEST(AlgorithmSettings, Nsga2PopulationMustBeAtLeastFour) {
   EXPECT_EQ((Nsga2Settings{.population = 2}).validation_error(),
-            "nsga2: population = 2 is invalid; expected an even number >= 4");
+            "nsga2: population = 2 is invalid; expected a number >= 4");
   EXPECT_EQ(Nsga2Settings{}.validation_error(), "");
+  EXPECT_EQ((Nsga2Settings{.population = 75}).validation_error(), "");  // the paper's size
   try {
-    Nsga2(Nsga2Settings{.population = 7});
+    Nsga2(Nsga2Settings{.population = 3});
     FAIL();
   } catch (const InvalidArgument& error) {
-    EXPECT_STREQ(error.what(), "nsga2: population = 7 is invalid; expected an even number >= 4");
+    EXPECT_STREQ(error.what(), "nsga2: population = 3 is invalid; expected a number >= 4");
   }
 }
 

@@ -16,7 +16,7 @@
 namespace moshape {
 
 struct Nsga2Settings {
-  std::size_t population = 100;   // even, >= 4
+  std::size_t population = 100;   // >= 4 (odd sizes allowed)
   std::size_t threads = 1;        // evaluation threads; 0 = every hardware thread
   VariationSettings variation{};  // default: SBX (0.9, 20) + polynomial mutation (1/n, 20)
   // Memetic run: every `every` (>= 1) generations, the non-dominated members of parents +
