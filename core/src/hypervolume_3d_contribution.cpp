@@ -8,8 +8,11 @@
 // point of S above p.z then updates the section in O(1) amortised, except points p dominates,
 // which are inserted into the staircase (they are rare: each one leaves S right after).
 
+#include <emmintrin.h>
+
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 
 #include "hypervolume_detail.hpp"
 
@@ -160,16 +163,92 @@ namespace {
 void list_dominated(const OrderedSet3d& set, std::size_t from, double px, double py,
                     std::vector<std::uint32_t>& out) {
   const auto& bz = set.by_z;
-  for (std::size_t j = from; j < bz.size(); ++j) {
-    if (bz.x[j] >= px && bz.y[j] >= py) out.push_back(static_cast<std::uint32_t>(j));
+  const std::size_t n = bz.size();
+  const double* xs = bz.x.data();
+  const double* ys = bz.y.data();
+  const __m128d vpx = _mm_set1_pd(px);
+  const __m128d vpy = _mm_set1_pd(py);
+  std::size_t j = from;
+  // Two at a time: such points are rare.
+  for (; j + 2 <= n; j += 2) {
+    const __m128d hit = _mm_and_pd(_mm_cmpge_pd(_mm_loadu_pd(xs + j), vpx),
+                                   _mm_cmpge_pd(_mm_loadu_pd(ys + j), vpy));
+    const int bits = _mm_movemask_pd(hit);
+    if ((bits & 1) != 0) out.push_back(static_cast<std::uint32_t>(j));
+    if ((bits & 2) != 0) out.push_back(static_cast<std::uint32_t>(j + 1));
   }
+  if (j < n && xs[j] >= px && ys[j] >= py) out.push_back(static_cast<std::uint32_t>(j));
 }
 
 }  // namespace
 
-Contribution3d contribution_3d(const double* p, const OrderedSet3d& set, std::uint32_t skip,
-                               const double* reference, ContributionWorkspace& work,
-                               std::vector<std::uint32_t>* dominated_by_p) {
+namespace {
+
+// Branch-free binary searches: the number of values < key (lower) or <= key (upper).
+inline std::size_t count_below(const double* values, std::size_t n, double key) {
+  const double* base = values;
+  while (n > 1) {
+    const std::size_t half = n / 2;
+    base = base[half - 1] < key ? base + half : base;
+    n -= half;
+  }
+  return static_cast<std::size_t>(base - values) + (n == 1 && *base < key ? 1 : 0);
+}
+
+inline std::size_t count_at_most(const double* values, std::size_t n, double key) {
+  const double* base = values;
+  while (n > 1) {
+    const std::size_t half = n / 2;
+    base = base[half - 1] <= key ? base + half : base;
+    n -= half;
+  }
+  return static_cast<std::size_t>(base - values) + (n == 1 && *base <= key ? 1 : 0);
+}
+
+// Base section, first part: the lowest y of the points at or below p.z left of p (x <= px), the
+// first `left` entries in x order. Returns it (capped by ylim); p is weakly dominated when it is
+// <= py.
+template <bool kSkip>
+double lowest_left_y(const double* ys, const double* zs, const std::uint32_t* ids, std::size_t left,
+                     double pz, std::uint32_t skip, double ylim) {
+  if constexpr (kSkip) {
+    for (std::size_t i = 0; i < left; ++i) {
+      if (zs[i] > pz || ids[i] == skip) continue;
+      ylim = std::min(ylim, ys[i]);
+    }
+    return ylim;
+  } else {
+    static_cast<void>(ids);
+    static_cast<void>(skip);
+    // Branch-free, two entries at a time: entries above p.z count as +inf.
+    const __m128d vz = _mm_set1_pd(pz);
+    const __m128d inf = _mm_set1_pd(std::numeric_limits<double>::infinity());
+    __m128d low0 = _mm_set1_pd(ylim);
+    __m128d low1 = low0;
+    std::size_t i = 0;
+    for (; i + 4 <= left; i += 4) {
+      const __m128d m0 = _mm_cmple_pd(_mm_loadu_pd(zs + i), vz);
+      const __m128d m1 = _mm_cmple_pd(_mm_loadu_pd(zs + i + 2), vz);
+      const __m128d y0 = _mm_or_pd(_mm_and_pd(m0, _mm_loadu_pd(ys + i)), _mm_andnot_pd(m0, inf));
+      const __m128d y1 =
+          _mm_or_pd(_mm_and_pd(m1, _mm_loadu_pd(ys + i + 2)), _mm_andnot_pd(m1, inf));
+      low0 = _mm_min_pd(low0, y0);
+      low1 = _mm_min_pd(low1, y1);
+    }
+    low0 = _mm_min_pd(low0, low1);
+    low0 = _mm_min_sd(low0, _mm_unpackhi_pd(low0, low0));
+    double result = _mm_cvtsd_f64(low0);
+    for (; i < left; ++i) {
+      if (zs[i] <= pz) result = std::min(result, ys[i]);
+    }
+    return result;
+  }
+}
+
+template <bool kSkip>
+Contribution3d contribution_3d_impl(const double* p, const OrderedSet3d& set, std::uint32_t skip,
+                                    const double* reference, ContributionWorkspace& work,
+                                    std::vector<std::uint32_t>* dominated_by_p) {
   const double px = p[0];
   const double py = p[1];
   const double pz = p[2];
@@ -181,40 +260,59 @@ Contribution3d contribution_3d(const double* p, const OrderedSet3d& set, std::ui
   const std::uint32_t* ids = bx.id.data();
 
   // Base section: points at or below p.z, scanned in x order.
-  double ylim = reference[1];
-  std::size_t i = 0;
-  for (; i < n && xs[i] <= px; ++i) {
-    if (zs[i] > pz || ids[i] == skip) continue;
-    if (ys[i] <= py) return {0.0, true};
-    ylim = std::min(ylim, ys[i]);
-  }
+  std::size_t i = count_at_most(xs, n, px);
+  const double ylim = lowest_left_y<kSkip>(ys, zs, ids, i, pz, skip, reference[1]);
+  if (ylim <= py) return {0.0, true};
+  work.x_rank = i;
   work.steps.clear();
   double xlim = reference[0];
   double lowest_y = ylim;
   std::vector<Step>& steps = work.steps;
-  for (; i < n; ++i) {
-    if (zs[i] > pz || ids[i] == skip) continue;
-    const double y = ys[i];
-    if (y <= py) {
-      xlim = xs[i];
-      break;
+  // The staircase: entries at or below p.z that lower the running lowest y, until one at or
+  // below p.y closes the section. Only those matter; pairs without one are skipped.
+  const __m128d vz = _mm_set1_pd(pz);
+  __m128d vlow = _mm_set1_pd(lowest_y);
+  bool closed = false;
+  while (!closed) {
+    if constexpr (!kSkip) {
+      while (i + 2 <= n) {
+        const __m128d hit = _mm_and_pd(_mm_cmple_pd(_mm_loadu_pd(zs + i), vz),
+                                       _mm_cmplt_pd(_mm_loadu_pd(ys + i), vlow));
+        if (_mm_movemask_pd(hit) != 0) break;
+        i += 2;
+      }
     }
-    if (y < lowest_y) {
-      steps.push_back({xs[i], y});
-      lowest_y = y;
+    const std::size_t stop = kSkip ? n : std::min(n, i + 2);
+    if (i >= stop) break;
+    for (; i < stop; ++i) {
+      if (zs[i] > pz || (kSkip && ids[i] == skip)) continue;
+      const double y = ys[i];
+      if (y <= py) {
+        xlim = xs[i];
+        closed = true;
+        break;
+      }
+      if (y < lowest_y) {
+        steps.push_back({xs[i], y});
+        lowest_y = y;
+      }
     }
+    vlow = _mm_set1_pd(lowest_y);
   }
   Section section(px, py, xlim, ylim, steps);
   section.compute_area();
 
-  // Sweep upwards through the points above p.z.
+  // Sweep upwards through the points above p.z. Only points inside the uncovered section's
+  // bounds (x < xlim and y < ylim) change it, and only points with x >= px and y >= py may be
+  // dominated by p: pairs with neither are skipped (the area is constant over them).
   const auto& bz = set.by_z;
   const double* zz = bz.z.data();
   const double* zx = bz.x.data();
   const double* zy = bz.y.data();
   const std::uint32_t* zid = bz.id.data();
-  std::size_t j = static_cast<std::size_t>(std::lower_bound(zz, zz + n, pz) - zz);
-  if (dominated_by_p != nullptr) {
+  const bool listing = dominated_by_p != nullptr;
+  std::size_t j = count_below(zz, n, pz);
+  if (listing) {
     dominated_by_p->clear();
     for (; j < n && zz[j] == pz; ++j) {
       if (zx[j] >= px && zy[j] >= py && zid[j] != skip) {
@@ -222,35 +320,68 @@ Contribution3d contribution_3d(const double* p, const OrderedSet3d& set, std::ui
       }
     }
   } else {
-    j = static_cast<std::size_t>(std::upper_bound(zz + j, zz + n, pz) - zz);
+    j += count_at_most(zz + j, n - j, pz);
   }
+  work.z_rank = j;
+  const __m128d vpx = _mm_set1_pd(px);
+  const __m128d vpy = _mm_set1_pd(py);
+  // Without a list to fill, the second test never passes.
+  const __m128d list_mask = listing ? _mm_castsi128_pd(_mm_set1_epi32(-1)) : _mm_setzero_pd();
+  __m128d vxlim = _mm_set1_pd(section.xlim());
+  __m128d vylim = _mm_set1_pd(section.ylim());
   double volume = 0.0;
   double z_previous = pz;
-  for (; j < n; ++j) {
-    if (zid[j] == skip) continue;
-    const double z = zz[j];
-    volume += section.area() * (z - z_previous);
-    z_previous = z;
-    const double x = zx[j];
-    const double y = zy[j];
-    if (x <= px) {
-      if (y <= py) {
-        // The rest of p's box is covered; only the points p dominates remain to be listed
-        // (this one too if it equals p in x and y).
-        if (dominated_by_p != nullptr) list_dominated(set, j, px, py, *dominated_by_p);
-        return {volume, false};
-      }
-      if (x == px && dominated_by_p != nullptr) dominated_by_p->push_back(j);
-      if (y < section.ylim()) section.lower_ylim(y);
-    } else if (y <= py) {
-      if (y == py && dominated_by_p != nullptr) dominated_by_p->push_back(j);
-      if (x < section.xlim()) section.lower_xlim(x);
-    } else {
-      if (dominated_by_p != nullptr) dominated_by_p->push_back(j);
-      if (x < section.xlim() && y < section.ylim()) section.insert(x, y);
+  while (true) {
+    while (j + 2 <= n) {
+      const __m128d x2 = _mm_loadu_pd(zx + j);
+      const __m128d y2 = _mm_loadu_pd(zy + j);
+      const __m128d inner = _mm_and_pd(_mm_cmplt_pd(x2, vxlim), _mm_cmplt_pd(y2, vylim));
+      const __m128d above =
+          _mm_and_pd(_mm_and_pd(_mm_cmpge_pd(x2, vpx), _mm_cmpge_pd(y2, vpy)), list_mask);
+      if (_mm_movemask_pd(_mm_or_pd(inner, above)) != 0) break;
+      j += 2;
     }
+    const std::size_t stop = std::min(n, j + 2);
+    if (j >= stop) break;
+    for (; j < stop; ++j) {
+      if (kSkip && zid[j] == skip) continue;
+      const double x = zx[j];
+      const double y = zy[j];
+      const bool inner = x < section.xlim() && y < section.ylim();
+      if (!inner && !(listing && x >= px && y >= py)) continue;
+      const double z = zz[j];
+      volume += section.area() * (z - z_previous);
+      z_previous = z;
+      if (x <= px) {
+        if (y <= py) {
+          // The rest of p's box is covered; only the points p dominates remain to be listed
+          // (this one too if it equals p in x and y).
+          if (listing) list_dominated(set, j, px, py, *dominated_by_p);
+          return {volume, false};
+        }
+        if (x == px && listing) dominated_by_p->push_back(static_cast<std::uint32_t>(j));
+        if (y < section.ylim()) section.lower_ylim(y);
+      } else if (y <= py) {
+        if (y == py && listing) dominated_by_p->push_back(static_cast<std::uint32_t>(j));
+        if (x < section.xlim()) section.lower_xlim(x);
+      } else {
+        if (listing) dominated_by_p->push_back(static_cast<std::uint32_t>(j));
+        if (inner) section.insert(x, y);
+      }
+    }
+    vxlim = _mm_set1_pd(section.xlim());
+    vylim = _mm_set1_pd(section.ylim());
   }
   return {volume + section.area() * (reference[2] - z_previous), false};
+}
+
+}  // namespace
+
+Contribution3d contribution_3d(const double* p, const OrderedSet3d& set, std::uint32_t skip,
+                               const double* reference, ContributionWorkspace& work,
+                               std::vector<std::uint32_t>* dominated_by_p) {
+  return skip == kNoId ? contribution_3d_impl<false>(p, set, skip, reference, work, dominated_by_p)
+                       : contribution_3d_impl<true>(p, set, skip, reference, work, dominated_by_p);
 }
 
 }  // namespace moshape::hv_detail

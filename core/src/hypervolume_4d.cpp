@@ -11,58 +11,79 @@
 namespace moshape::hv_detail {
 namespace {
 
-// Removes the entries at `removed` (ascending) by sliding the gaps shut.
-void erase_sorted_indices(OrderedSet3d::Column& c, const std::vector<std::uint32_t>& removed) {
-  if (removed.empty()) return;
-  const std::size_t n = c.size();
-  std::size_t out = removed[0];
-  for (std::size_t t = 0; t < removed.size(); ++t) {
-    const std::size_t begin = removed[t] + 1;
-    const std::size_t end = t + 1 < removed.size() ? removed[t + 1] : n;
-    if (begin < end) {
-      std::copy(c.x.begin() + begin, c.x.begin() + end, c.x.begin() + out);
-      std::copy(c.y.begin() + begin, c.y.begin() + end, c.y.begin() + out);
-      std::copy(c.z.begin() + begin, c.z.begin() + end, c.z.begin() + out);
-      std::copy(c.id.begin() + begin, c.id.begin() + end, c.id.begin() + out);
-      out += end - begin;
+// Rewrites `values` (old size n) without the entries at `removed` (k >= 1, ascending) and with
+// `value` inserted before old index `at`, in one pass of block moves.
+template <class T>
+void erase_and_insert(std::vector<T>& values, const std::uint32_t* removed, std::size_t k,
+                      std::size_t at, T value) {
+  const std::size_t n = values.size();
+  T* v = values.data();
+  std::size_t out = 0;
+  std::size_t in = 0;
+  std::size_t t = 0;
+  if (at <= removed[0]) {
+    // Open the slot by moving [at, removed[0]) one to the right over the first removed entry.
+    std::copy_backward(v + at, v + removed[0], v + removed[0] + 1);
+    v[at] = value;
+    out = removed[0] + 1;
+    in = removed[0] + 1;
+    t = 1;
+  } else {
+    out = removed[0];
+    in = removed[0] + 1;
+    t = 1;
+    // Entries before the insertion point: one removal already happened, so `out` < `in`.
+    for (; t < k && removed[t] < at; ++t) {
+      std::copy(v + in, v + removed[t], v + out);
+      out += removed[t] - in;
+      in = removed[t] + 1;
     }
+    std::copy(v + in, v + at, v + out);
+    out += at - in;
+    in = at;
+    v[out++] = value;
   }
-  c.x.resize(out);
-  c.y.resize(out);
-  c.z.resize(out);
-  c.id.resize(out);
+  for (; t < k; ++t) {
+    std::copy(v + in, v + removed[t], v + out);
+    out += removed[t] - in;
+    in = removed[t] + 1;
+  }
+  std::copy(v + in, v + n, v + out);
+  values.resize(out + (n - in));
+}
+
+void erase_and_insert(OrderedSet3d::Column& c, const std::vector<std::uint32_t>& removed,
+                      std::size_t at, const double* p, std::uint32_t id) {
+  if (removed.empty()) {
+    c.insert(at, p[0], p[1], p[2], id);
+    return;
+  }
+  const std::size_t k = removed.size();
+  erase_and_insert(c.x, removed.data(), k, at, p[0]);
+  erase_and_insert(c.y, removed.data(), k, at, p[1]);
+  erase_and_insert(c.z, removed.data(), k, at, p[2]);
+  erase_and_insert(c.id, removed.data(), k, at, id);
 }
 
 // Adds p (not weakly dominated by S, id `id`) to S and drops the points of S it weakly
-// dominates, given by their by_z indices.
+// dominates, given by their by_z indices; p goes before old index at_x in by_x, at_z in by_z.
 void insert_into_front(const double* p, std::uint32_t id, OrderedSet3d& set,
-                       std::vector<std::uint32_t>& removed) {
-  const double px = p[0];
-  const double py = p[1];
-  const double pz = p[2];
+                       std::vector<std::uint32_t>& removed, std::vector<std::uint32_t>& removed_x,
+                       std::size_t at_x, std::size_t at_z) {
   auto& bx = set.by_x;
   auto& bz = set.by_z;
-  if (!removed.empty()) {
-    erase_sorted_indices(bz, removed);
-    // The same points in x order: find each by its x and id (ids are unique).
-    for (std::uint32_t& r : removed)
-      r = 0;
-    std::size_t count = 0;
-    for (std::size_t j = static_cast<std::size_t>(std::lower_bound(bx.x.begin(), bx.x.end(), px) -
-                                                  bx.x.begin());
-         j < bx.size(); ++j) {
-      if (bx.y[j] >= py && bx.z[j] >= pz) removed[count++] = static_cast<std::uint32_t>(j);
-      if (count == removed.size()) break;
-    }
-    removed.resize(count);
-    erase_sorted_indices(bx, removed);
+  // The same points in x order: each by a binary search on its x, then its id (ids are unique).
+  removed_x.clear();
+  for (const std::uint32_t r : removed) {
+    auto j = static_cast<std::size_t>(std::lower_bound(bx.x.begin(), bx.x.end(), bz.x[r]) -
+                                      bx.x.begin());
+    while (bx.id[j] != bz.id[r])
+      ++j;
+    removed_x.push_back(static_cast<std::uint32_t>(j));
   }
-  const auto at_x =
-      static_cast<std::size_t>(std::upper_bound(bx.x.begin(), bx.x.end(), px) - bx.x.begin());
-  bx.insert(at_x, px, py, pz, id);
-  const auto at_z =
-      static_cast<std::size_t>(std::upper_bound(bz.z.begin(), bz.z.end(), pz) - bz.z.begin());
-  bz.insert(at_z, px, py, pz, id);
+  std::sort(removed_x.begin(), removed_x.end());
+  erase_and_insert(bx, removed_x, at_x, p, id);
+  erase_and_insert(bz, removed, at_z, p, id);
 }
 
 }  // namespace
@@ -80,7 +101,8 @@ double hv_4d_presorted(PointsView points, const double* reference, Hv4dWorkspace
         contribution_3d(p, set, kNoId, reference, work.contribution, &work.removed);
     if (!c.dominated) {
       volume_3d += c.volume;
-      insert_into_front(p, static_cast<std::uint32_t>(k), set, work.removed);
+      insert_into_front(p, static_cast<std::uint32_t>(k), set, work.removed, work.removed_x,
+                        work.contribution.x_rank, work.contribution.z_rank);
     }
     const double w_next = k + 1 < n ? points[k + 1][3] : reference[3];
     volume += volume_3d * (w_next - p[3]);
@@ -89,21 +111,28 @@ double hv_4d_presorted(PointsView points, const double* reference, Hv4dWorkspace
 }
 
 double hv_4d(PointsView points, const double* reference) {
-  std::vector<Sweep3dWorkspace::KeyIndex> by_w, scratch;
-  by_w.reserve(points.size);
+  // Buffers persist between calls (per thread), as in the 2-D and 3-D sweeps.
+  struct Buffers {
+    std::vector<Sweep3dWorkspace::KeyIndex> by_w, scratch;
+    std::vector<double> sorted;
+    Hv4dWorkspace work;
+  };
+  thread_local Buffers buffers;
+  auto& by_w = buffers.by_w;
+  by_w.clear();
   for (std::size_t i = 0; i < points.size; ++i) {
     if (is_inside(points[i], reference, 4)) {
       by_w.push_back({order_key(points[i][3]), static_cast<std::uint32_t>(i)});
     }
   }
-  radix_sort(by_w, scratch);
-  std::vector<double> sorted(by_w.size() * 4);
+  radix_sort(by_w, buffers.scratch);
+  auto& sorted = buffers.sorted;
+  sorted.resize(by_w.size() * 4);
   for (std::size_t k = 0; k < by_w.size(); ++k) {
     const double* p = points[by_w[k].index];
     std::copy(p, p + 4, sorted.data() + 4 * k);
   }
-  Hv4dWorkspace work;
-  return hv_4d_presorted({sorted.data(), by_w.size(), 4}, reference, work);
+  return hv_4d_presorted({sorted.data(), by_w.size(), 4}, reference, buffers.work);
 }
 
 }  // namespace moshape::hv_detail

@@ -164,6 +164,9 @@ struct ContributionWorkspace {
     double x, y;
   };
   std::vector<Step> steps;
+  // After a call that found p not dominated: how many points of the set have x <= p.x, and
+  // z <= p.z (where p would be inserted in by_x and by_z).
+  std::size_t x_rank = 0, z_rank = 0;
 };
 
 struct Contribution3d {
@@ -183,7 +186,7 @@ Contribution3d contribution_3d(const double* p, const OrderedSet3d& set, std::ui
 struct Hv4dWorkspace {
   OrderedSet3d set;
   ContributionWorkspace contribution;
-  std::vector<std::uint32_t> removed;
+  std::vector<std::uint32_t> removed, removed_x;  // by_z / by_x indices of dominated points
 };
 
 // 4-D volume of inside points sorted by ascending fourth coordinate.

@@ -6,9 +6,14 @@
 // set is filtered while it is built, in one pass over that front. Below the top level the
 // recursion stops at the fast 4-D, 3-D and 2-D kernels.
 
+#include <emmintrin.h>
+
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <numeric>
 #include <vector>
 
@@ -47,27 +52,44 @@ inline bool weakly_dominates(const double* q, const double* p, std::size_t count
 }
 
 // Whether some row i in [begin, end) of the x, y, z columns (each `stride` long) is <= v
-// (any_at_most) or >= v (any_at_least) in all three: branch-free scans of the few kept rows.
-inline bool any_at_most(const double* columns, std::size_t stride, std::size_t begin,
-                        std::size_t end, const double* v) {
+// (any_at_most) or >= v (any_at_least) in all three: branch-free scans of the few kept rows,
+// two rows at a time.
+template <bool kAtMost>
+inline bool any_row_beyond(const double* columns, std::size_t stride, std::size_t begin,
+                           std::size_t end, const double* v) {
   const double* cx = columns;
   const double* cy = columns + stride;
   const double* cz = columns + 2 * stride;
-  bool hit = false;
-  for (std::size_t i = begin; i < end; ++i)
-    hit |= (cx[i] <= v[0]) & (cy[i] <= v[1]) & (cz[i] <= v[2]);
-  return hit;
+  const __m128d vx = _mm_set1_pd(v[0]);
+  const __m128d vy = _mm_set1_pd(v[1]);
+  const __m128d vz = _mm_set1_pd(v[2]);
+  const auto test = [](__m128d a, __m128d b) {
+    return kAtMost ? _mm_cmple_pd(a, b) : _mm_cmpge_pd(a, b);
+  };
+  __m128d hit = _mm_setzero_pd();
+  std::size_t i = begin;
+  for (; i + 2 <= end; i += 2) {
+    const __m128d all =
+        _mm_and_pd(_mm_and_pd(test(_mm_loadu_pd(cx + i), vx), test(_mm_loadu_pd(cy + i), vy)),
+                   test(_mm_loadu_pd(cz + i), vz));
+    hit = _mm_or_pd(hit, all);
+  }
+  if (_mm_movemask_pd(hit) != 0) return true;
+  if (i < end) {
+    return kAtMost ? cx[i] <= v[0] && cy[i] <= v[1] && cz[i] <= v[2]
+                   : cx[i] >= v[0] && cy[i] >= v[1] && cz[i] >= v[2];
+  }
+  return false;
+}
+
+inline bool any_at_most(const double* columns, std::size_t stride, std::size_t begin,
+                        std::size_t end, const double* v) {
+  return any_row_beyond<true>(columns, stride, begin, end, v);
 }
 
 inline bool any_at_least(const double* columns, std::size_t stride, std::size_t begin,
                          std::size_t end, const double* v) {
-  const double* cx = columns;
-  const double* cy = columns + stride;
-  const double* cz = columns + 2 * stride;
-  bool hit = false;
-  for (std::size_t i = begin; i < end; ++i)
-    hit |= (cx[i] >= v[0]) & (cy[i] >= v[1]) & (cz[i] >= v[2]);
-  return hit;
+  return any_row_beyond<false>(columns, stride, begin, end, v);
 }
 
 }  // namespace
@@ -230,21 +252,41 @@ WfgSolver::LimitSet WfgSolver::limit_set_of(const double* p, std::size_t runtime
   std::uint8_t* dominated = here.dominated.data();
   double* columns = here.columns.data();
   const std::size_t stride = here.masks.size();
+  const __m128d p01 = kDim == 4 ? _mm_loadu_pd(p) : _mm_setzero_pd();
+  const __m128d p23 = kDim == 4 ? _mm_loadu_pd(p + 2) : _mm_setzero_pd();
   std::size_t count = 0;
   std::size_t hint = 0;  // the row that dominated the previous candidate
   std::size_t tie = 0;   // the first kept row tied with the last one in the last coordinate
+  // With four values: per pair of x, y, z, the lowest remaining value among the kept rows equal
+  // to p in that pair (index: the remaining coordinate).
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  std::array<double, 3> lowest_given_two = {kNone, kNone, kNone};
   for (std::size_t j = 0; j < front_size; ++j) {
     const double* q = front + j * dim;
     double* v = kept + count * dim;
     std::uint64_t mask = 0;
     bool p_dominates_q = true;
     std::size_t clipped = 0;
-    for (std::size_t c = 0; c < dim; ++c) {
-      const bool clip = q[c] <= p[c];
-      v[c] = clip ? p[c] : q[c];
-      p_dominates_q = p_dominates_q && p[c] <= q[c];
-      clipped += clip ? 1 : 0;
-      if (clip && c < masked) mask |= std::uint64_t{1} << c;
+    if constexpr (kDim == 4) {
+      // max(q, p) is p where q <= p (the same value the clip below picks).
+      const __m128d q01 = _mm_loadu_pd(q);
+      const __m128d q23 = _mm_loadu_pd(q + 2);
+      _mm_storeu_pd(v, _mm_max_pd(q01, p01));
+      _mm_storeu_pd(v + 2, _mm_max_pd(q23, p23));
+      const auto clip_bits = static_cast<unsigned>(_mm_movemask_pd(_mm_cmple_pd(q01, p01)) |
+                                                   (_mm_movemask_pd(_mm_cmple_pd(q23, p23)) << 2));
+      p_dominates_q =
+          (_mm_movemask_pd(_mm_cmple_pd(p01, q01)) & _mm_movemask_pd(_mm_cmple_pd(p23, q23))) == 3;
+      clipped = static_cast<std::size_t>(std::popcount(clip_bits));
+      mask = clip_bits & 7U;
+    } else {
+      for (std::size_t c = 0; c < dim; ++c) {
+        const bool clip = q[c] <= p[c];
+        v[c] = clip ? p[c] : q[c];
+        p_dominates_q = p_dominates_q && p[c] <= q[c];
+        clipped += clip ? 1 : 0;
+        if (clip && c < masked) mask |= std::uint64_t{1} << c;
+      }
     }
     // A clipped row equal to p: a front row weakly dominates p, which then adds nothing.
     if (clipped == dim) return {0, true};
@@ -254,7 +296,21 @@ WfgSolver::LimitSet WfgSolver::limit_set_of(const double* p, std::size_t runtime
     };
     bool is_dominated = false;
     if constexpr (kDim == 4) {
-      is_dominated = any_at_most(columns, stride, 0, count, v);
+      // v equal to p in two of x, y, z: only kept rows equal to p in the same two can dominate
+      // it (kept rows are >= p), so the lowest third value among those decides.
+      switch (mask & 7U) {
+        case 3:
+          is_dominated = lowest_given_two[2] <= v[2];
+          break;
+        case 5:
+          is_dominated = lowest_given_two[1] <= v[1];
+          break;
+        case 6:
+          is_dominated = lowest_given_two[0] <= v[0];
+          break;
+        default:
+          is_dominated = any_at_most(columns, stride, 0, count, v);
+      }
     } else {
       if (hint < count && dominates_v(hint)) continue;
       for (std::size_t i = 0; i < count; ++i) {
@@ -290,6 +346,10 @@ WfgSolver::LimitSet WfgSolver::limit_set_of(const double* p, std::size_t runtime
     if constexpr (kDim == 4) {
       for (std::size_t c = 0; c < 3; ++c)
         columns[c * stride + write] = v[c];
+      // A row v drops is weakly dominated by v, which then has its bits: the minima stay exact.
+      if ((mask & 3U) == 3U) lowest_given_two[2] = std::min(lowest_given_two[2], v[2]);
+      if ((mask & 5U) == 5U) lowest_given_two[1] = std::min(lowest_given_two[1], v[1]);
+      if ((mask & 6U) == 6U) lowest_given_two[0] = std::min(lowest_given_two[0], v[0]);
     }
     count = write + 1;
     // v equals p but for its last coordinate: it weakly dominates every later candidate, and

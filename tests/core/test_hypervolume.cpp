@@ -201,6 +201,53 @@ TEST(Hypervolume, WfgLimitSetFilterHandlesTiesAndDuplicates) {
   }
 }
 
+TEST(Hypervolume, FourDimensionalKernelHandlesLargeTiedSetsWithDuplicates) {
+  // Hundreds of grid points (equal x, y or z values, runs of duplicates, points on and beyond
+  // the reference): the vectorised scans skip pairs of entries and the front update drops
+  // several points at once, before, after and around the insertion position.
+  Engine engine = make_engine(77);
+  for (int trial = 0; trial < 12; ++trial) {
+    ObjectiveMatrix points =
+        trial % 2 == 0 ? grid_points(engine, 400, 4) : uniform_points(engine, 400, 4);
+    for (Eigen::Index i = 0; i < 40; ++i)
+      points.row(399 - i) = points.row(i);  // exact duplicates
+    const Vector reference = filled(4, 1.0);
+    expect_close(hypervolume(points, reference, Algo::hv4d),
+                 hypervolume(points, reference, Algo::wfg), 1e-12,
+                 "trial=" + std::to_string(trial));
+  }
+}
+
+TEST(Hypervolume, FiveObjectiveVolumeIsInvariantUnderObjectivePermutations) {
+  // Each permutation gives the WFG sweep other slices, limit sets and 4-D kernel inputs: rows
+  // equal to the new point in two of x, y, z (the constant-time test), ties and duplicates.
+  Engine engine = make_engine(91);
+  const std::vector<std::vector<Eigen::Index>> orders = {
+      {0, 1, 2, 3, 4}, {4, 3, 2, 1, 0}, {2, 0, 4, 1, 3}, {1, 4, 0, 3, 2}};
+  for (int kind = 0; kind < 3; ++kind) {
+    ObjectiveMatrix points = kind == 0   ? sphere_front_sample(300, 5, engine)
+                             : kind == 1 ? uniform_points(engine, 200, 5)
+                                         : grid_points(engine, 200, 5);
+    for (Eigen::Index i = 0; i < 10; ++i)
+      points.row(points.rows() - 1 - i) = points.row(i);
+    const Vector reference = filled(5, kind == 0 ? 1.1 : 1.0);
+    double first = 0.0;
+    for (std::size_t o = 0; o < orders.size(); ++o) {
+      ObjectiveMatrix permuted(points.rows(), 5);
+      for (Eigen::Index k = 0; k < 5; ++k)
+        permuted.col(k) = points.col(orders[o][static_cast<std::size_t>(k)]);
+      const double value = hypervolume(permuted, reference);
+      if (o == 0) {
+        first = value;
+        EXPECT_GT(value, 0.0);
+      } else {
+        expect_close(value, first, 1e-12,
+                     "kind=" + std::to_string(kind) + " order=" + std::to_string(o));
+      }
+    }
+  }
+}
+
 TEST(Hypervolume, FiveObjectiveSlicesAgreeWithFourDimensionalKernel) {
   // With a constant fifth objective the 5-D volume is the 4-D one times its extent.
   Engine engine = make_engine(5);
