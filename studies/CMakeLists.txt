@@ -9,7 +9,7 @@ target_include_directories(moshape_studies PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(moshape_studies
-  PUBLIC moshape::algorithms moshape::problems moshape::shaping PRIVATE yaml-cpp)
+  PUBLIC moshape::algorithms moshape::problems moshape::rover moshape::shaping PRIVATE yaml-cpp)
 moshape_set_warnings(moshape_studies)
 
 install(TARGETS moshape_studies EXPORT moshapeTargets

@@ -20,6 +20,9 @@ endforeach()
 file(GLOB MOSHAPE_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.cpp)
 foreach(source ${MOSHAPE_CLI_TESTS})
   moshape_add_test(${source} LIBS moshape_cli_lib)
+  get_filename_component(name ${source} NAME_WE)
+  target_compile_definitions(${name} PRIVATE
+    MOSHAPE_ROVER_SCENARIOS="${PROJECT_SOURCE_DIR}/problems/rover/scenarios")
 endforeach()
 
 file(GLOB MOSHAPE_SHAPING_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaping/test_*.cpp)

@@ -22,6 +22,7 @@ const std::map<std::string, Command>& commands() {
       {"generate", {run_generate, "write reproducible benchmark point sets"}},
       {"run", {run_run, "one optimisation run (problem x algorithm x shaping x seed)"}},
       {"shapers", {run_shapers, "list the fitness-shaping rules and their parameters"}},
+      {"render", {run_render, "picture of a rover scenario and a run's trajectories (PNG)"}},
   };
   return table;
 }

@@ -17,12 +17,14 @@ namespace moshape::cli {
 namespace {
 
 constexpr HypervolumeAlgorithm all_algorithms[] = {
-    HypervolumeAlgorithm::automatic, HypervolumeAlgorithm::sweep_2d, HypervolumeAlgorithm::sweep_3d,
-    HypervolumeAlgorithm::hv4d,      HypervolumeAlgorithm::wfg,      HypervolumeAlgorithm::brute_force};
+    HypervolumeAlgorithm::automatic, HypervolumeAlgorithm::sweep_2d,
+    HypervolumeAlgorithm::sweep_3d,  HypervolumeAlgorithm::hv4d,
+    HypervolumeAlgorithm::wfg,       HypervolumeAlgorithm::brute_force};
 
 std::string algorithm_names() {
   std::string names;
-  for (auto algorithm : all_algorithms) names += (names.empty() ? "" : ", ") + to_string(algorithm);
+  for (auto algorithm : all_algorithms)
+    names += (names.empty() ? "" : ", ") + to_string(algorithm);
   return names;
 }
 
@@ -53,11 +55,10 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
                                                   "print each point's exclusive contribution (one "
                                                   "line per point) instead of one value per set")(
       "algorithm", po::value<std::string>()->default_value("automatic"),
-      ("one of: " + algorithm_names()).c_str())(
-      "time", po::bool_switch(),
-      "print 'seconds: <s>' to stderr: computation only, "
-      "parsing excluded")("input", po::value<std::vector<std::string>>(),
-                          "point-set files ('-' = stdin)");
+      ("one of: " + algorithm_names()).c_str())("time", po::bool_switch(),
+                                                "print 'seconds: <s>' to stderr: computation only, "
+                                                "parsing excluded")(
+      "input", po::value<std::vector<std::string>>(), "point-set files ('-' = stdin)");
   const ParsedOptions parsed = parse_options(args, options, "input");
   if (parsed.help) {
     print_help(streams.out, "moshape hv -r \"R1 R2 ...\" [--maximise] [--time] [FILE...]",

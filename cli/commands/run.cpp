@@ -22,8 +22,12 @@ po::options_description run_options(const RunConfig& d) {
                         "start from this run.yaml (e.g. a previous run's); "
                         "flags given here override it")(
       "out", po::value<std::string>(), "output directory (required; must not hold a run)")(
+      "scenario", po::value<std::string>(),
+      "rover scenario YAML (moshape's or the paper authors' format); rover runs default to\n"
+      "the paper's Table 1: population 75, 10000 generations, policy mutation 0.75/0.5, no\n"
+      "crossover, and also write trajectories.csv")(
       "problem", po::value<std::string>()->default_value(d.problem),
-      "zdt1, zdt2, zdt3, zdt4, zdt6, dtlz1 ... dtlz7")(
+      "zdt1, zdt2, zdt3, zdt4, zdt6, dtlz1 ... dtlz7 (without --scenario)")(
       "objectives", po::value<std::size_t>()->default_value(d.objectives),
       "objectives of a DTLZ problem (0 = 3)")(
       "variables", po::value<std::size_t>()->default_value(d.variables),
@@ -37,7 +41,8 @@ po::options_description run_options(const RunConfig& d) {
                                              "generations after the initial population")(
       "evaluations", po::value<std::size_t>()->default_value(d.evaluations),
       "stop at this evaluation budget instead (then generations only limits if also given)")(
-      "crossover", po::value<std::string>()->default_value(d.crossover), "sbx or none")(
+      "crossover", po::value<std::string>()->default_value(d.crossover),
+      "sbx, none, or sbx-per-agent (rover: SBX on each rover's policy as a block)")(
       "crossover-probability", po::value<double>()->default_value(d.crossover_probability, "0.9"),
       "SBX: chance a pair is recombined")("crossover-eta",
                                           po::value<double>()->default_value(d.crossover_eta, "20"),
@@ -54,6 +59,11 @@ po::options_description run_options(const RunConfig& d) {
       "policy: noise half-width")(
       "shaping", po::value<std::string>()->default_value(d.shaping),
       "fitness-shaping rule spec, e.g. entropy-bonus:beta=0.05,k=5 (see `moshape shapers`)")(
+      "refine", po::value<std::string>(),
+      "NLopt refinement of front members: bobyqa:members=10,budget=200 (after the run) or\n"
+      "bobyqa:every=25,members=5,budget=100 (inside); algorithms bobyqa, sbplx, neldermead,\n"
+      "cobyla or any NLopt LN_*/LD_* name; parameters every, members, budget, rho, step,\n"
+      "objectives=raw|shaped; refinement evaluations count in the budget")(
       "plugin", po::value<std::vector<std::string>>(),
       "shared library adding shaping rules (repeatable)")(
       "seed", po::value<std::uint64_t>()->default_value(d.seed), "random seed")(
@@ -77,7 +87,9 @@ void apply_flags(const po::variables_map& v, RunConfig& config) {
   auto real = [&](const char* name, double& field) {
     if (given(name)) field = v[name].as<double>();
   };
+  text("scenario", config.scenario);
   text("problem", config.problem);
+  text("refine", config.refine);
   count("objectives", config.objectives);
   count("variables", config.variables);
   text("algorithm", config.algorithm);
@@ -139,22 +151,27 @@ int run_run(const std::vector<std::string>& args, Streams streams) {
   po::options_description options = run_options(RunConfig{});
   const ParsedOptions parsed = parse_options(args, options, "input");
   if (parsed.help) {
-    print_help(streams.out,
-               "moshape run --problem zdt1 --algorithm nsga2 --population 100 --generations 250 "
-               "--seed 1 --shaping none --threads 1 --out DIR",
-               "One optimisation run. Writes DIR/front.csv (final non-dominated set, raw\n"
-               "objectives in the problem's sense), DIR/genomes.csv (their decision vectors),\n"
-               "DIR/generations.csv (generation,evaluations,hypervolume,front_size,seconds) and\n"
-               "DIR/run.yaml (the resolved configuration: `--config DIR/run.yaml` reruns it).\n"
-               "Shows progress on stderr when it is a terminal.",
-               options);
+    print_help(
+        streams.out,
+        "moshape run --problem zdt1 --algorithm nsga2 --population 100 --generations 250 "
+        "--seed 1 --shaping none --threads 1 --out DIR",
+        "One optimisation run. Writes DIR/front.csv (final non-dominated set, raw\n"
+        "objectives in the problem's sense), DIR/genomes.csv (their decision vectors),\n"
+        "DIR/generations.csv (generation,evaluations,hypervolume,front_size,seconds) and\n"
+        "DIR/run.yaml (the resolved configuration: `--config DIR/run.yaml` reruns it),\n"
+        "and for rover scenarios DIR/trajectories.csv (member,step,rover,x,y of the front).\n"
+        "Shows progress on stderr when it is a terminal.",
+        options);
     return 0;
   }
   const po::variables_map& values = parsed.values;
   if (values.count("input")) throw Error("run takes no positional arguments (see --help)");
   if (values.count("out") == 0) throw Error("missing --out DIR: where the run's files go");
-  RunConfig config =
-      values.count("config") ? read_run_config(values["config"].as<std::string>()) : RunConfig{};
+  // A run.yaml holds everything; otherwise a rover scenario starts from the paper's settings.
+  RunConfig config = values.count("config") ? read_run_config(values["config"].as<std::string>())
+                     : values.count("scenario")
+                         ? RunConfig::rover_defaults(values["scenario"].as<std::string>())
+                         : RunConfig{};
   apply_flags(values, config);
   if (const std::string why = config.validation_error(); !why.empty()) throw Error(why);
 

@@ -11,8 +11,10 @@
 #include <ostream>
 
 #include <moshape/algorithms/nsga2.hpp>
+#include <moshape/algorithms/refinement.hpp>
 #include <moshape/algorithms/spea2.hpp>
 #include <moshape/core/errors.hpp>
+#include <moshape/problems/rover/rover.hpp>
 #include <moshape/problems/synthetic.hpp>
 
 namespace moshape {
@@ -30,13 +32,23 @@ std::string join(const std::vector<std::string>& items) {
 }
 
 const std::vector<std::string> algorithms = {"nsga2", "spea2"};
-const std::vector<std::string> crossovers = {"sbx", "none"};
+const std::vector<std::string> crossovers = {"sbx", "none", "sbx-per-agent"};
 const std::vector<std::string> mutations = {"polynomial", "policy"};
 
-VariationSettings variation_of(const RunConfig& config) {
+VariationSettings variation_of(const RunConfig& config, const Problem& problem) {
   VariationSettings variation;
   if (config.crossover == "none") {
     variation.crossover = nullptr;
+  } else if (config.crossover == "sbx-per-agent") {
+    const auto* rover = problem.extract<rover::RoverProblem>();
+    if (rover == nullptr) {
+      throw InvalidArgument("crossover = 'sbx-per-agent' needs a rover scenario (--scenario)");
+    }
+    std::vector<IndexRange> blocks;
+    for (const auto& [begin, end] : rover->agent_blocks())
+      blocks.push_back({begin, end});
+    variation.crossover = std::make_shared<BlockSbxCrossover>(
+        blocks, SbxSettings{config.crossover_probability, config.crossover_eta});
   } else {
     variation.crossover = std::make_shared<SbxCrossover>(
         SbxSettings{config.crossover_probability, config.crossover_eta});
@@ -103,7 +115,9 @@ Setter text_field(std::string RunConfig::*field) {
 
 const std::map<std::string, Setter>& setters() {
   static const std::map<std::string, Setter> table = {
+      {"scenario", text_field(&RunConfig::scenario)},
       {"problem", text_field(&RunConfig::problem)},
+      {"refine", text_field(&RunConfig::refine)},
       {"objectives", count_field(&RunConfig::objectives)},
       {"variables", count_field(&RunConfig::variables)},
       {"algorithm", text_field(&RunConfig::algorithm)},
@@ -156,11 +170,24 @@ std::vector<std::string> shortest(const std::vector<double>& values) {
 
 }  // namespace
 
+RunConfig RunConfig::rover_defaults(const std::string& scenario) {
+  RunConfig config;
+  config.scenario = scenario;
+  config.problem = "rover";
+  config.population = rover::rover_defaults.population;
+  config.generations = rover::rover_defaults.generations;
+  config.crossover = "none";
+  config.mutation = "policy";
+  config.mutation_rate = rover::rover_defaults.mutation_rate;
+  config.mutation_scale = rover::rover_defaults.mutation_scale;
+  return config;
+}
+
 std::string RunConfig::validation_error() const {
   const std::vector<std::string> problems = synthetic_problem_names();
   std::string lower = problem;
   std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
-  if (!one_of(lower, problems)) {
+  if (scenario.empty() && !one_of(lower, problems)) {
     return "problem = '" + problem + "' is unknown; expected one of: " + join(problems);
   }
   if (!one_of(algorithm, algorithms)) {
@@ -181,6 +208,13 @@ std::string RunConfig::validation_error() const {
            " is invalid; expected a value in [0, 1] (0 = 1/n)";
   }
   if (shaping.empty()) return "shaping is empty; expected a rule spec such as 'none'";
+  if (!refine.empty()) {
+    try {
+      parse_refinement_spec(refine);
+    } catch (const InvalidArgument& error) {
+      return std::string("refine: ") + error.what();
+    }
+  }
   for (double value : reference_point) {
     if (!std::isfinite(value)) return "reference_point has a non-finite value; expected numbers";
   }
@@ -195,6 +229,7 @@ void write_run_config(std::ostream& out, const RunConfig& config) {
   YAML::Emitter yaml;
   yaml << YAML::Comment("moshape run configuration: `moshape run --config run.yaml` repeats it");
   yaml << YAML::BeginMap;
+  yaml << YAML::Key << "scenario" << YAML::Value << config.scenario;
   yaml << YAML::Key << "problem" << YAML::Value << config.problem;
   yaml << YAML::Key << "objectives" << YAML::Value << config.objectives;
   yaml << YAML::Key << "variables" << YAML::Value << config.variables;
@@ -214,6 +249,7 @@ void write_run_config(std::ostream& out, const RunConfig& config) {
   yaml << YAML::Key << "mutation_rate" << YAML::Value << shortest(config.mutation_rate);
   yaml << YAML::Key << "mutation_scale" << YAML::Value << shortest(config.mutation_scale);
   yaml << YAML::Key << "shaping" << YAML::Value << config.shaping;
+  yaml << YAML::Key << "refine" << YAML::Value << config.refine;
   yaml << YAML::Key << "plugins" << YAML::Value << YAML::Flow << config.plugins;
   yaml << YAML::Key << "seed" << YAML::Value << config.seed;
   yaml << YAML::Key << "threads" << YAML::Value << config.threads;
@@ -255,23 +291,33 @@ RunConfig read_run_config(const std::string& path) {
 }
 
 Problem make_run_problem(const RunConfig& config) {
+  if (!config.scenario.empty()) {
+    return rover::RoverProblem(rover::load_rover_scenario(config.scenario));
+  }
   return make_synthetic_problem(config.problem, {config.objectives, config.variables});
 }
 
-std::unique_ptr<Algorithm> make_run_algorithm(const RunConfig& config, const Problem&) {
+std::unique_ptr<Algorithm> make_run_algorithm(const RunConfig& config, const Problem& problem) {
   config.validate();
+  std::optional<RefinementSettings> refinement;
+  if (!config.refine.empty()) {
+    RefinementSettings settings = parse_refinement_spec(config.refine);
+    if (settings.every > 0) refinement = settings;  // every = 0: refined after the run
+  }
   if (config.algorithm == "spea2") {
     Spea2Settings settings;
     settings.population = config.population;
     settings.archive = config.archive;
     settings.threads = config.threads;
-    settings.variation = variation_of(config);
+    settings.variation = variation_of(config, problem);
+    settings.refinement = refinement;
     return std::make_unique<Spea2>(settings);
   }
   Nsga2Settings settings;
   settings.population = config.population;
   settings.threads = config.threads;
-  settings.variation = variation_of(config);
+  settings.variation = variation_of(config, problem);
+  settings.refinement = refinement;
   return std::make_unique<Nsga2>(settings);
 }
 

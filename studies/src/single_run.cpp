@@ -1,11 +1,15 @@
 #include <moshape/studies/single_run.hpp>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 
+#include <moshape/algorithms/refinement.hpp>
 #include <moshape/core/errors.hpp>
+#include <moshape/core/hypervolume.hpp>
 #include <moshape/core/pareto.hpp>
+#include <moshape/problems/rover/rover.hpp>
 #include <moshape/problems/synthetic.hpp>
 #include <moshape/shaping/plugin.hpp>
 
@@ -77,12 +81,49 @@ void write_front(const fs::path& dir, const SingleRunOutcome& outcome) {
 void write_generations(const fs::path& dir, const std::vector<GenerationStats>& generations) {
   const fs::path path = dir / "generations.csv";
   std::ofstream out = open_for_writing(path);
-  out << "generation,evaluations,hypervolume,front_size,seconds\n";
+  out << "generation,evaluations,hypervolume,front_size,seconds,refinement_evaluations,"
+         "refinement_nonfinite\n";
   for (const GenerationStats& g : generations) {
     out << g.generation << ',' << g.evaluations << ',' << g.hypervolume << ',' << g.front_size
-        << ',' << g.seconds << '\n';
+        << ',' << g.seconds << ',' << g.refinement_evaluations << ',' << g.refinement_nonfinite
+        << '\n';
   }
   close_checked(out, path);
+}
+
+void write_trajectories(const fs::path& dir, const SingleRunOutcome& outcome) {
+  const fs::path path = dir / "trajectories.csv";
+  std::ofstream out = open_for_writing(path);
+  out << "member,step,rover,x,y\n";
+  for (const auto& [member, positions] : outcome.trajectories) {
+    for (Eigen::Index step = 0; step < positions.rows(); ++step) {
+      for (Eigen::Index rover = 0; rover < positions.cols() / 2; ++rover) {
+        out << member << ',' << step << ',' << rover << ',' << positions(step, 2 * rover) << ','
+            << positions(step, 2 * rover + 1) << '\n';
+      }
+    }
+  }
+  close_checked(out, path);
+}
+
+// The statistics of the final population after an after-run refinement, as one more row.
+GenerationStats refined_row(const GenerationStats& last, const RunResult& result,
+                            const Vector& reference, double seconds) {
+  GenerationStats row = last;
+  row.generation = last.generation + 1;
+  row.evaluations = result.evaluations;
+  const std::vector<std::size_t> front = non_dominated_indices(result.objectives);
+  ObjectiveMatrix points(static_cast<Eigen::Index>(front.size()), result.objectives.cols());
+  for (std::size_t i = 0; i < front.size(); ++i) {
+    points.row(static_cast<Eigen::Index>(i)) =
+        result.objectives.row(static_cast<Eigen::Index>(front[i]));
+  }
+  row.hypervolume = hypervolume(points, reference);
+  row.front_size = front.size();
+  row.seconds = seconds;
+  row.refinement_evaluations = result.refinement.evaluations;
+  row.refinement_nonfinite = result.refinement.nonfinite;
+  return row;
 }
 
 bool holds_anything(const fs::path& dir) {
@@ -98,6 +139,7 @@ SingleRunOutcome execute_run(const RunConfig& config, ShaperRegistry& registry,
     load_shaping_plugin(plugin, registry);
   std::unique_ptr<Shaper> shaper = registry.make(config.shaping);
   const Problem problem = make_run_problem(config);
+  const auto start = std::chrono::steady_clock::now();
 
   SingleRunOutcome outcome;
   outcome.resolved = config;
@@ -105,8 +147,19 @@ SingleRunOutcome execute_run(const RunConfig& config, ShaperRegistry& registry,
   outcome.objective_names = problem.objective_names();
   outcome.senses = problem.senses();
   if (outcome.resolved.reference_point.empty()) {
-    const Vector reference = synthetic_reference_point(problem);
-    outcome.resolved.reference_point.assign(reference.data(), reference.data() + reference.size());
+    if (is_synthetic(problem)) {
+      const Vector reference = synthetic_reference_point(problem);
+      outcome.resolved.reference_point.assign(reference.data(),
+                                              reference.data() + reference.size());
+    } else {
+      // Rover rewards are non-negative: the hypervolume of the rewards above zero.
+      outcome.resolved.reference_point.assign(problem.objective_count(), 0.0);
+    }
+  }
+  std::optional<RefinementSettings> refinement;
+  if (!config.refine.empty()) {
+    refinement = parse_refinement_spec(config.refine);
+    outcome.resolved.refine = refinement->to_spec();
   }
   if (outcome.resolved.reference_point.size() != problem.objective_count()) {
     throw InvalidArgument("reference_point has " +
@@ -125,6 +178,22 @@ SingleRunOutcome execute_run(const RunConfig& config, ShaperRegistry& registry,
         outcome.generations.push_back(stats);
         if (progress) progress(stats);
       });
+  if (refinement && refinement->every == 0) {
+    const std::optional<std::size_t> budget =
+        config.evaluations > 0 ? std::optional<std::size_t>(config.evaluations) : std::nullopt;
+    outcome.result = refine_result(problem, std::move(outcome.result), *refinement, config.seed,
+                                   shaper.get(), budget);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    outcome.generations.push_back(
+        refined_row(outcome.generations.back(), outcome.result, limits.reference_point, seconds));
+  }
+  if (const auto* rover = problem.extract<rover::RoverProblem>()) {
+    for (std::size_t member : non_dominated_indices(outcome.result.objectives)) {
+      outcome.trajectories.emplace_back(
+          member, rover->trajectory(outcome.result.genomes[member]).positions);
+    }
+  }
   return outcome;
 }
 
@@ -143,6 +212,7 @@ void write_run_outputs(const std::string& directory, const SingleRunOutcome& out
   try {
     write_front(staging, outcome);
     write_generations(staging, outcome.generations);
+    if (!outcome.trajectories.empty()) write_trajectories(staging, outcome);
     const fs::path yaml = staging / "run.yaml";
     std::ofstream out = open_for_writing(yaml);
     write_run_config(out, outcome.resolved);

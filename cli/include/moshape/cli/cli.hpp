@@ -24,5 +24,6 @@ int run_entropy(const std::vector<std::string>& args, Streams streams);
 int run_generate(const std::vector<std::string>& args, Streams streams);
 int run_run(const std::vector<std::string>& args, Streams streams);
 int run_shapers(const std::vector<std::string>& args, Streams streams);
+int run_render(const std::vector<std::string>& args, Streams streams);
 
 }  // namespace moshape::cli

@@ -17,7 +17,9 @@
 namespace moshape {
 
 struct RunConfig {
-  // Problem: a synthetic problem by name (zdt1..zdt6, dtlz1..dtlz7).
+  // Problem: a rover scenario file when `scenario` is set, else a synthetic problem by name
+  // (zdt1..zdt6, dtlz1..dtlz7).
+  std::string scenario;
   std::string problem = "zdt1";
   std::size_t objectives = 0;  // 0 = the problem's standard count
   std::size_t variables = 0;   // 0 = the problem's standard count
@@ -29,7 +31,8 @@ struct RunConfig {
   std::size_t generations = 250;
   std::size_t evaluations = 0;
 
-  // Variation: crossover sbx|none, mutation polynomial|policy.
+  // Variation: crossover sbx|none|sbx-per-agent (rover: SBX applied to each rover's policy as
+  // a block), mutation polynomial|policy.
   std::string crossover = "sbx";
   double crossover_probability = 0.9;
   double crossover_eta = 20.0;
@@ -43,11 +46,19 @@ struct RunConfig {
   std::string shaping = "none";
   std::vector<std::string> plugins;
 
+  // NLopt refinement spec (see parse_refinement_spec); empty = none. every=0 refines the final
+  // front after the run, every=K >= 1 inside the run.
+  std::string refine;
+
   std::uint64_t seed = 1;
   std::size_t threads = 1;
 
   // Hypervolume reference point in the problem's own sense; empty = the problem's default.
   std::vector<double> reference_point;
+
+  // The paper's Table 1 settings for rover runs: population 75, 10 000 generations, policy
+  // mutation 0.75 / 0.5, no crossover.
+  static RunConfig rover_defaults(const std::string& scenario);
 
   std::string validation_error() const;  // empty when valid; names the field, value and rule
   void validate() const;                 // throws InvalidArgument(validation_error())

@@ -2,7 +2,10 @@
 // One run from a RunConfig to its output directory:
 //   front.csv        final non-dominated set, raw objectives in the problem's own sense
 //   genomes.csv      the decision vectors of the front members
-//   generations.csv  one row per generation: generation,evaluations,hypervolume,front_size,seconds
+//   generations.csv  one row per generation: generation,evaluations,hypervolume,front_size,seconds,
+//                    refinement_evaluations,refinement_nonfinite (after-run refinement adds one
+//                    last row, generation = last + 1, with the refined front's statistics)
+//   trajectories.csv rover runs: every front member's path, member,step,rover,x,y
 //   run.yaml         the resolved configuration, enough to rerun the run
 // Files are written into a staging directory that is renamed into place only when complete,
 // so an interrupted or failed run leaves no half-written output, and an existing run is never
@@ -22,6 +25,8 @@ struct SingleRunOutcome {
   std::vector<Sense> senses;
   RunResult result;
   std::vector<GenerationStats> generations;
+  // Rover runs: each front member's positions, (steps + 1) x 2R, keyed by member index.
+  std::vector<std::pair<std::size_t, SampleMatrix>> trajectories;
 };
 
 // Runs `config`; `progress` (may be empty) sees every generation's statistics as they come.

@@ -1,0 +1,113 @@
+// moshape run --scenario, --refine and moshape render, end to end.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli/cli_test_support.hpp"
+
+namespace moshape::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing::run;
+
+const std::string exp1 = std::string(MOSHAPE_ROVER_SCENARIOS) + "/exp1-wall.yaml";
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::size_t line_count(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+class CliRover : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("moshape_cli_rover_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(CliRover, ScenarioRunUsesTable1DefaultsAndWritesTrajectories) {
+  const auto result = run({"run", "--scenario", exp1, "--generations", "3", "--shaping",
+                           "entropy-bonus:beta=0.05,k=5", "--out", (dir_ / "a").string()});
+  ASSERT_EQ(result.status, 0) << result.err;
+  const std::string yaml = slurp(dir_ / "a/run.yaml");
+  EXPECT_THAT(yaml, HasSubstr("population: 75"));
+  EXPECT_THAT(yaml, HasSubstr("mutation: policy"));
+  EXPECT_THAT(yaml, HasSubstr("crossover: none"));
+  EXPECT_THAT(yaml, HasSubstr("reference_point: [0, 0]"));
+  EXPECT_THAT(slurp(dir_ / "a/front.csv"), ::testing::StartsWith("member,reward-a,reward-b\n"));
+  const std::string trajectories = slurp(dir_ / "a/trajectories.csv");
+  ASSERT_THAT(trajectories, ::testing::StartsWith("member,step,rover,x,y\n"));
+  // 26 positions (25 steps + the final one) x 2 rovers per front member.
+  const std::size_t members = line_count(slurp(dir_ / "a/front.csv")) - 1;
+  EXPECT_EQ(line_count(trajectories) - 1, members * 26 * 2);
+}
+
+TEST_F(CliRover, RerunFromRunYamlIsIdentical) {
+  ASSERT_EQ(
+      run({"run", "--scenario", exp1, "--population", "12", "--generations", "4", "--crossover",
+           "sbx-per-agent", "--crossover-eta", "15", "--out", (dir_ / "a").string()})
+          .status,
+      0);
+  const auto again =
+      run({"run", "--config", (dir_ / "a/run.yaml").string(), "--out", (dir_ / "b").string()});
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(slurp(dir_ / "a/trajectories.csv"), slurp(dir_ / "b/trajectories.csv"));
+}
+
+TEST_F(CliRover, AfterRunRefinementAddsOneRowAndCountsItsEvaluations) {
+  const auto result =
+      run({"run", "--problem", "zdt1", "--population", "20", "--generations", "10", "--refine",
+           "bobyqa:members=3,budget=20", "--out", (dir_ / "a").string()});
+  ASSERT_EQ(result.status, 0) << result.err;
+  const std::string log = slurp(dir_ / "a/generations.csv");
+  EXPECT_THAT(log, HasSubstr("refinement_evaluations,refinement_nonfinite\n"));
+  EXPECT_EQ(line_count(log), 1u + 11u + 1u);  // header, generations 0..10, the refined row
+  EXPECT_THAT(slurp(dir_ / "a/run.yaml"), HasSubstr("refine: bobyqa:every=0,members=3,budget=20"));
+}
+
+TEST_F(CliRover, BadSpecsAndFilesAreErrorsNamingThem) {
+  const std::string out = (dir_ / "a").string();
+  EXPECT_THAT(run({"run", "--refine", "newton", "--out", out}).err, HasSubstr("refine: "));
+  EXPECT_THAT(run({"run", "--crossover", "sbx-per-agent", "--generations", "1", "--out", out}).err,
+              HasSubstr("crossover = 'sbx-per-agent' needs a rover scenario"));
+  std::ofstream(dir_ / "bad.yaml") << "world:\n  size: [20, x]\n";
+  const auto bad = run({"run", "--scenario", (dir_ / "bad.yaml").string(), "--out", out});
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_THAT(bad.err, HasSubstr("bad.yaml"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(CliRover, RenderDrawsTheScenarioAndARunsPaths) {
+  ASSERT_EQ(run({"run", "--scenario", exp1, "--population", "8", "--generations", "2", "--out",
+                 (dir_ / "a").string()})
+                .status,
+            0);
+  const auto result = run({"render", "--scenario", exp1, "--run", (dir_ / "a").string(), "--out",
+                           (dir_ / "map.png").string()});
+  ASSERT_EQ(result.status, 0) << result.err;
+  std::ifstream png(dir_ / "map.png", std::ios::binary);
+  char magic[4] = {};
+  png.read(magic, 4);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+  EXPECT_THAT(run({"render", "--scenario", exp1, "--run", dir_.string(), "--out", "x.png"}).err,
+              HasSubstr("trajectories.csv does not exist"));
+}
+
+}  // namespace
+}  // namespace moshape::cli
