@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "core/hypervolume_test_sets.hpp"
+
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -37,24 +39,8 @@ Vector filled(Eigen::Index m, double value) {
 
 // Points on a coarse grid in [0, 1.2]: many ties, duplicates, dominated points and, against the
 // reference 1 in every objective, points outside the box.
-ObjectiveMatrix grid_points(Engine& engine, Eigen::Index n, Eigen::Index m) {
-  ObjectiveMatrix points(n, m);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    for (Eigen::Index k = 0; k < m; ++k) {
-      points(i, k) = 0.2 * static_cast<double>(uniform_index(engine, 7));
-    }
-  }
-  return points;
-}
-
-ObjectiveMatrix uniform_points(Engine& engine, Eigen::Index n, Eigen::Index m) {
-  ObjectiveMatrix points(n, m);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    for (Eigen::Index k = 0; k < m; ++k)
-      points(i, k) = uniform(engine, 0.0, 1.05);
-  }
-  return points;
-}
+using testing_sets::grid_points;
+using testing_sets::uniform_points;
 
 // The fast algorithms that apply to m objectives (WFG applies to all).
 std::vector<Algo> algorithms_for(Eigen::Index m) {

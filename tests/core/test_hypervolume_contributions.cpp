@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "core/hypervolume_test_sets.hpp"
+
 #include <cmath>
 #include <limits>
 #include <string>
@@ -35,24 +37,8 @@ Vector contributions_by_definition(const ObjectiveMatrix& points, const Vector& 
   return result;
 }
 
-ObjectiveMatrix grid_points(Engine& engine, Eigen::Index n, Eigen::Index m) {
-  ObjectiveMatrix points(n, m);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    for (Eigen::Index k = 0; k < m; ++k) {
-      points(i, k) = 0.2 * static_cast<double>(uniform_index(engine, 7));
-    }
-  }
-  return points;
-}
-
-ObjectiveMatrix uniform_points(Engine& engine, Eigen::Index n, Eigen::Index m) {
-  ObjectiveMatrix points(n, m);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    for (Eigen::Index k = 0; k < m; ++k)
-      points(i, k) = uniform(engine, 0.0, 1.05);
-  }
-  return points;
-}
+using testing_sets::grid_points;
+using testing_sets::uniform_points;
 
 void expect_all_close(const Vector& actual, const Vector& expected, const std::string& what) {
   ASSERT_EQ(actual.size(), expected.size()) << what;
