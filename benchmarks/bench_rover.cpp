@@ -8,7 +8,9 @@
 #include <vector>
 
 #include <moshape/algorithms/nsga2.hpp>
+#include <moshape/algorithms/variation.hpp>
 #include <moshape/core/entropy.hpp>
+#include <moshape/core/problem.hpp>
 #include <moshape/problems/rover/rover.hpp>
 #include <moshape/shaping/registry.hpp>
 
@@ -32,8 +34,8 @@ std::vector<moshape::Vector> genomes(std::size_t count) {
 
 moshape::Nsga2 table1_nsga2() {
   moshape::Nsga2Settings settings;
-  // Table 1 says 75; Nsga2 currently requires an even population, so the nearest even size.
-  settings.population = moshape::rover::rover_defaults.population + 1;
+  // Table 1: population 75 (NSGA-II accepts odd sizes: the last pair's second child is dropped).
+  settings.population = moshape::rover::rover_defaults.population;
   settings.threads = 1;
   settings.variation = moshape::policy_variation({moshape::rover::rover_defaults.mutation_rate,
                                                   moshape::rover::rover_defaults.mutation_scale});
@@ -67,8 +69,39 @@ void BM_RoverGenerationRollouts(benchmark::State& state) {
 }
 BENCHMARK(BM_RoverGenerationRollouts)->Unit(benchmark::kMicrosecond);
 
-// ...the entropy bonus of the merged 150 (one kNN entropy per individual)...
+// ...the entropy bonus of the merged 150 (one kNN entropy per individual). As in a run, the
+// 75 survivors come back unchanged (the shaper's cache knows their entropies) while the 75
+// offspring are new: two offspring sets alternate, so every offspring is a cache miss.
 void BM_RoverGenerationEntropy(benchmark::State& state) {
+  const auto population = genomes(225);
+  std::vector<moshape::Vector> objectives;
+  std::vector<moshape::SampleMatrix> all;
+  for (const auto& genome : population) {
+    moshape::Evaluation e = exp1().evaluate(genome);
+    objectives.push_back(-e.objectives);
+    all.push_back(std::move(e.behaviour));
+  }
+  moshape::ObjectiveMatrix raw(150, 2);
+  std::vector<moshape::SampleMatrix> behaviours[2];
+  for (std::size_t set = 0; set < 2; ++set) {
+    for (std::size_t i = 0; i < 150; ++i) {
+      const std::size_t source = i < 75 ? i : 75 * (set + 1) + (i - 75);
+      raw.row(static_cast<Eigen::Index>(i)) = objectives[source].transpose();
+      behaviours[set].push_back(all[source]);
+    }
+  }
+  const std::vector<moshape::Sense> senses = exp1().senses();
+  const auto shaper = moshape::builtin_shaper_registry().make("entropy-bonus:beta=0.05,k=5");
+  std::size_t iteration = 0;
+  for (auto _ : state) {
+    const moshape::PopulationView view{raw, behaviours[iteration++ % 2], senses, 1, 0.5};
+    benchmark::DoNotOptimize(shaper->shape(view));
+  }
+}
+BENCHMARK(BM_RoverGenerationEntropy)->Unit(benchmark::kMicrosecond);
+
+// The same without the cache's help: a fresh shaper, so all 150 entropies are computed.
+void BM_RoverGenerationEntropyUncached(benchmark::State& state) {
   const auto population = genomes(150);
   moshape::ObjectiveMatrix raw(150, 2);
   std::vector<moshape::SampleMatrix> behaviours;
@@ -78,13 +111,32 @@ void BM_RoverGenerationEntropy(benchmark::State& state) {
     behaviours.push_back(e.behaviour);
   }
   const std::vector<moshape::Sense> senses = exp1().senses();
-  const auto shaper = moshape::builtin_shaper_registry().make("entropy-bonus:beta=0.05,k=5");
+  const auto prototype = moshape::builtin_shaper_registry().make("entropy-bonus:beta=0.05,k=5");
   for (auto _ : state) {
+    const auto shaper = prototype->clone();
     const moshape::PopulationView view{raw, behaviours, senses, 1, 0.5};
     benchmark::DoNotOptimize(shaper->shape(view));
   }
 }
-BENCHMARK(BM_RoverGenerationEntropy)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RoverGenerationEntropyUncached)->Unit(benchmark::kMicrosecond);
+
+// ...the variation of the 75 offspring (policy mutation of copies of their parents)...
+void BM_RoverGenerationVariation(benchmark::State& state) {
+  const auto parents = genomes(75);
+  const moshape::VariationSettings variation =
+      moshape::policy_variation({moshape::rover::rover_defaults.mutation_rate,
+                                 moshape::rover::rover_defaults.mutation_scale});
+  const moshape::Bounds bounds = moshape::Problem(exp1()).bounds();
+  moshape::Engine engine = moshape::make_engine(3);
+  for (auto _ : state) {
+    for (const auto& parent : parents) {
+      moshape::Vector child = parent;
+      variation.mutation->mutate(child, bounds, engine);
+      benchmark::DoNotOptimize(child.data());
+    }
+  }
+}
+BENCHMARK(BM_RoverGenerationVariation)->Unit(benchmark::kMicrosecond);
 
 // ...and NSGA-II's survival selection and ranking of the merged 150.
 void BM_RoverGenerationSelection(benchmark::State& state) {

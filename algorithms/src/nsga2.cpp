@@ -117,17 +117,19 @@ RunResult Nsga2::run(const Problem& problem, Shaper& shaper, const RunLimits& li
     ++generation;
     const std::vector<std::size_t> winners = tournament_winners(ranking, context.engine());
     std::size_t next = 0;
-    const std::vector<Vector> children = detail::make_offspring(
+    std::vector<Vector> children = detail::make_offspring(
         population.genomes, size, [&] { return winners[next++ % winners.size()]; },
         settings_.variation, context.bounds(), context.engine());
-    detail::Population merged = detail::concatenate(population, context.evaluate(children));
+    // Genomes and behaviours are moved, never copied, from generation to generation.
+    detail::Population merged =
+        detail::concatenate(std::move(population), context.evaluate(std::move(children)));
     if (detail::RunContext::refinement_due(settings_.refinement, generation)) {
-      merged =
-          detail::concatenate(merged, context.refine(*settings_.refinement, merged, generation));
+      detail::Population refined = context.refine(*settings_.refinement, merged, generation);
+      merged = detail::concatenate(std::move(merged), std::move(refined));
     }
     const ObjectiveMatrix shaped = context.shape(merged, generation);
     const std::vector<std::size_t> survivors = nsga2_survivors(shaped, size);
-    population = detail::select(merged, survivors);
+    population = detail::select(std::move(merged), survivors);
     ranking = crowded_ranking(detail::select_rows(shaped, survivors));
     context.observe(generation, population.raw);
   }

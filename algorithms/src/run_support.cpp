@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <iterator>
 #include <limits>
 
 #include <moshape/core/errors.hpp>
@@ -24,6 +26,22 @@ Population concatenate(const Population& first, const Population& second) {
   return merged;
 }
 
+Population concatenate(Population&& first, Population&& second) {
+  Population merged;
+  merged.genomes = std::move(first.genomes);
+  merged.genomes.reserve(merged.genomes.size() + second.genomes.size());
+  std::move(second.genomes.begin(), second.genomes.end(), std::back_inserter(merged.genomes));
+  merged.raw.resize(first.raw.rows() + second.raw.rows(),
+                    std::max(first.raw.cols(), second.raw.cols()));
+  merged.raw.topRows(first.raw.rows()) = first.raw;
+  merged.raw.bottomRows(second.raw.rows()) = second.raw;
+  merged.behaviours = std::move(first.behaviours);
+  merged.behaviours.reserve(merged.behaviours.size() + second.behaviours.size());
+  std::move(second.behaviours.begin(), second.behaviours.end(),
+            std::back_inserter(merged.behaviours));
+  return merged;
+}
+
 ObjectiveMatrix select_rows(const ObjectiveMatrix& matrix, const std::vector<std::size_t>& rows) {
   ObjectiveMatrix selected(static_cast<Eigen::Index>(rows.size()), matrix.cols());
   for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -39,6 +57,27 @@ Population select(const Population& population, const std::vector<std::size_t>& 
     selected.genomes.push_back(population.genomes[i]);
     selected.behaviours.push_back(population.behaviours[i]);
   }
+  return selected;
+}
+
+Population select(Population&& population, const std::vector<std::size_t>& indices) {
+  // Strictly ascending indices (as survivor lists are) are compacted in place: indices[r] >= r,
+  // so every move reads an element not yet overwritten. Anything else is copied.
+  if (!std::is_sorted(indices.begin(), indices.end(), std::less_equal<>()) ||
+      (!indices.empty() && indices.back() >= population.size())) {
+    return select(static_cast<const Population&>(population), indices);
+  }
+  Population selected;
+  selected.raw = select_rows(population.raw, indices);
+  selected.genomes = std::move(population.genomes);
+  selected.behaviours = std::move(population.behaviours);
+  for (std::size_t r = 0; r < indices.size(); ++r) {
+    if (indices[r] == r) continue;
+    selected.genomes[r] = std::move(selected.genomes[indices[r]]);
+    selected.behaviours[r] = std::move(selected.behaviours[indices[r]]);
+  }
+  selected.genomes.resize(indices.size());
+  selected.behaviours.resize(indices.size());
   return selected;
 }
 

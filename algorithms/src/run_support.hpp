@@ -28,6 +28,9 @@ struct Population {
 
 Population concatenate(const Population& first, const Population& second);
 Population select(const Population& population, const std::vector<std::size_t>& indices);
+// The same without copying genomes and behaviours: they are moved out of the arguments.
+Population concatenate(Population&& first, Population&& second);
+Population select(Population&& population, const std::vector<std::size_t>& indices);
 ObjectiveMatrix select_rows(const ObjectiveMatrix& matrix, const std::vector<std::size_t>& rows);
 RunResult to_result(Population population, std::size_t evaluations, std::size_t generations);
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include <moshape/core/errors.hpp>
 
@@ -202,11 +204,41 @@ std::string PolicyMutation::description() const {
          ",scale=" + detail::format_value(settings_.scale);
 }
 
+// One uniform per parameter: u < rate decides the mutation, and given that, u / rate is uniform
+// on [0, 1), so the same uniform also gives the noise (u / rate) * 2 * scale - scale. Each 64-bit
+// draw gives two such uniforms (32 bits each: noise steps of scale / 2^31 / rate, far below
+// anything selection can tell apart), a quarter of the draws of the textbook two-draw loop.
+// The uniforms are drawn into a block first (the engine is serial), then the block is applied
+// by a branch-free loop the compiler vectorises: the 75% coin flip would mispredict as a branch.
+// The noise is capped at scale, which rounding of u * (2 * scale / rate) could exceed by an ulp.
 void PolicyMutation::mutate(Vector& genome, const Bounds& bounds, Engine& engine) const {
-  for (Eigen::Index i = 0; i < genome.size(); ++i) {
-    if (uniform01(engine) >= settings_.rate) continue;
-    const double noise = uniform(engine, -settings_.scale, settings_.scale);
-    genome[i] = std::clamp(genome[i] + noise, bounds.lower[i], bounds.upper[i]);
+  const double rate = settings_.rate;
+  const double scale = settings_.scale;
+  // Finite even for a tiny rate, so that an unmutated parameter always gets 0 * finite = 0.
+  const double width =
+      rate > 0.0 ? std::min(2.0 * scale / rate, std::numeric_limits<double>::max()) : 0.0;
+  double* x = genome.data();
+  const double* lower = bounds.lower.data();
+  const double* upper = bounds.upper.data();
+  const auto size = static_cast<std::size_t>(genome.size());
+  constexpr std::size_t block = 256;  // even
+  double u[block];
+  for (std::size_t begin = 0; begin < size; begin += block) {
+    const std::size_t count = std::min(block, size - begin);
+    for (std::size_t i = 0; i < count; i += 2) {
+      const std::uint64_t bits = engine();
+      u[i] = static_cast<double>(bits >> 32) * 0x1.0p-32;
+      u[i + 1] = static_cast<double>(bits & 0xffffffffU) * 0x1.0p-32;
+    }
+    double* __restrict xs = x + begin;
+    const double* __restrict lo = lower + begin;
+    const double* __restrict hi = upper + begin;
+    for (std::size_t i = 0; i < count; ++i) {
+      // Times 0 or 1 exactly; an unmutated x + 0 is x, and the clamp leaves it in its bounds.
+      const double mutated = static_cast<double>(u[i] < rate);
+      const double noise = mutated * std::min(u[i] * width - scale, scale);
+      xs[i] = std::min(std::max(xs[i] + noise, lo[i]), hi[i]);
+    }
   }
 }
 

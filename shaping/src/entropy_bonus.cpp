@@ -1,6 +1,12 @@
 // Shaping rule "entropy-bonus" (the paper's): every objective gets beta times the kNN entropy
 // of the individual's behaviour, in the objective's own sense, so more diverse behaviour always
 // looks better to selection. Internally objectives are minimised, so the bonus is subtracted.
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <unordered_map>
+#include <utility>
+
 #include <moshape/shaping/builtin.hpp>
 #include <moshape/shaping/entropy_parameters.hpp>
 
@@ -8,6 +14,88 @@ namespace moshape {
 namespace {
 
 enum class BetaSchedule { constant, linear };
+
+// Entropies of the behaviours of the previous shape() call, keyed by exact content. Survivors
+// of an elitist algorithm come back every generation with unchanged behaviours, so about half
+// of a generation's estimates are looked up instead of recomputed. The estimate is a
+// deterministic function of the samples, so a hit returns exactly the recomputed value; keys
+// compare every byte (a hash only picks the bucket). Only the last call's behaviours are kept,
+// so the size is bounded by the population.
+class EntropyCache {
+ public:
+  Vector entropies(const std::vector<SampleMatrix>& behaviours, const EntropySettings& settings,
+                   EntropyWorkspace& workspace) {
+    Vector out(static_cast<Eigen::Index>(behaviours.size()));
+    std::unordered_multimap<std::uint64_t, Entry> next;
+    next.reserve(behaviours.size());
+    for (std::size_t i = 0; i < behaviours.size(); ++i) {
+      const SampleMatrix& samples = behaviours[i];
+      const std::uint64_t key = hash(samples);
+      double value = 0.0;
+      if (!find(next, key, samples, value)) {
+        auto [first, last] = previous_.equal_range(key);
+        auto hit = std::find_if(first, last,
+                                [&](const auto& e) { return same(e.second.samples, samples); });
+        if (hit != last) {
+          value = hit->second.entropy;
+          next.insert(previous_.extract(hit));  // moves the node: no copy, no allocation
+        } else {
+          value = workspace.estimate(samples, settings);
+          next.emplace(key, Entry{samples, value});
+        }
+      }
+      out[static_cast<Eigen::Index>(i)] = value;
+    }
+    previous_ = std::move(next);
+    return out;
+  }
+
+ private:
+  struct Entry {
+    SampleMatrix samples;
+    double entropy;
+  };
+  using Map = std::unordered_multimap<std::uint64_t, Entry>;
+
+  static bool same(const SampleMatrix& a, const SampleMatrix& b) {
+    return a.rows() == b.rows() && a.cols() == b.cols() &&
+           std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) ==
+               0;
+  }
+  static bool find(const Map& map, std::uint64_t key, const SampleMatrix& samples, double& value) {
+    auto [first, last] = map.equal_range(key);
+    for (auto it = first; it != last; ++it) {
+      if (same(it->second.samples, samples)) {
+        value = it->second.entropy;
+        return true;
+      }
+    }
+    return false;
+  }
+  // A multiply-xorshift mix over the raw bits of every coordinate and the shape, in four
+  // independent lanes (a single chain of multiplies would be latency-bound).
+  static std::uint64_t hash(const SampleMatrix& samples) {
+    constexpr std::uint64_t multiplier = 0xff51afd7ed558ccdULL;
+    std::uint64_t lane[4] = {0x9e3779b97f4a7c15ULL ^ static_cast<std::uint64_t>(samples.rows()),
+                             0xc2b2ae3d27d4eb4fULL ^ static_cast<std::uint64_t>(samples.cols()),
+                             0x165667b19e3779f9ULL, 0x27d4eb2f165667c5ULL};
+    const double* data = samples.data();
+    const auto size = static_cast<std::size_t>(samples.size());
+    for (std::size_t i = 0; i < size; ++i) {
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, data + i, sizeof bits);
+      std::uint64_t& h = lane[i % 4];
+      h = (h ^ bits) * multiplier;
+      h ^= h >> 29;
+    }
+    std::uint64_t h = lane[0];
+    for (std::size_t k = 1; k < 4; ++k)
+      h = (h ^ (h >> 31) ^ lane[k]) * multiplier;
+    return h ^ (h >> 32);
+  }
+
+  Map previous_;
+};
 
 class EntropyBonus final : public Shaper {
  public:
@@ -21,15 +109,14 @@ class EntropyBonus final : public Shaper {
         schedule_ == BetaSchedule::linear ? beta_ * (1.0 - population.progress) : beta_;
     // beta = 0 must equal "none" exactly, even where an entropy would be infinite.
     if (beta == 0.0) return population.raw;
-    const Vector entropies = behaviour_entropies(population.behaviours, settings_, workspace_);
+    const Vector entropies = cache_.entropies(population.behaviours, settings_, workspace_);
     ObjectiveMatrix shaped = population.raw;
     shaped.colwise() -= beta * entropies;
     return shaped;
   }
 
-  std::unique_ptr<Shaper> clone() const override {
-    return std::make_unique<EntropyBonus>(spec_, beta_, schedule_, settings_);
-  }
+  // The cache is copied with the rest of the state; it never changes an output.
+  std::unique_ptr<Shaper> clone() const override { return std::make_unique<EntropyBonus>(*this); }
 
  private:
   std::string spec_;
@@ -37,6 +124,7 @@ class EntropyBonus final : public Shaper {
   BetaSchedule schedule_;
   EntropySettings settings_;
   EntropyWorkspace workspace_;
+  EntropyCache cache_;
 };
 
 }  // namespace

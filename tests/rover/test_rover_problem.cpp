@@ -106,6 +106,35 @@ TEST(RoverPolicy, NetworkMatchesAReferenceForwardPass) {
   EXPECT_NEAR(output[1], x[1], 1e-5);
 }
 
+// forward_team (two networks side by side) computes every output exactly as forward does.
+TEST(RoverPolicy, TeamForwardEqualsPerRoverForwardBitForBit) {
+  for (const std::vector<std::size_t>& hidden :
+       std::vector<std::vector<std::size_t>>{{16, 16}, {5, 3}, {8}, {}, {24, 9}}) {
+    PolicySettings settings;
+    settings.hidden = hidden;
+    // Two equal shapes (run in pairs), then one of another input size (run alone).
+    const std::vector<NetworkShape> shapes = {
+        network_shape(12, settings), network_shape(12, settings), network_shape(7, settings)};
+    const PolicyNetworks networks(shapes);
+    Engine engine = make_engine(21);
+    const Vector genome = sample_policy_genome(shapes, settings, engine) * 5.0;
+    std::vector<float> storage(networks.storage_size());
+    networks.load(genome.data(), storage.data());
+    constexpr std::size_t stride = 16;
+    std::vector<float> inputs(3 * stride, 0.0f);
+    for (std::size_t i = 0; i < inputs.size(); ++i)
+      inputs[i] = static_cast<float>(uniform(engine, -1.0, 1.0));
+    float team[6];
+    networks.forward_team(storage.data(), inputs.data(), stride, team);
+    for (std::size_t r = 0; r < 3; ++r) {
+      float single[2];
+      networks.forward(r, storage.data(), inputs.data() + r * stride, single);
+      EXPECT_EQ(team[2 * r], single[0]) << "rover " << r;
+      EXPECT_EQ(team[2 * r + 1], single[1]) << "rover " << r;
+    }
+  }
+}
+
 RunResult short_run(std::size_t threads, std::uint64_t seed) {
   Nsga2Settings settings;
   settings.population = 8;

@@ -1,6 +1,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
+
 #include <moshape/core/entropy.hpp>
 #include <moshape/shaping/conformance.hpp>
 #include <moshape/shaping/registry.hpp>
@@ -25,6 +28,38 @@ TEST(EntropyBonus, SubtractsBetaTimesEntropyFromEveryMinimisedObjective) {
       EXPECT_DOUBLE_EQ(shaped(i, j), population.raw(i, j) - 0.5 * h);
     }
   }
+}
+
+// The shaper caches entropies by behaviour content (survivors recur every generation): over
+// generations that keep some behaviours, change others, repeat some within one population and
+// revisit old ones, every output must equal a fresh shaper's, bit for bit.
+TEST(EntropyBonus, CachedEntropiesEqualRecomputedOnesExactly) {
+  const ConformancePopulation a = make_conformance_population(12, 2, 25, 4, 1);
+  const ConformancePopulation b = make_conformance_population(12, 2, 25, 4, 2);
+  auto cached = builtin_shaper_registry().make("entropy-bonus:beta=0.05,k=5");
+  for (int generation = 0; generation < 6; ++generation) {
+    ConformancePopulation mixed = a;
+    for (std::size_t i = 0; i < mixed.behaviours.size(); ++i) {
+      if ((i + static_cast<std::size_t>(generation)) % 3 == 0)
+        mixed.behaviours[i] = b.behaviours[i];
+    }
+    mixed.behaviours[1] = mixed.behaviours[0];  // a duplicate within one population
+    if (generation == 4) {  // differs from an earlier behaviour in the last bit only
+      double& value = mixed.behaviours[2](3, 1);
+      value = std::nextafter(value, 10.0);
+    }
+    const auto fresh = builtin_shaper_registry().make("entropy-bonus:beta=0.05,k=5");
+    const ObjectiveMatrix expected = fresh->shape(view(mixed, 0.0));
+    const ObjectiveMatrix shaped = cached->shape(view(mixed, 0.0));
+    EXPECT_EQ(std::memcmp(shaped.data(), expected.data(),
+                          sizeof(double) * static_cast<std::size_t>(shaped.size())),
+              0)
+        << "generation " << generation;
+    // A clone continues exactly like the original.
+    const auto clone = cached->clone();
+    EXPECT_EQ(clone->shape(view(a, 0.0)), fresh->shape(view(a, 0.0)));
+  }
+  EXPECT_THAT(check_shaper_conformance(*cached, make_conformance_population()), testing::IsEmpty());
 }
 
 TEST(EntropyBonus, MoreDiverseBehaviourAlwaysLooksBetter) {

@@ -25,9 +25,9 @@ namespace {
 // Per-thread scratch of evaluate(): grows to the largest problem seen, then never allocates.
 struct Scratch {
   std::vector<float> parameters;
-  std::vector<float> readings;
+  std::vector<float> readings;  // rovers x stride
+  std::vector<float> outputs;   // 2 per rover
   std::vector<Vec2> positions;
-  std::vector<Vec2> actions;
   std::vector<std::uint8_t> paid;
 };
 
@@ -49,9 +49,10 @@ void run_episode(const RoverWorld& world, const PolicyNetworks& networks, const 
   const std::size_t rovers = world.rovers();
   const std::size_t steps = world.steps();
   ensure_size(s.parameters, networks.storage_size());
-  ensure_size(s.readings, world.max_input_size() + 8);
+  const std::size_t stride = world.max_input_size() + 8;
+  ensure_size(s.readings, rovers * stride);
+  ensure_size(s.outputs, 2 * rovers);
   ensure_size(s.positions, rovers);
-  ensure_size(s.actions, rovers);
   ensure_size(s.paid, world.scenario().pois.size());
   networks.load(genome.data(), s.parameters.data());
   for (std::size_t r = 0; r < rovers; ++r)
@@ -64,14 +65,15 @@ void run_episode(const RoverWorld& world, const PolicyNetworks& networks, const 
       *row++ = s.positions[r].x;
       *row++ = s.positions[r].y;
     }
-    for (std::size_t r = 0; r < rovers; ++r) {
-      float output[2];
-      world.observe(positions, r, s.readings.data());
-      networks.forward(r, s.parameters.data(), s.readings.data(), output);
-      s.actions[r] = {static_cast<double>(output[0]), static_cast<double>(output[1])};
-    }
+    // Everyone observes before anyone moves; then all networks run at once.
     for (std::size_t r = 0; r < rovers; ++r)
-      s.positions[r] = world.move(r, s.positions[r], s.actions[r]);
+      world.observe(positions, r, s.readings.data() + r * stride);
+    networks.forward_team(s.parameters.data(), s.readings.data(), stride, s.outputs.data());
+    for (std::size_t r = 0; r < rovers; ++r) {
+      const Vec2 action{static_cast<double>(s.outputs[2 * r]),
+                        static_cast<double>(s.outputs[2 * r + 1])};
+      s.positions[r] = world.move(r, s.positions[r], action);
+    }
     world.reward(positions, t, s.paid.data(), objectives);
   }
   if (final_row) {

@@ -40,6 +40,16 @@ struct NetworkShape {
 
 NetworkShape network_shape(std::size_t inputs, const PolicySettings& settings);
 
+namespace detail {
+// One layer as the kernel reads it: where its weights start in the storage, inputs, padded
+// outputs (a multiple of 8).
+struct PolicyKernelLayer {
+  std::size_t offset = 0;
+  std::size_t inputs = 0;
+  std::size_t padded_outputs = 0;
+};
+}  // namespace detail
+
 // The networks of a team in the kernel's layout. Built once per genome; then forward() is
 // allocation-free.
 class PolicyNetworks {
@@ -58,6 +68,11 @@ class PolicyNetworks {
   void load(const double* genome, float* storage) const;
   // Output (2 values in [-1, 1]) of rover `rover`'s network for `input`.
   void forward(std::size_t rover, const float* storage, const float* input, float* output) const;
+  // Every rover's output at once: rover r reads input + r * input_stride and writes
+  // output[2r], output[2r + 1]. Bit-identical to forward() for each rover; faster, because
+  // pairs of networks of the same depth run side by side.
+  void forward_team(const float* storage, const float* input, std::size_t input_stride,
+                    float* output) const;
 
  private:
   struct Layer {
@@ -74,6 +89,7 @@ class PolicyNetworks {
     std::size_t genome_end = 0;
   };
   std::vector<Layer> layers_;
+  std::vector<detail::PolicyKernelLayer> kernel_;  // one per layer, as layers_
   std::vector<Rover> rovers_;
   std::size_t genome_size_ = 0;
   std::size_t storage_size_ = 0;
