@@ -37,6 +37,11 @@ if(pagmo_FOUND)
   set_tests_properties(compare_nsga2_pagmo_smoke PROPERTIES LABELS benchmark)
 endif()
 
+if(TARGET bench_evaluation)
+  target_compile_definitions(bench_evaluation PRIVATE
+    MOSHAPE_ROVER_SCENARIOS="${PROJECT_SOURCE_DIR}/problems/rover/scenarios")
+endif()
+
 # The rover benchmark runs NSGA-II with shaping on the rover problem.
 if(TARGET bench_rover)
   target_link_libraries(bench_rover PRIVATE moshape::rover moshape::algorithms moshape::shaping)

@@ -8,6 +8,7 @@
 
 #include <moshape/algorithms/evaluation.hpp>
 #include <moshape/core/random.hpp>
+#include <moshape/problems/rover/rover.hpp>
 #include <moshape/problems/synthetic.hpp>
 
 namespace {
@@ -60,6 +61,31 @@ BENCHMARK(BM_EvaluatePopulation)
     ->Arg(2)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
+
+// The rover problem itself: 75 Table 1 policies (population size of the paper) on exp1-wall.
+void BM_EvaluateRoverPopulation(benchmark::State& state) {
+  const moshape::Problem problem = moshape::rover::RoverProblem(moshape::rover::load_rover_scenario(
+      std::string(MOSHAPE_ROVER_SCENARIOS) + "/exp1-wall.yaml"));
+  moshape::Engine engine = moshape::make_engine(2);
+  std::vector<moshape::Vector> policies;
+  for (int i = 0; i < 75; ++i)
+    policies.push_back(problem.sample_initial(engine));
+  const moshape::PopulationEvaluator evaluator(problem, static_cast<std::size_t>(state.range(0)));
+  const moshape::ObjectiveMatrix serial =
+      moshape::PopulationEvaluator(problem, 1).evaluate(policies).raw;
+  for (auto _ : state) {
+    moshape::EvaluatedPopulation population = evaluator.evaluate(policies);
+    benchmark::DoNotOptimize(population.raw.data());
+    if (population.raw != serial) state.SkipWithError("results depend on the thread count");
+  }
+  state.SetItemsProcessed(state.iterations() * 75);
+}
+BENCHMARK(BM_EvaluateRoverPopulation)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
