@@ -49,5 +49,15 @@ for shaping in none novelty-bonus:k=15,weight=0.1; do
     --shaping "$shaping" --threads 1 --out "$run_dir" | tr '\n' ' '
   echo " ($shaping; files in $run_dir)"
 done
+
+echo
+echo "== The paper's Experiment 1 (rover team, wall), 500 generations of Table 1 settings, beta 0.05"
+rover_dir="$out/run-exp1-wall"
+rm -rf "$rover_dir"
+"$moshape" run --scenario "$MOSHAPE_ROOT/problems/rover/scenarios/exp1-wall.yaml" \
+  --generations 500 --shaping entropy-bonus:beta=0.05,k=5 --seed 1 --out "$rover_dir" | tr '\n' ' '
+echo
+"$moshape" render --scenario "$MOSHAPE_ROOT/problems/rover/scenarios/exp1-wall.yaml" \
+  --run "$rover_dir" --out "$out/exp1-wall.png"
 echo
 echo "moshape: demo done; inputs and outputs are in $out"
