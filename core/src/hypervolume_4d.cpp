@@ -3,6 +3,7 @@
 // and their 3-D volume V, updated by each new point's exclusive 3-D contribution.
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -103,6 +104,119 @@ double hv_4d_presorted(PointsView points, const double* reference, Hv4dWorkspace
       volume_3d += c.volume;
       insert_into_front(p, static_cast<std::uint32_t>(k), set, work.removed, work.removed_x,
                         work.contribution.x_rank, work.contribution.z_rank);
+    }
+    const double w_next = k + 1 < n ? points[k + 1][3] : reference[3];
+    volume += volume_3d * (w_next - p[3]);
+  }
+  return volume;
+}
+
+namespace {
+
+// The uncovered part of a point's x-y section [px, rx) x [py, ry) under a 2-D staircase of
+// clipped points (x ascending, y descending, none weakly dominating another).
+struct SmallStaircase {
+  std::array<double, kSmall4dMaxPoints> x, y;
+  std::size_t size = 0;
+
+  // Adds (qx, qy) (both already clipped to >= px, py) unless a step weakly dominates it.
+  void add(double qx, double qy) {
+    std::size_t at = 0;
+    while (at < size && x[at] <= qx) {
+      if (y[at] <= qy) return;  // weakly dominated
+      ++at;
+    }
+    // Steps from `at` on have x > qx; those with y >= qy are dominated by (qx, qy).
+    std::size_t end = at;
+    while (end < size && y[end] >= qy)
+      ++end;
+    if (end == at) {
+      for (std::size_t i = size; i > at; --i) {
+        x[i] = x[i - 1];
+        y[i] = y[i - 1];
+      }
+      ++size;
+    } else {
+      const std::size_t gap = end - at - 1;
+      for (std::size_t i = end; i < size; ++i) {
+        x[i - gap] = x[i];
+        y[i - gap] = y[i];
+      }
+      size -= gap;
+    }
+    x[at] = qx;
+    y[at] = qy;
+  }
+
+  // Uncovered area as a sum of non-negative strips (no cancellation).
+  double uncovered(double px, double py, double rx, double ry) const {
+    double left = px;
+    double height = ry;
+    double area = 0.0;
+    for (std::size_t i = 0; i < size; ++i) {
+      area += (x[i] - left) * (height - py);
+      left = x[i];
+      height = y[i];
+    }
+    return area + (rx - left) * (height - py);
+  }
+};
+
+}  // namespace
+
+double hv_4d_small_presorted(PointsView points, const double* reference) {
+  // The same sweep along w as hv_4d_presorted, for a few points: the 3-D front is a small array
+  // in ascending z, and each exclusive 3-D contribution is a z sweep over it with a 2-D
+  // staircase in the point's x-y section. O(n^3) with no setup, allocation or index upkeep.
+  const std::size_t n = points.size;
+  std::array<double, 3 * kSmall4dMaxPoints> front;  // x, y, z rows in ascending z
+  std::size_t size = 0;
+  double volume_3d = 0.0;
+  double volume = 0.0;
+  const double rx = reference[0];
+  const double ry = reference[1];
+  const double rz = reference[2];
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* p = points[k];
+    const double px = p[0];
+    const double py = p[1];
+    const double pz = p[2];
+    bool dominated = false;
+    for (std::size_t j = 0; j < size && !dominated; ++j) {
+      const double* q = front.data() + 3 * j;
+      dominated = q[0] <= px && q[1] <= py && q[2] <= pz;
+    }
+    if (!dominated) {
+      SmallStaircase stairs;
+      std::size_t j = 0;
+      for (; j < size && front[3 * j + 2] <= pz; ++j)
+        stairs.add(std::max(front[3 * j], px), std::max(front[3 * j + 1], py));
+      double area = stairs.uncovered(px, py, rx, ry);
+      double z_previous = pz;
+      double contribution = 0.0;
+      for (; j < size && area > 0.0; ++j) {
+        const double* q = front.data() + 3 * j;
+        contribution += area * (q[2] - z_previous);
+        z_previous = q[2];
+        stairs.add(std::max(q[0], px), std::max(q[1], py));
+        area = stairs.uncovered(px, py, rx, ry);
+      }
+      if (area > 0.0) contribution += area * (rz - z_previous);
+      volume_3d += contribution;
+      // Drop the front points p weakly dominates; insert p after the points with z <= p.z.
+      std::size_t out = 0;
+      std::size_t at = 0;
+      for (std::size_t i = 0; i < size; ++i) {
+        const double* q = front.data() + 3 * i;
+        if (px <= q[0] && py <= q[1] && pz <= q[2]) continue;
+        if (out != i) std::copy(q, q + 3, front.data() + 3 * out);
+        ++out;
+        if (q[2] <= pz) at = out;
+      }
+      for (std::size_t i = out; i > at; --i)
+        std::copy(front.data() + 3 * (i - 1), front.data() + 3 * i, front.data() + 3 * i);
+      std::copy(p, p + 3, front.data() + 3 * at);
+      size = out + 1;
     }
     const double w_next = k + 1 < n ? points[k + 1][3] : reference[3];
     volume += volume_3d * (w_next - p[3]);

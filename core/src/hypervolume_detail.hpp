@@ -192,6 +192,10 @@ struct Hv4dWorkspace {
 // 4-D volume of inside points sorted by ascending fourth coordinate.
 double hv_4d_presorted(PointsView points, const double* reference, Hv4dWorkspace& work);
 
+// The same for at most kSmall4dMaxPoints points, by a simpler O(n^3) sweep with no setup.
+inline constexpr std::size_t kSmall4dMaxPoints = 16;
+double hv_4d_small_presorted(PointsView points, const double* reference);
+
 // ---------------------------------------------------------------------------------------------
 // Exclusive contributions (points outside the reference box get 0).
 
@@ -203,9 +207,9 @@ Vector contributions_wfg(PointsView points, std::size_t dim, const double* refer
 // The WFG machinery, reusable by the contributions: its per-level buffers persist between calls.
 class WfgSolver {
  public:
-  // Volume of the inside points of `points` (first `dim` coordinates). The top level always
-  // runs the WFG recursion itself (so it is an independent check of the fast kernels); the
-  // levels below use the 4-D, 3-D and 2-D kernels.
+  // Volume of the inside points of `points` (first `dim` coordinates). The top level runs the
+  // WFG recursion itself (so it is an independent check of the fast kernels) unless there are at
+  // most 7 points (inclusion-exclusion); the levels below use the 4-D, 3-D and 2-D kernels.
   double hypervolume(PointsView points, std::size_t dim, const double* reference);
   // Volume of n inside points (n x dim, any order, dominated ones allowed) by the fastest route.
   double hypervolume_of_any(const double* points, std::size_t n, std::size_t dim,
@@ -231,6 +235,9 @@ class WfgSolver {
   static LimitSet limit_set_of(const double* p, std::size_t runtime_dim, std::size_t front_size,
                                Level& here);
   static std::size_t add_to_front(const double* p, std::size_t dim, std::size_t size, Level& here);
+  template <std::size_t kDim>  // 0: any dimension
+  static std::size_t add_to_front_of(const double* p, std::size_t runtime_dim, std::size_t size,
+                                     Level& here);
   Level& level(std::size_t depth);
 
   std::deque<Level> levels_;  // a deque: growing it keeps references to shallower levels valid

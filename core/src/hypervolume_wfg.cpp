@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -164,6 +163,63 @@ double small_union(const double* points, std::size_t n, std::size_t dim, const d
   return va + vb + vc - ab - ac - bc + abc;
 }
 
+// Inclusion-exclusion over the subsets of a few points (4 to kSubsetMaxPoints rows of at most
+// kSubsetMaxDim values), by a depth-first walk that keeps each subset's coordinate-wise maximum:
+// 2^n - 1 boxes, exact for dominated or equal points too, and far cheaper than a recursion level
+// (limit sets, filtering, the 4-D kernel's setup) at these sizes. The error stays below
+// 2^n ulps of the union, as every term is at most the union.
+inline constexpr std::size_t kSubsetMaxPoints = 7;
+inline constexpr std::size_t kSubsetMaxDim = 16;
+
+template <std::size_t kDim>
+void subset_terms(const double* points, std::size_t n, std::size_t runtime_dim,
+                  const double* reference, const double* upper, std::size_t start, double sign,
+                  double& sum) {
+  const std::size_t dim = kDim != 0 ? kDim : runtime_dim;
+  std::array<double, kSubsetMaxDim> joint{};
+  for (std::size_t i = start; i < n; ++i) {
+    const double* q = points + i * dim;
+    double volume = 1.0;
+    for (std::size_t k = 0; k < dim; ++k) {
+      joint[k] = std::max(upper[k], q[k]);
+      volume *= reference[k] - joint[k];
+    }
+    sum += sign * volume;
+    if (i + 1 < n) subset_terms<kDim>(points, n, dim, reference, joint.data(), i + 1, -sign, sum);
+  }
+}
+
+template <std::size_t kDim>
+double subset_union_of(const double* points, std::size_t n, std::size_t runtime_dim,
+                       const double* reference) {
+  const std::size_t dim = kDim != 0 ? kDim : runtime_dim;
+  std::array<double, kSubsetMaxDim> lowest{};
+  for (std::size_t k = 0; k < dim; ++k)
+    lowest[k] = -std::numeric_limits<double>::infinity();
+  double sum = 0.0;
+  subset_terms<kDim>(points, n, dim, reference, lowest.data(), 0, 1.0, sum);
+  return sum;
+}
+
+double subset_union(const double* points, std::size_t n, std::size_t dim, const double* reference) {
+  switch (dim) {
+    case 4:
+      return subset_union_of<4>(points, n, 4, reference);
+    case 5:
+      return subset_union_of<5>(points, n, 5, reference);
+    case 6:
+      return subset_union_of<6>(points, n, 6, reference);
+    case 7:
+      return subset_union_of<7>(points, n, 7, reference);
+    case 8:
+      return subset_union_of<8>(points, n, 8, reference);
+    case 9:
+      return subset_union_of<9>(points, n, 9, reference);
+    default:
+      return subset_union_of<0>(points, n, dim, reference);
+  }
+}
+
 }  // namespace
 
 WfgSolver::Level& WfgSolver::level(std::size_t depth) {
@@ -193,6 +249,7 @@ double WfgSolver::base_case(const double* sorted, std::size_t n, std::size_t dim
     case 3:
       return hv_3d_presorted({sorted, n, 3}, reference, sweep3d_);
     default:
+      if (n <= kSmall4dMaxPoints) return hv_4d_small_presorted({sorted, n, 4}, reference);
       return hv_4d_presorted({sorted, n, 4}, reference, hv4d_);
   }
 }
@@ -202,6 +259,7 @@ double WfgSolver::recurse(const double* sorted, std::size_t n, std::size_t dim,
   if (n == 0) return 0.0;
   if (n == 1) return box_volume(sorted, reference, dim);
   if (n <= 3) return small_union(sorted, n, dim, reference);
+  if (n <= kSubsetMaxPoints && dim <= kSubsetMaxDim) return subset_union(sorted, n, dim, reference);
   if (dim == 1 || (allow_base && dim <= 4)) return base_case(sorted, n, dim, reference);
 
   const std::size_t low = dim - 1;  // dimension of the slices
@@ -228,9 +286,24 @@ double WfgSolver::recurse(const double* sorted, std::size_t n, std::size_t dim,
 
 WfgSolver::LimitSet WfgSolver::limit_set(const double* p, std::size_t dim, std::size_t front_size,
                                          Level& here) {
-  // Four values (the slices of a 5-D level) is the hot case: fixed loops and a SoA test.
-  return dim == 4 ? limit_set_of<4>(p, 4, front_size, here)
-                  : limit_set_of<0>(p, dim, front_size, here);
+  // Four values (the slices of a 5-D level) is the hot case: fixed loops and a SoA test. The
+  // other common sizes get fixed-length loops and copies too.
+  switch (dim) {
+    case 4:
+      return limit_set_of<4>(p, 4, front_size, here);
+    case 5:
+      return limit_set_of<5>(p, 5, front_size, here);
+    case 6:
+      return limit_set_of<6>(p, 6, front_size, here);
+    case 7:
+      return limit_set_of<7>(p, 7, front_size, here);
+    case 8:
+      return limit_set_of<8>(p, 8, front_size, here);
+    case 9:
+      return limit_set_of<9>(p, 9, front_size, here);
+    default:
+      return limit_set_of<0>(p, dim, front_size, here);
+  }
 }
 
 template <std::size_t kDim>
@@ -277,7 +350,10 @@ WfgSolver::LimitSet WfgSolver::limit_set_of(const double* p, std::size_t runtime
                                                    (_mm_movemask_pd(_mm_cmple_pd(q23, p23)) << 2));
       p_dominates_q =
           (_mm_movemask_pd(_mm_cmple_pd(p01, q01)) & _mm_movemask_pd(_mm_cmple_pd(p23, q23))) == 3;
-      clipped = static_cast<std::size_t>(std::popcount(clip_bits));
+      // A table, not std::popcount: without POPCNT that is a library call.
+      constexpr std::array<std::uint8_t, 16> kBitCount = {0, 1, 1, 2, 1, 2, 2, 3,
+                                                          1, 2, 2, 3, 2, 3, 3, 4};
+      clipped = kBitCount[clip_bits];
       mask = clip_bits & 7U;
     } else {
       for (std::size_t c = 0; c < dim; ++c) {
@@ -365,6 +441,28 @@ WfgSolver::LimitSet WfgSolver::limit_set_of(const double* p, std::size_t runtime
 
 std::size_t WfgSolver::add_to_front(const double* p, std::size_t dim, std::size_t size,
                                     Level& here) {
+  switch (dim) {
+    case 4:
+      return add_to_front_of<4>(p, 4, size, here);
+    case 5:
+      return add_to_front_of<5>(p, 5, size, here);
+    case 6:
+      return add_to_front_of<6>(p, 6, size, here);
+    case 7:
+      return add_to_front_of<7>(p, 7, size, here);
+    case 8:
+      return add_to_front_of<8>(p, 8, size, here);
+    case 9:
+      return add_to_front_of<9>(p, 9, size, here);
+    default:
+      return add_to_front_of<0>(p, dim, size, here);
+  }
+}
+
+template <std::size_t kDim>
+std::size_t WfgSolver::add_to_front_of(const double* p, std::size_t runtime_dim, std::size_t size,
+                                       Level& here) {
+  const std::size_t dim = kDim != 0 ? kDim : runtime_dim;
   // p is not weakly dominated by the front: drop the rows it weakly dominates (marked by
   // limit_set) and insert p where it keeps the front in ascending last coordinate.
   const std::size_t last = dim - 1;
@@ -405,7 +503,8 @@ double WfgSolver::hypervolume_of_any(const double* points, std::size_t n, std::s
 }
 
 double hv_wfg(PointsView points, std::size_t dim, const double* reference) {
-  WfgSolver solver;
+  // Buffers persist between calls (per thread), as in the 2-D, 3-D and 4-D sweeps.
+  thread_local WfgSolver solver;
   return solver.hypervolume(points, dim, reference);
 }
 

@@ -187,6 +187,43 @@ TEST(Hypervolume, WfgLimitSetFilterHandlesTiesAndDuplicates) {
   }
 }
 
+TEST(Hypervolume, WfgSmallSubsetsMatchBruteForceWithTiesDuplicatesAndOutsidePoints) {
+  // Sets (and so limit sets) of four to seven rows take inclusion-exclusion over their subsets,
+  // specialised per row length: 5 to 10 objectives, plus 17 (past the specialised lengths and
+  // past the subset path's 16-value limit). Grid points give ties, duplicates and points on or
+  // outside the reference box.
+  Engine engine = make_engine(4242);
+  for (const Eigen::Index m : {5, 6, 7, 8, 9, 10, 17}) {
+    for (int trial = 0; trial < 24; ++trial) {
+      const auto n = static_cast<Eigen::Index>(4 + uniform_index(engine, m <= 8 ? 11 : 7));
+      ObjectiveMatrix points =
+          trial % 3 == 2 ? uniform_points(engine, n, m) : grid_points(engine, n, m);
+      points.row(n - 1) = points.row(0);                       // an exact duplicate
+      if (trial % 2 == 0) points.row(n - 2).setConstant(1.0);  // on the reference: outside
+      const double expected = hypervolume(points, filled(m, 1.0), Algo::brute_force);
+      expect_close(hypervolume(points, filled(m, 1.0), Algo::wfg), expected, 1e-12,
+                   "m=" + std::to_string(m) + " trial=" + std::to_string(trial));
+    }
+  }
+}
+
+TEST(Hypervolume, FiveObjectiveSetsUseTheSmallFourDimensionalKernelExactly) {
+  // Up to 20 points in 5 objectives: their 4-D limit sets (up to 19 rows) straddle the size at
+  // which the WFG base case switches from the small O(n^3) 4-D sweep to the HV4D+ kernel.
+  Engine engine = make_engine(777);
+  for (int trial = 0; trial < 12; ++trial) {
+    const auto n = static_cast<Eigen::Index>(14 + uniform_index(engine, 7));
+    ObjectiveMatrix points =
+        trial % 2 == 0 ? grid_points(engine, n, 5) : uniform_points(engine, n, 5);
+    points.row(n - 1) = points.row(1);                           // an exact duplicate
+    points.row(n - 2) = (points.row(2).array() + 0.2).matrix();  // dominated (or outside)
+    points(n - 3, 4) = 1.0;                                      // on the reference: outside
+    const double expected = hypervolume(points, filled(5, 1.0), Algo::brute_force);
+    expect_close(hypervolume(points, filled(5, 1.0), Algo::wfg), expected, 1e-12,
+                 "trial=" + std::to_string(trial));
+  }
+}
+
 TEST(Hypervolume, FourDimensionalKernelHandlesLargeTiedSetsWithDuplicates) {
   // Hundreds of grid points (equal x, y or z values, runs of duplicates, points on and beyond
   // the reference): the vectorised scans skip pairs of entries and the front update drops

@@ -97,6 +97,23 @@ TEST(HypervolumeContributions, MatchDefinitionOnSmallRandomSets) {
   }
 }
 
+TEST(HypervolumeContributions, FourObjectiveSetsAtTheSmallKernelSizesMatchDefinition) {
+  // 9 to 18 points in 4 objectives: the volumes without one point (8 to 17 rows) straddle the
+  // size at which the 4-D volume switches from the small O(n^3) sweep to the HV4D+ kernel. Grid
+  // points give ties, duplicates and points on or outside the reference box.
+  Engine engine = make_engine(2718);
+  for (int trial = 0; trial < 40; ++trial) {
+    const auto n = static_cast<Eigen::Index>(9 + uniform_index(engine, 10));
+    ObjectiveMatrix points =
+        trial % 2 == 0 ? grid_points(engine, n, 4) : uniform_points(engine, n, 4);
+    points.row(n - 1) = points.row(0);  // an exact duplicate
+    const Vector reference = Vector::Constant(4, 1.0);
+    expect_all_close(hypervolume_contributions(points, reference),
+                     contributions_by_definition(points, reference),
+                     "trial=" + std::to_string(trial));
+  }
+}
+
 TEST(HypervolumeContributions, MatchDefinitionOnMediumSets) {
   Engine engine = make_engine(77);
   for (Eigen::Index m = 2; m <= 4; ++m) {
