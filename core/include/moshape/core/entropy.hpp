@@ -24,7 +24,7 @@ enum class NeighbourSearch {
 };
 
 struct EntropySettings {
-  int k = 5;                     // k-th nearest *other* sample
+  int k = 5;  // k-th nearest *other* sample
   EntropyEstimator estimator = EntropyEstimator::proxy;
   // Added to every k-th distance before the log, so duplicated samples give a finite value;
   // 1e-12 and the same formula as the paper authors' code, so their numbers are reproduced.

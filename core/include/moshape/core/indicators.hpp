@@ -14,7 +14,6 @@ double igd_plus(const ObjectiveMatrix& approximation, const ObjectiveMatrix& ref
 
 // Additive epsilon indicator: the smallest eps such that every reference point is weakly
 // dominated by some approximation point translated by -eps.
-double additive_epsilon(const ObjectiveMatrix& approximation,
-                        const ObjectiveMatrix& reference_set);
+double additive_epsilon(const ObjectiveMatrix& approximation, const ObjectiveMatrix& reference_set);
 
 }  // namespace moshape
