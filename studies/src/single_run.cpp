@@ -171,6 +171,18 @@ SingleRunOutcome execute_run(const RunConfig& config, ShaperRegistry& registry,
   RunLimits limits;
   limits.generations = config.generations;
   limits.evaluations = config.evaluations;
+  // An after-run refinement spends its evaluations inside the run's budget: the run keeps
+  // members x budget of it back for the refinement.
+  const bool refine_after = refinement && refinement->every == 0;
+  if (refine_after && config.evaluations > 0) {
+    const std::size_t reserve = refinement->members * refinement->budget;
+    if (config.evaluations <= reserve) {
+      throw InvalidArgument("evaluations = " + std::to_string(config.evaluations) +
+                            " leaves nothing for the run after the refinement's reserve of " +
+                            std::to_string(reserve) + " (members x budget); expected more");
+    }
+    limits.evaluations = config.evaluations - reserve;
+  }
   limits.reference_point = internal_reference(outcome.resolved.reference_point, problem.senses());
   const std::unique_ptr<Algorithm> algorithm = make_run_algorithm(config, problem);
   outcome.result =
@@ -178,9 +190,11 @@ SingleRunOutcome execute_run(const RunConfig& config, ShaperRegistry& registry,
         outcome.generations.push_back(stats);
         if (progress) progress(stats);
       });
-  if (refinement && refinement->every == 0) {
+  if (refine_after) {
     const std::optional<std::size_t> budget =
-        config.evaluations > 0 ? std::optional<std::size_t>(config.evaluations) : std::nullopt;
+        config.evaluations > 0
+            ? std::optional<std::size_t>(config.evaluations - outcome.result.evaluations)
+            : std::nullopt;
     outcome.result = refine_result(problem, std::move(outcome.result), *refinement, config.seed,
                                    shaper.get(), budget);
     const double seconds =

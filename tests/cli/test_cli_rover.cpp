@@ -111,3 +111,31 @@ TEST_F(CliRover, RenderDrawsTheScenarioAndARunsPaths) {
 
 }  // namespace
 }  // namespace moshape::cli
+
+namespace moshape::cli {
+namespace {
+
+TEST(CliRefineBudget, AfterRunRefinementStaysInsideTheEvaluationBudget) {
+  const auto dir = std::filesystem::temp_directory_path() / "moshape_cli_refine_budget";
+  std::filesystem::remove_all(dir);
+  const auto result =
+      testing::run({"run", "--population", "20", "--evaluations", "1000", "--refine",
+                    "bobyqa:members=4,budget=50", "--out", dir.string()});
+  ASSERT_EQ(result.status, 0) << result.err;
+  std::istringstream out(result.out);
+  std::string line;
+  std::size_t evaluations = 0;
+  while (std::getline(out, line)) {
+    if (line.rfind("evaluations ", 0) == 0) evaluations = std::stoul(line.substr(12));
+  }
+  EXPECT_GT(evaluations, 800u);
+  EXPECT_LE(evaluations, 1000u);
+  EXPECT_THAT(testing::run({"run", "--evaluations", "100", "--refine", "bobyqa:members=4,budget=50",
+                            "--out", (dir / "x").string()})
+                  .err,
+              ::testing::HasSubstr("leaves nothing for the run after the refinement's reserve"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace moshape::cli
