@@ -12,23 +12,27 @@ function(moshape_add_test source)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
 endfunction()
 
-file(GLOB MOSHAPE_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.cpp)
-foreach(source ${MOSHAPE_CORE_TESTS})
-  moshape_add_test(${source} LIBS moshape::core)
-endforeach()
+# moshape_add_tests(<folder> LIBS <targets...>): a test binary for every <folder>/test_*.cpp.
+# Every test may read the shipped rover scenarios.
+function(moshape_add_tests folder)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
+  foreach(source ${sources})
+    moshape_add_test(${source} LIBS ${ARG_LIBS})
+    get_filename_component(name ${source} NAME_WE)
+    target_compile_definitions(${name} PRIVATE
+      MOSHAPE_ROVER_SCENARIOS="${PROJECT_SOURCE_DIR}/problems/rover/scenarios")
+  endforeach()
+endfunction()
 
-file(GLOB MOSHAPE_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.cpp)
-foreach(source ${MOSHAPE_CLI_TESTS})
-  moshape_add_test(${source} LIBS moshape_cli_lib)
-  get_filename_component(name ${source} NAME_WE)
-  target_compile_definitions(${name} PRIVATE
-    MOSHAPE_ROVER_SCENARIOS="${PROJECT_SOURCE_DIR}/problems/rover/scenarios")
-endforeach()
+moshape_add_tests(core LIBS moshape::core)
+moshape_add_tests(shaping LIBS moshape::shaping)
+moshape_add_tests(problems LIBS moshape::problems)
+moshape_add_tests(rover LIBS moshape::rover moshape::algorithms)
+moshape_add_tests(algorithms LIBS moshape::algorithms moshape::problems)
+moshape_add_tests(studies LIBS moshape::studies)
+moshape_add_tests(cli LIBS moshape_cli_lib)
 
-file(GLOB MOSHAPE_SHAPING_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaping/test_*.cpp)
-foreach(source ${MOSHAPE_SHAPING_TESTS})
-  moshape_add_test(${source} LIBS moshape::shaping)
-endforeach()
 # Plug-ins the plugin test loads: one compatible, one recording a foreign ABI version.
 add_library(test_plugin_rules MODULE shaping/plugins/example_rules.cpp)
 target_link_libraries(test_plugin_rules PRIVATE moshape::shaping)
@@ -41,26 +45,3 @@ if(TARGET test_plugin)
     MOSHAPE_TEST_PLUGIN="$<TARGET_FILE:test_plugin_rules>"
     MOSHAPE_TEST_FOREIGN_PLUGIN="$<TARGET_FILE:test_plugin_foreign_abi>")
 endif()
-
-file(GLOB MOSHAPE_PROBLEMS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/problems/test_*.cpp)
-foreach(source ${MOSHAPE_PROBLEMS_TESTS})
-  moshape_add_test(${source} LIBS moshape::problems)
-endforeach()
-
-file(GLOB MOSHAPE_ALGORITHMS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/algorithms/test_*.cpp)
-foreach(source ${MOSHAPE_ALGORITHMS_TESTS})
-  moshape_add_test(${source} LIBS moshape::algorithms moshape::problems)
-endforeach()
-
-file(GLOB MOSHAPE_STUDIES_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/studies/test_*.cpp)
-foreach(source ${MOSHAPE_STUDIES_TESTS})
-  moshape_add_test(${source} LIBS moshape::studies)
-endforeach()
-
-file(GLOB MOSHAPE_ROVER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rover/test_*.cpp)
-foreach(source ${MOSHAPE_ROVER_TESTS})
-  moshape_add_test(${source} LIBS moshape::rover moshape::algorithms)
-  get_filename_component(name ${source} NAME_WE)
-  target_compile_definitions(${name} PRIVATE
-    MOSHAPE_ROVER_SCENARIOS="${PROJECT_SOURCE_DIR}/problems/rover/scenarios")
-endforeach()
