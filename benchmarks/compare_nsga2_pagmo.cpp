@@ -1,8 +1,11 @@
 // NSGA-II on ZDT1 (30 variables), moshape against pagmo2, with identical settings: population
-// 100, 250 generations, SBX 0.9 / eta 20, polynomial mutation 1/n / eta 20. Reports
-//  1. the final hypervolume (reference 1.1, 1.1) of each seed and the mean over seeds, and
-//  2. the wall time of whole processes: `moshape run ...` against this program re-invoked as a
-//     process that runs only the pagmo2 algorithm (`--pagmo-process SEED`), median of seeds.
+// 100, 250 generations, SBX 0.9 / eta 20, polynomial mutation 1/n / eta 20. moshape runs twice:
+// with Deb et al.'s one-shot crowding truncation (as pagmo2) and with pruning-crowding. Reports
+//  1. the final hypervolume (reference 1.1, 1.1) of each seed, and the mean and standard
+//     deviation over seeds, and
+//  2. the wall time of whole processes: `moshape run ...` (both survivals) against this program
+//     re-invoked as a process that runs only the pagmo2 algorithm (`--pagmo-process SEED`),
+//     median of seeds.
 // Usage: compare_nsga2_pagmo [--seeds N] [--moshape PATH]   (defaults: 10, the built binary)
 #include <fcntl.h>
 #include <spawn.h>
@@ -11,6 +14,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -55,10 +59,11 @@ double pagmo_hypervolume(unsigned seed) {
   return front_hypervolume(objectives);
 }
 
-double moshape_hypervolume(unsigned seed) {
+double moshape_hypervolume(unsigned seed, moshape::Nsga2Survival survival) {
   const moshape::Problem problem = moshape::make_synthetic_problem("zdt1");
   moshape::Nsga2Settings settings;
   settings.population = population;
+  settings.survival = survival;
   const moshape::Nsga2 algorithm(settings);
   auto shaper = moshape::builtin_shaper_registry().make("none");
   moshape::RunLimits limits;
@@ -102,6 +107,27 @@ double mean(const std::vector<double>& values) {
   return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
 }
 
+// Sample standard deviation (0 for a single value).
+double deviation(const std::vector<double>& values) {
+  if (values.size() < 2) return 0.0;
+  const double centre = mean(values);
+  double sum = 0.0;
+  for (double value : values)
+    sum += (value - centre) * (value - centre);
+  return std::sqrt(sum / static_cast<double>(values.size() - 1));
+}
+
+// Mean of `ours` minus mean of pagmo2's, with the standard error of that difference.
+void report_difference(const char* name, const std::vector<double>& ours,
+                       const std::vector<double>& theirs) {
+  const double n = static_cast<double>(ours.size());
+  const double error =
+      std::sqrt((deviation(ours) * deviation(ours) + deviation(theirs) * deviation(theirs)) / n);
+  std::printf("  %-26s - pagmo2 = %+.2e  (standard error %.1e)  %s\n", name,
+              mean(ours) - mean(theirs), error,
+              mean(ours) >= mean(theirs) ? "at least as good" : "WORSE");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -122,28 +148,49 @@ int main(int argc, char** argv) {
         return 1;
       }
     }
-    std::vector<double> ours, theirs, our_seconds, their_seconds;
+    std::vector<double> crowding, pruning, theirs, crowding_seconds, pruning_seconds, their_seconds;
     const std::filesystem::path scratch =
         std::filesystem::temp_directory_path() / ("moshape_compare_" + std::to_string(getpid()));
-    std::printf("seed  moshape_hv           pagmo2_hv            moshape_s  pagmo2_s\n");
+    // The default run as before (no --survival), then with pruning-crowding.
+    auto moshape_run = [&](unsigned seed, const std::vector<std::string>& extra) {
+      const std::filesystem::path out =
+          scratch / (std::to_string(seed) + "-" + std::to_string(extra.size()));
+      std::vector<std::string> args = {
+          moshape_binary, "run",  "--problem",     "zdt1", "--algorithm", "nsga2",
+          "--population", "100",  "--generations", "250",  "--seed",      std::to_string(seed),
+          "--shaping",    "none", "--threads",     "1",    "--out",       out.string()};
+      args.insert(args.end(), extra.begin(), extra.end());
+      return time_process(args);
+    };
+    std::printf(
+        "hypervolume (reference 1.1, 1.1) and process seconds; moshape crowding is Deb "
+        "2002 as pagmo2\n");
+    std::printf(
+        "seed  pagmo2_hv             crowding_hv           pruning_hv            "
+        "pagmo2_s  crowding_s  pruning_s\n");
     for (unsigned seed = 1; seed <= seeds; ++seed) {
-      ours.push_back(moshape_hypervolume(seed));
       theirs.push_back(pagmo_hypervolume(seed));
-      const std::filesystem::path out = scratch / std::to_string(seed);
-      our_seconds.push_back(time_process({moshape_binary, "run", "--problem", "zdt1", "--algorithm",
-                                          "nsga2", "--population", "100", "--generations", "250",
-                                          "--seed", std::to_string(seed), "--shaping", "none",
-                                          "--threads", "1", "--out", out.string()}));
+      crowding.push_back(moshape_hypervolume(seed, moshape::Nsga2Survival::crowding));
+      pruning.push_back(moshape_hypervolume(seed, moshape::Nsga2Survival::pruning_crowding));
       their_seconds.push_back(time_process({argv[0], "--pagmo-process", std::to_string(seed)}));
-      std::printf("%4u  %.17f  %.17f  %9.4f  %8.4f\n", seed, ours.back(), theirs.back(),
-                  our_seconds.back(), their_seconds.back());
+      crowding_seconds.push_back(moshape_run(seed, {}));
+      pruning_seconds.push_back(moshape_run(seed, {"--survival", "pruning-crowding"}));
+      std::printf("%4u  %.17f  %.17f  %.17f  %8.4f  %10.4f  %9.4f\n", seed, theirs.back(),
+                  crowding.back(), pruning.back(), their_seconds.back(), crowding_seconds.back(),
+                  pruning_seconds.back());
     }
     std::filesystem::remove_all(scratch);
-    std::printf("mean hypervolume: moshape %.6f  pagmo2 %.6f  (moshape %s)\n", mean(ours),
-                mean(theirs), mean(ours) >= mean(theirs) ? "at least as good" : "WORSE");
+    std::printf("mean hypervolume over seeds 1-%u (sample sd):\n", seeds);
+    std::printf("  pagmo2                     %.6f  (%.1e)\n", mean(theirs), deviation(theirs));
+    std::printf("  moshape crowding           %.6f  (%.1e)\n", mean(crowding), deviation(crowding));
+    std::printf("  moshape pruning-crowding   %.6f  (%.1e)\n", mean(pruning), deviation(pruning));
+    report_difference("moshape crowding", crowding, theirs);
+    report_difference("moshape pruning-crowding", pruning, theirs);
     std::printf(
-        "median process seconds: moshape run %.4f  pagmo2 %.4f  ratio pagmo2/moshape %.2f\n",
-        median(our_seconds), median(their_seconds), median(their_seconds) / median(our_seconds));
+        "median process seconds: pagmo2 %.4f  moshape run %.4f  moshape run --survival "
+        "pruning-crowding %.4f  ratio pagmo2/moshape %.2f\n",
+        median(their_seconds), median(crowding_seconds), median(pruning_seconds),
+        median(their_seconds) / median(crowding_seconds));
     return 0;
   } catch (const std::exception& error) {
     std::cerr << "compare_nsga2_pagmo: " << error.what() << '\n';

@@ -45,10 +45,29 @@ std::vector<std::size_t> tournament_winners(const CrowdedRanking& ranking, Engin
 
 }  // namespace
 
+const std::vector<std::string>& nsga2_survival_names() {
+  static const std::vector<std::string> names = {"crowding", "pruning-crowding"};
+  return names;
+}
+
+std::string nsga2_survival_name(Nsga2Survival survival) {
+  return survival == Nsga2Survival::pruning_crowding ? "pruning-crowding" : "crowding";
+}
+
+std::optional<Nsga2Survival> nsga2_survival_from_name(const std::string& name) {
+  if (name == "crowding") return Nsga2Survival::crowding;
+  if (name == "pruning-crowding") return Nsga2Survival::pruning_crowding;
+  return std::nullopt;
+}
+
 std::string Nsga2Settings::validation_error() const {
   // Odd sizes are fine (the paper's Table 1 uses 75): the last pair's second child is dropped.
   if (population < 4) {
     return detail::invalid_field("nsga2", "population", population, "a number >= 4");
+  }
+  if (survival != Nsga2Survival::crowding && survival != Nsga2Survival::pruning_crowding) {
+    return detail::invalid_field("nsga2", "survival", static_cast<int>(survival),
+                                 "crowding or pruning-crowding");
   }
   return detail::in_run_refinement_error("nsga2", refinement);
 }
@@ -62,7 +81,11 @@ Nsga2::Nsga2(Nsga2Settings settings) : settings_(std::move(settings)) {
 }
 
 std::string Nsga2::description() const {
-  return "nsga2:population=" + std::to_string(settings_.population) + ";" +
+  // The default survival is left out, so descriptions of earlier runs stay as they were.
+  const std::string survival = settings_.survival == Nsga2Survival::crowding
+                                   ? ""
+                                   : ",survival=" + nsga2_survival_name(settings_.survival);
+  return "nsga2:population=" + std::to_string(settings_.population) + survival + ";" +
          settings_.variation.description() + detail::refinement_description(settings_.refinement);
 }
 
@@ -80,13 +103,20 @@ CrowdedRanking crowded_ranking(const ObjectiveMatrix& points) {
   return ranking;
 }
 
-std::vector<std::size_t> nsga2_survivors(const ObjectiveMatrix& points, std::size_t count) {
+std::vector<std::size_t> nsga2_survivors(const ObjectiveMatrix& points, std::size_t count,
+                                         Nsga2Survival survival) {
   std::vector<std::size_t> survivors;
   for (const std::vector<std::size_t>& front : non_dominated_sort(points)) {
     if (survivors.size() + front.size() <= count) {
       survivors.insert(survivors.end(), front.begin(), front.end());
       if (survivors.size() == count) break;
       continue;
+    }
+    if (survival == Nsga2Survival::pruning_crowding) {
+      const std::vector<std::size_t> kept =
+          prune_by_crowding(points, front, count - survivors.size());
+      survivors.insert(survivors.end(), kept.begin(), kept.end());
+      break;
     }
     const std::vector<double> distances = crowding_distance(points, front);
     std::vector<std::size_t> order(front.size());
@@ -128,8 +158,10 @@ RunResult Nsga2::run(const Problem& problem, Shaper& shaper, const RunLimits& li
       merged = detail::concatenate(std::move(merged), std::move(refined));
     }
     const ObjectiveMatrix shaped = context.shape(merged, generation);
-    const std::vector<std::size_t> survivors = nsga2_survivors(shaped, size);
+    const std::vector<std::size_t> survivors = nsga2_survivors(shaped, size, settings_.survival);
     population = detail::select(std::move(merged), survivors);
+    // Crowding recomputed on the survivors: after pruning, the distances among those left, as
+    // in pymoo's pruning survival.
     ranking = crowded_ranking(detail::select_rows(shaped, survivors));
     context.observe(generation, population.raw);
   }

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <iomanip>
+#include <optional>
 #include <ostream>
 
 #include <moshape/core/errors.hpp>
@@ -36,9 +37,12 @@ po::options_description run_options(const RunConfig& d) {
       "population", po::value<std::size_t>()->default_value(d.population),
       "population size (offspring per generation)")(
       "archive", po::value<std::size_t>()->default_value(d.archive),
-      "SPEA2 archive size (0 = population)")("generations",
-                                             po::value<std::size_t>()->default_value(d.generations),
-                                             "generations after the initial population")(
+      "SPEA2 archive size (0 = population)")(
+      "survival", po::value<std::string>()->default_value(nsga2_survival_name(d.survival)),
+      "NSGA-II's truncation of the last front: crowding (Deb et al. 2002, at once) or\n"
+      "pruning-crowding (Kukkonen and Deb 2006: the least crowded one at a time)")(
+      "generations", po::value<std::size_t>()->default_value(d.generations),
+      "generations after the initial population")(
       "evaluations", po::value<std::size_t>()->default_value(d.evaluations),
       "stop at this evaluation budget instead (then generations only limits if also given)")(
       "crossover", po::value<std::string>()->default_value(d.crossover),
@@ -95,6 +99,17 @@ void apply_flags(const po::variables_map& v, RunConfig& config) {
   text("algorithm", config.algorithm);
   count("population", config.population);
   count("archive", config.archive);
+  if (given("survival")) {
+    const std::string name = v["survival"].as<std::string>();
+    const std::optional<Nsga2Survival> survival = nsga2_survival_from_name(name);
+    if (!survival) {
+      std::string allowed;
+      for (const std::string& known : nsga2_survival_names())
+        allowed += (allowed.empty() ? "" : ", ") + known;
+      throw Error("--survival '" + name + "' is unknown; expected one of: " + allowed);
+    }
+    config.survival = *survival;
+  }
   count("evaluations", config.evaluations);
   // An evaluation budget alone replaces the default generation limit.
   if (given("evaluations") && !given("generations")) config.generations = 0;

@@ -123,6 +123,16 @@ const std::map<std::string, Setter>& setters() {
       {"algorithm", text_field(&RunConfig::algorithm)},
       {"population", count_field(&RunConfig::population)},
       {"archive", count_field(&RunConfig::archive)},
+      {"survival",
+       [](RunConfig& c, const YAML::Node& n, const std::string& k, const YamlSource& s) {
+         const std::string name = scalar_as<std::string>(n, k, s, "a string");
+         const std::optional<Nsga2Survival> survival = nsga2_survival_from_name(name);
+         if (!survival) {
+           throw Error(s.where(n, k) + "'" + name +
+                       "' is unknown; expected one of: " + join(nsga2_survival_names()));
+         }
+         c.survival = *survival;
+       }},
       {"generations", count_field(&RunConfig::generations)},
       {"evaluations", count_field(&RunConfig::evaluations)},
       {"crossover", text_field(&RunConfig::crossover)},
@@ -193,6 +203,10 @@ std::string RunConfig::validation_error() const {
   if (!one_of(algorithm, algorithms)) {
     return "algorithm = '" + algorithm + "' is unknown; expected one of: " + join(algorithms);
   }
+  if (algorithm != "nsga2" && survival != Nsga2Survival::crowding) {
+    return "survival = '" + nsga2_survival_name(survival) + "' is an nsga2 setting; expected " +
+           "survival = 'crowding' (the default) with algorithm = '" + algorithm + "'";
+  }
   if (generations == 0 && evaluations == 0) {
     return "generations = 0 and evaluations = 0; expected a limit: generations >= 1 or "
            "evaluations >= 1";
@@ -236,6 +250,7 @@ void write_run_config(std::ostream& out, const RunConfig& config) {
   yaml << YAML::Key << "algorithm" << YAML::Value << config.algorithm;
   yaml << YAML::Key << "population" << YAML::Value << config.population;
   yaml << YAML::Key << "archive" << YAML::Value << config.archive;
+  yaml << YAML::Key << "survival" << YAML::Value << nsga2_survival_name(config.survival);
   yaml << YAML::Key << "generations" << YAML::Value << config.generations;
   yaml << YAML::Key << "evaluations" << YAML::Value << config.evaluations;
   yaml << YAML::Key << "crossover" << YAML::Value << config.crossover;
@@ -318,6 +333,7 @@ std::unique_ptr<Algorithm> make_run_algorithm(const RunConfig& config, const Pro
   settings.threads = config.threads;
   settings.variation = variation_of(config, problem);
   settings.refinement = refinement;
+  settings.survival = config.survival;
   return std::make_unique<Nsga2>(settings);
 }
 

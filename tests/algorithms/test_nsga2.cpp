@@ -225,6 +225,49 @@ TEST(Nsga2, ConvergesOnZdt1) {
   RecordProperty("seconds", std::to_string(seconds));
 }
 
+TEST(Nsga2, PruningCrowdingConvergesOnZdt1) {
+  const Problem problem = ZdtProblem(ZdtFunction::zdt1);
+  IdentityShaper shaper;
+  ObserverLog log;
+  const Nsga2 algorithm(Nsga2Settings{.survival = Nsga2Survival::pruning_crowding});
+  const RunResult result = algorithm.run(problem, shaper, zdt_limits(250), 1, log.observer());
+  EXPECT_EQ(result.evaluations, 25100u);
+  EXPECT_GT(log.rows.back().hypervolume, 0.86);
+  RecordProperty("hypervolume", std::to_string(log.rows.back().hypervolume));
+}
+
+TEST(Nsga2, PruningCrowdingRunsAreReproducibleAndDifferFromCrowding) {
+  const Problem problem = ZdtProblem(ZdtFunction::zdt1);
+  IdentityShaper shaper;
+  const Nsga2 pruning(Nsga2Settings{.population = 24, .survival = Nsga2Survival::pruning_crowding});
+  ObserverLog first, second;
+  const RunResult a = pruning.run(problem, shaper, zdt_limits(30), 7, first.observer());
+  const RunResult b = pruning.run(problem, shaper, zdt_limits(30), 7, second.observer());
+  EXPECT_TRUE(identical(a, b));
+  EXPECT_EQ(first.rows, second.rows);
+  const RunResult crowding =
+      Nsga2(Nsga2Settings{.population = 24}).run(problem, shaper, zdt_limits(30), 7, {});
+  EXPECT_FALSE(identical(a, crowding));
+}
+
+TEST(Nsga2, DescriptionNamesSurvivalOnlyWhenNotTheDefault) {
+  EXPECT_THAT(Nsga2(Nsga2Settings{.survival = Nsga2Survival::crowding}).description(),
+              ::testing::StartsWith("nsga2:population=100;crossover="));
+  EXPECT_THAT(Nsga2(Nsga2Settings{.survival = Nsga2Survival::pruning_crowding}).description(),
+              ::testing::StartsWith("nsga2:population=100,survival=pruning-crowding;crossover="));
+}
+
+TEST(Nsga2, SurvivalNamesConvertBothWays) {
+  EXPECT_THAT(nsga2_survival_names(), ::testing::ElementsAre("crowding", "pruning-crowding"));
+  for (const std::string& name : nsga2_survival_names()) {
+    ASSERT_TRUE(nsga2_survival_from_name(name).has_value()) << name;
+    EXPECT_EQ(nsga2_survival_name(*nsga2_survival_from_name(name)), name);
+  }
+  EXPECT_FALSE(nsga2_survival_from_name("pruning_crowding").has_value());
+  EXPECT_EQ((Nsga2Settings{.survival = static_cast<Nsga2Survival>(7)}).validation_error(),
+            "nsga2: survival = 7 is invalid; expected crowding or pruning-crowding");
+}
+
 TEST(Nsga2, ConvergesOnDtlz2WithThreeObjectives) {
   // IGD against a 1000-point sample (Das-Dennis lattice on the sphere) below 0.08: NSGA-II's
   // 3-objective spread is uneven but every member is near the sphere.

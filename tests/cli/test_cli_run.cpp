@@ -68,6 +68,37 @@ TEST_F(CliRun, ConfigFromRunYamlRepeatsTheRunExactly) {
   EXPECT_EQ(slurp(dir_ / "a/genomes.csv"), slurp(dir_ / "b/genomes.csv"));
 }
 
+TEST_F(CliRun, SurvivalIsRecordedAndRepeated) {
+  ASSERT_EQ(run({"run", "--population", "12", "--generations", "5", "--survival",
+                 "pruning-crowding", "--seed", "4", "--out", (dir_ / "a").string()})
+                .status,
+            0);
+  EXPECT_THAT(slurp(dir_ / "a/run.yaml"), HasSubstr("survival: pruning-crowding\n"));
+  const auto again =
+      run({"run", "--config", (dir_ / "a/run.yaml").string(), "--out", (dir_ / "b").string()});
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(slurp(dir_ / "a/genomes.csv"), slurp(dir_ / "b/genomes.csv"));
+  ASSERT_EQ(run({"run", "--population", "12", "--generations", "5", "--seed", "4", "--out",
+                 (dir_ / "c").string()})
+                .status,
+            0);
+  EXPECT_THAT(slurp(dir_ / "c/run.yaml"), HasSubstr("survival: crowding\n"));
+  EXPECT_NE(slurp(dir_ / "a/genomes.csv"), slurp(dir_ / "c/genomes.csv"));
+}
+
+TEST_F(CliRun, BadSurvivalNamesTheOptionAndTheAllowedValues) {
+  const std::string out = (dir_ / "a").string();
+  const auto unknown = run({"run", "--survival", "pcd", "--out", out});
+  EXPECT_EQ(unknown.status, 1);
+  EXPECT_THAT(unknown.err, HasSubstr("moshape run: --survival 'pcd' is unknown; expected one of: "
+                                     "crowding, pruning-crowding"));
+  const auto spea2 =
+      run({"run", "--algorithm", "spea2", "--survival", "pruning-crowding", "--out", out});
+  EXPECT_EQ(spea2.status, 1);
+  EXPECT_THAT(spea2.err, HasSubstr("survival = 'pruning-crowding' is an nsga2 setting"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(CliRun, EvaluationBudgetStopsTheRun) {
   const auto result =
       run({"run", "--population", "10", "--evaluations", "55", "--out", (dir_ / "a").string()});
@@ -127,7 +158,8 @@ TEST(CliRunHelp, DocumentsEveryOption) {
   const auto result = run({"run", "--help"});
   for (const char* option :
        {"--problem", "--algorithm", "--population", "--generations", "--evaluations", "--shaping",
-        "--plugin", "--seed", "--threads", "--out", "--config", "--mutation", "--crossover"}) {
+        "--plugin", "--seed", "--threads", "--out", "--config", "--mutation", "--crossover",
+        "--survival", "pruning-crowding"}) {
     EXPECT_THAT(result.out, HasSubstr(option));
   }
 }

@@ -75,6 +75,43 @@ TEST(RunConfig, YamlRoundTripIsExact) {
   EXPECT_EQ(back.reference_point, config.reference_point);
 }
 
+TEST(RunConfig, SurvivalRoundTripsAndReachesTheAlgorithm) {
+  RunConfig config;
+  std::ostringstream defaults;
+  write_run_config(defaults, config);
+  EXPECT_THAT(defaults.str(), HasSubstr("survival: crowding\n"));
+  config.survival = Nsga2Survival::pruning_crowding;
+  std::ostringstream yaml;
+  write_run_config(yaml, config);
+  EXPECT_THAT(yaml.str(), HasSubstr("survival: pruning-crowding\n"));
+  const RunConfig back = read_run_config(write_file("survival.yaml", yaml.str()).string());
+  EXPECT_EQ(back.survival, Nsga2Survival::pruning_crowding);
+  EXPECT_THAT(make_run_algorithm(back, make_run_problem(back))->description(),
+              ::testing::StartsWith("nsga2:population=100,survival=pruning-crowding;"));
+  // Files written before the setting existed read as the default.
+  EXPECT_EQ(read_run_config(write_file("no_survival.yaml", "population: 8\n").string()).survival,
+            Nsga2Survival::crowding);
+}
+
+TEST(RunConfig, SurvivalErrorsNameKeyValueAndWhatIsAllowed) {
+  const std::string unknown =
+      write_file("bad_survival.yaml", "seed: 2\nsurvival: fastest\n").string();
+  EXPECT_THAT([&] { read_run_config(unknown); },
+              testing::ThrowsMessage<Error>(HasSubstr(
+                  unknown + ":2: key 'survival': 'fastest' is unknown; expected one of: crowding, "
+                            "pruning-crowding")));
+  const std::string spea2 =
+      write_file("spea2_survival.yaml", "algorithm: spea2\nsurvival: pruning-crowding\n").string();
+  EXPECT_THAT([&] { read_run_config(spea2); },
+              testing::ThrowsMessage<Error>(HasSubstr(
+                  spea2 + ": survival = 'pruning-crowding' is an nsga2 setting; expected survival "
+                          "= 'crowding' (the default) with algorithm = 'spea2'")));
+  RunConfig config;
+  config.algorithm = "spea2";
+  config.survival = Nsga2Survival::crowding;
+  EXPECT_EQ(config.validation_error(), "");
+}
+
 TEST(RunConfig, PartialFilesKeepDefaults) {
   const RunConfig config = read_run_config(write_file("partial.yaml", "population: 8\n").string());
   EXPECT_EQ(config.population, 8u);

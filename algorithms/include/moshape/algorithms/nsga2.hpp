@@ -2,7 +2,8 @@
 // NSGA-II (Deb, Pratap, Agarwal and Meyarivan 2002): parents and offspring merged, survival by
 // non-domination rank then crowding distance, binary tournaments on the crowded comparison over
 // two random permutations (every member enters two, as in Deb's reference code), all
-// on the shaped objectives.
+// on the shaped objectives. The front that does not fit is truncated by one-shot crowding
+// distance (the paper's) or, optionally, by iterative crowding-distance pruning.
 
 #include <cstddef>
 #include <optional>
@@ -15,6 +16,18 @@
 
 namespace moshape {
 
+// How survival truncates the last front that fits only in part.
+enum class Nsga2Survival {
+  crowding,          // Deb et al. 2002: keep the largest crowding distances, computed once
+  pruning_crowding,  // Kukkonen and Deb 2006: remove the least crowded one at a time, updating
+                     // its neighbours' distances after each removal
+};
+
+// Names as specs, run.yaml and the CLI write them: "crowding", "pruning-crowding".
+std::string nsga2_survival_name(Nsga2Survival survival);
+const std::vector<std::string>& nsga2_survival_names();
+std::optional<Nsga2Survival> nsga2_survival_from_name(const std::string& name);  // nullopt: unknown
+
 struct Nsga2Settings {
   std::size_t population = 100;   // >= 4 (odd sizes allowed)
   std::size_t threads = 1;        // evaluation threads; 0 = every hardware thread
@@ -22,6 +35,8 @@ struct Nsga2Settings {
   // Memetic run: every `every` (>= 1) generations, the non-dominated members of parents +
   // offspring are refined and the improved points join them before survival.
   std::optional<RefinementSettings> refinement = std::nullopt;
+  // Tournaments always see the crowding distances of the survivors, recomputed on them.
+  Nsga2Survival survival = Nsga2Survival::crowding;
 
   std::string validation_error() const;  // empty when valid
   void validate() const;                 // throws InvalidArgument(validation_error())
@@ -49,7 +64,16 @@ struct CrowdedRanking {
 CrowdedRanking crowded_ranking(const ObjectiveMatrix& points);
 
 // The `count` survivors (ascending indices) of NSGA-II's environmental selection: whole fronts
-// while they fit, then the most crowding-distant members of the next front (ties: lower index).
-std::vector<std::size_t> nsga2_survivors(const ObjectiveMatrix& points, std::size_t count);
+// while they fit, then members of the next front chosen by `survival`: crowding keeps the most
+// crowding-distant (ties: lower index); pruning-crowding is prune_by_crowding.
+std::vector<std::size_t> nsga2_survivors(const ObjectiveMatrix& points, std::size_t count,
+                                         Nsga2Survival survival = Nsga2Survival::crowding);
+
+// The `keep` members (ascending indices) left of `front` after removing, one at a time, the
+// member of smallest crowding distance among those remaining (ties: the later one in `front` goes),
+// each distance being crowding_distance() of the remaining members. Boundary (infinite)
+// members go only when no finite one is left. O(n m log n + removals * m^2), with m objectives.
+std::vector<std::size_t> prune_by_crowding(const ObjectiveMatrix& points,
+                                           const std::vector<std::size_t>& front, std::size_t keep);
 
 }  // namespace moshape

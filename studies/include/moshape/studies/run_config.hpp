@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <moshape/algorithms/algorithm.hpp>
+#include <moshape/algorithms/nsga2.hpp>
 #include <moshape/core/problem.hpp>
 #include <moshape/shaping/registry.hpp>
 
@@ -28,6 +29,8 @@ struct RunConfig {
   std::string algorithm = "nsga2";  // nsga2 or spea2
   std::size_t population = 100;
   std::size_t archive = 0;  // SPEA2 archive size; 0 = population
+  // NSGA-II's truncation of the last front; anything but crowding is an error for spea2.
+  Nsga2Survival survival = Nsga2Survival::crowding;
   std::size_t generations = 250;
   std::size_t evaluations = 0;
 
