@@ -5,6 +5,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
+
 namespace moshape {
 
 struct PopulationEvaluator::Arena {
@@ -22,19 +24,28 @@ PopulationEvaluator::PopulationEvaluator(const Problem& problem, std::size_t thr
 PopulationEvaluator::~PopulationEvaluator() = default;
 
 EvaluatedPopulation PopulationEvaluator::evaluate(const std::vector<Vector>& genomes) const {
+  // Fixed blocks of the problem's batch size, whatever the thread count; each result goes to
+  // its genome's slot.
+  const std::size_t block = problem_.batch_size();
+  const std::size_t blocks = (genomes.size() + block - 1) / block;
   std::vector<Evaluation> results(genomes.size());
+  auto evaluate_block = [&](std::size_t b) {
+    const std::size_t begin = b * block;
+    const std::size_t count = std::min(block, genomes.size() - begin);
+    std::vector<Evaluation> part = problem_.evaluate_batch({genomes.data() + begin, count});
+    std::move(part.begin(), part.end(), results.begin() + static_cast<std::ptrdiff_t>(begin));
+  };
   if (arena_) {
     arena_->arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, genomes.size()),
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1),
                         [&](const tbb::blocked_range<std::size_t>& range) {
-                          for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                            results[i] = problem_.evaluate(genomes[i]);
-                          }
+                          for (std::size_t b = range.begin(); b != range.end(); ++b)
+                            evaluate_block(b);
                         });
     });
   } else {
-    for (std::size_t i = 0; i < genomes.size(); ++i)
-      results[i] = problem_.evaluate(genomes[i]);
+    for (std::size_t b = 0; b < blocks; ++b)
+      evaluate_block(b);
   }
 
   EvaluatedPopulation population;

@@ -1,6 +1,7 @@
 #include <moshape/algorithms/variation.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -10,6 +11,10 @@
 #include "messages.hpp"
 
 namespace moshape {
+
+namespace {
+constexpr std::size_t policy_mutation_block_draws = 128;  // a multiple of 4
+}  // namespace
 namespace {
 
 bool is_probability(double value) {
@@ -211,34 +216,58 @@ std::string PolicyMutation::description() const {
 // The uniforms are drawn into a block first (the engine is serial), then the block is applied
 // by a branch-free loop the compiler vectorises: the 75% coin flip would mispredict as a branch.
 // The noise is capped at scale, which rounding of u * (2 * scale / rate) could exceed by an ulp.
+namespace {
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(__SANITIZE_ADDRESS__)
+#define MOSHAPE_VARIATION_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define MOSHAPE_VARIATION_CLONES
+#endif
+
+// One block of policy mutation: parameter i's uniform is the high half of bits[i] for
+// i < draws, else the low half of bits[i - draws]. Vectorised loops, cloned for AVX2 (without
+// FMA, so both clones compute identically).
+MOSHAPE_VARIATION_CLONES
+void mutate_block(double* __restrict xs, const double* __restrict lo, const double* __restrict hi,
+                  const std::uint64_t* __restrict bits, std::size_t count, std::size_t draws,
+                  double rate, double width, double scale) {
+  double u[2 * policy_mutation_block_draws];
+  // A 32-bit integer v as a double, exactly: the bits of 2^52 + v, minus 2^52.
+  for (std::size_t j = 0; j < draws; ++j) {
+    u[j] = (std::bit_cast<double>((bits[j] >> 32) | 0x4330000000000000ULL) - 0x1.0p52) * 0x1.0p-32;
+    u[draws + j] =
+        (std::bit_cast<double>((bits[j] & 0xffffffffU) | 0x4330000000000000ULL) - 0x1.0p52) *
+        0x1.0p-32;
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    // Times 0 or 1 exactly; an unmutated x + 0 is x, and the clamp leaves it in its bounds.
+    const double mutated = static_cast<double>(u[i] < rate);
+    const double noise = mutated * std::min(u[i] * width - scale, scale);
+    xs[i] = std::min(std::max(xs[i] + noise, lo[i]), hi[i]);
+  }
+}
+
+}  // namespace
+
 void PolicyMutation::mutate(Vector& genome, const Bounds& bounds, Engine& engine) const {
   const double rate = settings_.rate;
   const double scale = settings_.scale;
   // Finite even for a tiny rate, so that an unmutated parameter always gets 0 * finite = 0.
   const double width =
       rate > 0.0 ? std::min(2.0 * scale / rate, std::numeric_limits<double>::max()) : 0.0;
-  double* x = genome.data();
-  const double* lower = bounds.lower.data();
-  const double* upper = bounds.upper.data();
   const auto size = static_cast<std::size_t>(genome.size());
-  constexpr std::size_t block = 256;  // even
-  double u[block];
+  // Every parameter needs one uniform, so the bits come from four streams at once; each 64-bit
+  // draw gives two 32-bit uniforms (finer than any mutation scale needs).
+  Xoshiro256ppX4 streams(engine);
+  constexpr std::size_t block = 2 * policy_mutation_block_draws;
+  std::uint64_t bits[policy_mutation_block_draws];
   for (std::size_t begin = 0; begin < size; begin += block) {
     const std::size_t count = std::min(block, size - begin);
-    for (std::size_t i = 0; i < count; i += 2) {
-      const std::uint64_t bits = engine();
-      u[i] = static_cast<double>(bits >> 32) * 0x1.0p-32;
-      u[i + 1] = static_cast<double>(bits & 0xffffffffU) * 0x1.0p-32;
-    }
-    double* __restrict xs = x + begin;
-    const double* __restrict lo = lower + begin;
-    const double* __restrict hi = upper + begin;
-    for (std::size_t i = 0; i < count; ++i) {
-      // Times 0 or 1 exactly; an unmutated x + 0 is x, and the clamp leaves it in its bounds.
-      const double mutated = static_cast<double>(u[i] < rate);
-      const double noise = mutated * std::min(u[i] * width - scale, scale);
-      xs[i] = std::min(std::max(xs[i] + noise, lo[i]), hi[i]);
-    }
+    const std::size_t draws = (count + 7) / 8 * 4;  // whole groups of four, two uniforms each
+    streams.generate(bits, draws);
+    mutate_block(genome.data() + begin, bounds.lower.data() + begin, bounds.upper.data() + begin,
+                 bits, count, draws, rate, width, scale);
   }
 }
 

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <span>
@@ -177,6 +178,117 @@ void brute_force_dispatch(const SampleMatrix& samples, int k, BruteForceScratch 
     default:
       return brute_force_kth_squared<0>(samples, k, scratch, kth);
   }
+}
+
+// Branch-free kernel for small k: W rows at once in vector lanes, each lane keeping its k
+// smallest squared distances in registers through a min/max insertion network. The search
+// for a row's neighbours is data-independent, so clustered samples (trajectories that stand
+// still) cost no branch mispredictions. It computes every squared distance as the kernel above
+// (coordinates in order, (x_j - x_i)^2 is the same for either order) and selects the same k-th
+// value, so both give identical estimates.
+constexpr int network_max_k = 8;
+
+template <class V, int W, int D, int K>
+[[gnu::always_inline]] inline void network_kth_squared(const double* columns, Eigen::Index n,
+                                                       Eigen::Index stride, double* kth) {
+  const V inf = V{} + infinity;
+  V index;
+  for (int w = 0; w < W; ++w)
+    index[w] = static_cast<double>(w);
+  for (Eigen::Index i0 = 0; i0 < n; i0 += W) {
+    V x[D];
+    for (int c = 0; c < D; ++c)
+      std::memcpy(&x[c], columns + c * stride + i0, sizeof(V));
+    V best[K];
+    for (int m = 0; m < K; ++m)
+      best[m] = inf;
+    const V self = index + static_cast<double>(i0);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      V d2 = (columns[j] - x[0]) * (columns[j] - x[0]);
+      for (int c = 1; c < D; ++c) {
+        const V diff = columns[c * stride + j] - x[c];
+        d2 += diff * diff;
+      }
+      V t = self == static_cast<double>(j) ? inf : d2;
+      for (int m = 0; m < K; ++m) {
+        const V low = t < best[m] ? t : best[m];
+        t = t < best[m] ? best[m] : t;
+        best[m] = low;
+      }
+    }
+    for (int w = 0; w < W && i0 + w < n; ++w)
+      kth[i0 + w] = best[K - 1][w];
+  }
+}
+
+template <class V, int W, int D>
+[[gnu::always_inline]] inline void network_dispatch_k(const double* columns, Eigen::Index n,
+                                                      Eigen::Index stride, int k, double* kth) {
+  static_assert(network_max_k == 8);
+  switch (k) {
+    case 1:
+      return network_kth_squared<V, W, D, 1>(columns, n, stride, kth);
+    case 2:
+      return network_kth_squared<V, W, D, 2>(columns, n, stride, kth);
+    case 3:
+      return network_kth_squared<V, W, D, 3>(columns, n, stride, kth);
+    case 4:
+      return network_kth_squared<V, W, D, 4>(columns, n, stride, kth);
+    case 5:
+      return network_kth_squared<V, W, D, 5>(columns, n, stride, kth);
+    case 6:
+      return network_kth_squared<V, W, D, 6>(columns, n, stride, kth);
+    case 7:
+      return network_kth_squared<V, W, D, 7>(columns, n, stride, kth);
+    default:
+      return network_kth_squared<V, W, D, 8>(columns, n, stride, kth);
+  }
+}
+
+template <class V, int W>
+[[gnu::always_inline]] inline void network_dispatch(const double* columns, Eigen::Index n,
+                                                    Eigen::Index d, Eigen::Index stride, int k,
+                                                    double* kth) {
+  switch (d) {
+    case 1:
+      return network_dispatch_k<V, W, 1>(columns, n, stride, k, kth);
+    case 2:
+      return network_dispatch_k<V, W, 2>(columns, n, stride, k, kth);
+    case 3:
+      return network_dispatch_k<V, W, 3>(columns, n, stride, k, kth);
+    default:
+      return network_dispatch_k<V, W, 4>(columns, n, stride, k, kth);
+  }
+}
+
+// Vectors no wider than the target's registers: wider ones have their conditionals lowered
+// element by element.
+using Double2 = double __attribute__((vector_size(16)));
+using Double4 = double __attribute__((vector_size(32)));
+constexpr Eigen::Index network_max_d = 4;
+constexpr Eigen::Index network_row_multiple = 4;  // the widest W
+
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx2"))) void network_avx2(const double* columns, Eigen::Index n,
+                                                  Eigen::Index d, Eigen::Index stride, int k,
+                                                  double* kth) {
+  network_dispatch<Double4, 4>(columns, n, d, stride, k, kth);
+}
+#endif
+
+bool network_applies(const SampleMatrix& samples, int k) {
+  return k <= network_max_k && samples.cols() >= 1 && samples.cols() <= network_max_d;
+}
+
+// `columns`: d x stride, the samples transposed and padded to a multiple of
+// network_row_multiple rows with copies of row 0 (their results are dropped).
+void network_kth(const double* columns, Eigen::Index n, Eigen::Index d, Eigen::Index stride, int k,
+                 double* kth) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) return network_avx2(columns, n, d, stride, k, kth);
+#endif
+  network_dispatch<Double2, 2>(columns, n, d, stride, k, kth);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -385,7 +497,18 @@ double EntropyWorkspace::estimate(const SampleMatrix& samples, const EntropySett
   const Eigen::Index k = settings.k;
 
   double* kth = nullptr;
-  if (use_brute_force(samples, settings.search)) {
+  if (use_brute_force(samples, settings.search) && network_applies(samples, settings.k)) {
+    const Eigen::Index stride =
+        (n + network_row_multiple - 1) / network_row_multiple * network_row_multiple;
+    scratch_.resize(static_cast<std::size_t>(stride * d + n));
+    double* columns = scratch_.data();
+    for (Eigen::Index c = 0; c < d; ++c) {
+      for (Eigen::Index i = 0; i < stride; ++i)
+        columns[c * stride + i] = samples(i < n ? i : 0, c);
+    }
+    kth = scratch_.data() + stride * d;
+    network_kth(columns, n, d, stride, settings.k, kth);
+  } else if (use_brute_force(samples, settings.search)) {
     scratch_.resize(static_cast<std::size_t>(n * (d + 2 + k)));
     BruteForceScratch scratch{scratch_.data(), scratch_.data() + d * n,
                               scratch_.data() + (d + 1) * n};

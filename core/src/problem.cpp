@@ -10,7 +10,8 @@ Problem::Problem(const Problem& other)
       bounds_(other.bounds_),
       senses_(other.senses_),
       objective_names_(other.objective_names_),
-      thread_safe_(other.thread_safe_) {}
+      thread_safe_(other.thread_safe_),
+      batch_size_(other.batch_size_) {}
 
 Problem& Problem::operator=(const Problem& other) {
   if (this != &other) *this = Problem(other);
@@ -23,6 +24,7 @@ void Problem::cache_and_validate() {
   senses_ = impl_->senses();
   objective_names_ = impl_->objective_names();
   thread_safe_ = impl_->thread_safe();
+  batch_size_ = impl_->batch_size();
   const std::string who = "problem '" + name_ + "': ";
   if (bounds_.lower.size() == 0) throw InvalidArgument(who + "the decision vector is empty");
   if (bounds_.lower.size() != bounds_.upper.size()) {
@@ -39,25 +41,48 @@ void Problem::cache_and_validate() {
     }
   }
   if (senses_.empty()) throw InvalidArgument(who + "declares no objectives");
+  if (batch_size_ == 0) throw InvalidArgument(who + "batch_size() is 0; expected >= 1");
   if (objective_names_.size() != senses_.size()) {
     throw InvalidArgument(who + std::to_string(objective_names_.size()) + " objective names for " +
                           std::to_string(senses_.size()) + " objectives");
   }
 }
 
-Evaluation Problem::evaluate(const Vector& x) const {
+void Problem::check_input(const Vector& x) const {
   if (x.size() != dimension()) {
     throw InvalidArgument("problem '" + name_ + "': decision vector has " +
                           std::to_string(x.size()) + " entries, expected " +
                           std::to_string(dimension()));
   }
-  Evaluation result = impl_->evaluate(x);
+}
+
+void Problem::check_output(const Evaluation& result) const {
   if (static_cast<std::size_t>(result.objectives.size()) != senses_.size()) {
     throw InvalidArgument("problem '" + name_ + "': evaluate returned " +
                           std::to_string(result.objectives.size()) + " objectives, expected " +
                           std::to_string(senses_.size()));
   }
+}
+
+Evaluation Problem::evaluate(const Vector& x) const {
+  check_input(x);
+  Evaluation result = impl_->evaluate(x);
+  check_output(result);
   return result;
+}
+
+std::vector<Evaluation> Problem::evaluate_batch(std::span<const Vector> xs) const {
+  for (const Vector& x : xs)
+    check_input(x);
+  std::vector<Evaluation> results = impl_->evaluate_batch(xs);
+  if (results.size() != xs.size()) {
+    throw InvalidArgument("problem '" + name_ + "': evaluate_batch returned " +
+                          std::to_string(results.size()) + " evaluations for " +
+                          std::to_string(xs.size()) + " genomes");
+  }
+  for (const Evaluation& result : results)
+    check_output(result);
+  return results;
 }
 
 Vector Problem::sample_initial(Engine& engine) const {

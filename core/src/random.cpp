@@ -1,6 +1,8 @@
 #include <moshape/core/random.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include <moshape/core/errors.hpp>
@@ -22,6 +24,56 @@ Xoshiro256pp::Xoshiro256pp(std::uint64_t seed) {
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
     word = z ^ (z >> 31);
   }
+}
+
+Xoshiro256ppX4::Xoshiro256ppX4(Engine& parent) {
+  for (std::size_t lane = 0; lane < 4; ++lane) {
+    std::uint64_t seed = parent();
+    for (std::size_t word = 0; word < 4; ++word) {
+      seed += 0x9e3779b97f4a7c15ULL;  // SplitMix64, as the single engine seeds itself
+      std::uint64_t z = seed;
+      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+      z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+      state_[word][lane] = z ^ (z >> 31);
+    }
+  }
+}
+
+namespace {
+using U64x4 = std::uint64_t __attribute__((vector_size(32)));
+// Vectors never pass by value (no target-dependent calling convention: GCC's -Wpsabi).
+template <int K>
+[[gnu::always_inline]] inline void rotl(U64x4& x) {
+  x = (x << K) | (x >> (64 - K));
+}
+}  // namespace
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void Xoshiro256ppX4::generate(std::uint64_t* out, std::size_t count) {
+  U64x4 s[4];
+  std::memcpy(s, state_, sizeof s);
+  std::size_t i = 0;
+  for (; i < count; i += 4) {
+    U64x4 result = s[0] + s[3];
+    rotl<23>(result);
+    result += s[0];
+    const U64x4 t = s[1] << 17;
+    s[2] ^= s[0];
+    s[3] ^= s[1];
+    s[1] ^= s[2];
+    s[0] ^= s[3];
+    s[2] ^= t;
+    rotl<45>(s[3]);
+    if (i + 4 <= count) {
+      std::memcpy(out + i, &result, sizeof result);
+    } else {
+      std::memcpy(out + i, &result, sizeof(std::uint64_t) * (count - i));
+    }
+  }
+  std::memcpy(state_, s, sizeof s);
 }
 
 Engine make_engine(std::uint64_t seed, std::uint64_t stream) {

@@ -9,9 +9,10 @@ target_include_directories(moshape_rover PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(moshape_rover PUBLIC moshape::core PRIVATE yaml-cpp)
 target_compile_features(moshape_rover PUBLIC cxx_std_20)
-# No fused multiply-add contraction: the policy kernel must compute identically in its AVX2 and
-# baseline clones (and under -march=native), so runs are reproducible.
-target_compile_options(moshape_rover PRIVATE -ffp-contract=off)
+# No fused multiply-add contraction: the episode kernels must compute identically in their AVX2
+# and baseline clones (and under -march=native), so runs are reproducible. No errno from sqrt, so
+# it vectorises (its results are exactly rounded either way).
+target_compile_options(moshape_rover PRIVATE -ffp-contract=off -fno-math-errno)
 moshape_set_warnings(moshape_rover)
 
 install(TARGETS moshape_rover EXPORT moshapeTargets

@@ -86,8 +86,9 @@ double reference_entropy(const SampleMatrix& samples, const EntropySettings& set
 TEST(Entropy, MatchesPlainReferenceOnRandomSetsWithDuplicates) {
   std::uint64_t seed = 1;
   for (const Eigen::Index n : {2, 7, 25, 60, 110}) {
-    for (const Eigen::Index d : {1, 2, 3, 5, 8, 16}) {
-      for (const int k : {1, 3, 5}) {
+    for (const Eigen::Index d : {1, 2, 3, 4, 5, 8, 16}) {
+      // k <= 8 with d <= 4 takes the min/max network kernel, the rest the insertion kernel.
+      for (const int k : {1, 3, 5, 8, 10}) {
         for (const bool duplicates : {false, true}) {
           SampleMatrix samples = uniform_samples(n, d, ++seed);
           if (duplicates) add_duplicates(samples, seed);

@@ -2,6 +2,7 @@
 // determinism of whole runs and independence of the thread count.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <moshape/algorithms/nsga2.hpp>
@@ -75,6 +76,18 @@ TEST(RoverPolicy, FastTanhMatchesTanh) {
   EXPECT_LE(fast_tanh(100.0f), 1.0f);
 }
 
+// Input c of lane l sits at c * policy_lanes + l.
+std::vector<float> in_lanes(const std::vector<std::vector<float>>& per_lane) {
+  std::size_t inputs = 0;
+  for (const auto& lane : per_lane)
+    inputs = std::max(inputs, lane.size());
+  std::vector<float> out(inputs * policy_lanes, 0.0f);
+  for (std::size_t l = 0; l < per_lane.size(); ++l)
+    for (std::size_t c = 0; c < per_lane[l].size(); ++c)
+      out[c * policy_lanes + l] = per_lane[l][c];
+  return out;
+}
+
 TEST(RoverPolicy, NetworkMatchesAReferenceForwardPass) {
   PolicySettings settings;
   settings.hidden = {5, 3};
@@ -82,13 +95,14 @@ TEST(RoverPolicy, NetworkMatchesAReferenceForwardPass) {
   const PolicyNetworks networks({shape});
   Engine engine = make_engine(9);
   const Vector genome = sample_policy_genome({shape}, settings, engine) * 4.0;
-  std::vector<float> storage(networks.storage_size());
-  networks.load(genome.data(), storage.data());
-  const float input[4] = {0.5f, -0.25f, 1.0f, 0.0f};
-  float output[2];
-  networks.forward(0, storage.data(), input, output);
+  std::vector<float> storage(networks.storage_size(), 0.0f);
+  networks.load(genome.data(), 3, storage.data());
+  const std::vector<float> input = {0.5f, -0.25f, 1.0f, 0.0f};
+  const std::vector<float> lanes = in_lanes({{}, {}, {}, input});
+  float output[2 * policy_lanes];
+  networks.forward(0, storage.data(), lanes.data(), output);
   // Reference: genome layout is per layer W[out][in] then b, double precision, std::tanh.
-  std::vector<double> x(input, input + 4);
+  std::vector<double> x(input.begin(), input.end());
   std::size_t k = 0;
   for (std::size_t l = 0; l + 1 < shape.sizes.size(); ++l) {
     const std::size_t in = shape.sizes[l], out = shape.sizes[l + 1];
@@ -102,37 +116,70 @@ TEST(RoverPolicy, NetworkMatchesAReferenceForwardPass) {
     k += out;
     x = y;
   }
-  EXPECT_NEAR(output[0], x[0], 1e-5);
-  EXPECT_NEAR(output[1], x[1], 1e-5);
+  EXPECT_NEAR(output[3], x[0], 1e-5);
+  EXPECT_NEAR(output[policy_lanes + 3], x[1], 1e-5);
 }
 
-// forward_team (two networks side by side) computes every output exactly as forward does.
-TEST(RoverPolicy, TeamForwardEqualsPerRoverForwardBitForBit) {
+// A lane's outputs do not depend on what the other lanes hold.
+TEST(RoverPolicy, LanesAreIndependentBitForBit) {
   for (const std::vector<std::size_t>& hidden :
        std::vector<std::vector<std::size_t>>{{16, 16}, {5, 3}, {8}, {}, {24, 9}}) {
     PolicySettings settings;
     settings.hidden = hidden;
-    // Two equal shapes (run in pairs), then one of another input size (run alone).
-    const std::vector<NetworkShape> shapes = {
-        network_shape(12, settings), network_shape(12, settings), network_shape(7, settings)};
+    const std::vector<NetworkShape> shapes = {network_shape(12, settings),
+                                              network_shape(7, settings)};
     const PolicyNetworks networks(shapes);
     Engine engine = make_engine(21);
-    const Vector genome = sample_policy_genome(shapes, settings, engine) * 5.0;
-    std::vector<float> storage(networks.storage_size());
-    networks.load(genome.data(), storage.data());
-    constexpr std::size_t stride = 16;
-    std::vector<float> inputs(3 * stride, 0.0f);
-    for (std::size_t i = 0; i < inputs.size(); ++i)
-      inputs[i] = static_cast<float>(uniform(engine, -1.0, 1.0));
-    float team[6];
-    networks.forward_team(storage.data(), inputs.data(), stride, team);
-    for (std::size_t r = 0; r < 3; ++r) {
-      float single[2];
-      networks.forward(r, storage.data(), inputs.data() + r * stride, single);
-      EXPECT_EQ(team[2 * r], single[0]) << "rover " << r;
-      EXPECT_EQ(team[2 * r + 1], single[1]) << "rover " << r;
+    std::vector<Vector> genomes;
+    std::vector<std::vector<float>> inputs;
+    for (std::size_t l = 0; l < policy_lanes; ++l) {
+      genomes.push_back(sample_policy_genome(shapes, settings, engine) * 5.0);
+      std::vector<float> input(12);
+      for (float& v : input)
+        v = static_cast<float>(uniform(engine, -1.0, 1.0));
+      inputs.push_back(input);
+    }
+    std::vector<float> all(networks.storage_size());
+    for (std::size_t l = 0; l < policy_lanes; ++l)
+      networks.load(genomes[l].data(), l, all.data());
+    for (std::size_t rover = 0; rover < 2; ++rover) {
+      std::vector<std::vector<float>> rover_inputs = inputs;
+      for (auto& input : rover_inputs)
+        input.resize(networks.layers(rover).front().inputs);
+      const std::vector<float> together_in = in_lanes(rover_inputs);
+      float together[2 * policy_lanes];
+      networks.forward(rover, all.data(), together_in.data(), together);
+      for (std::size_t l = 0; l < policy_lanes; ++l) {
+        // Lane l alone, in lane 0, next to zeros.
+        std::vector<float> alone(networks.storage_size(), 0.0f);
+        networks.load(genomes[l].data(), 0, alone.data());
+        const std::vector<float> alone_in = in_lanes({rover_inputs[l]});
+        float single[2 * policy_lanes];
+        networks.forward(rover, alone.data(), alone_in.data(), single);
+        EXPECT_EQ(together[l], single[0]) << "lane " << l;
+        EXPECT_EQ(together[policy_lanes + l], single[policy_lanes]) << "lane " << l;
+      }
     }
   }
+}
+
+// evaluate_batch runs episodes side by side; each equals its evaluate() exactly.
+TEST(RoverProblem, BatchEvaluationEqualsSingleEvaluations) {
+  Engine engine = make_engine(5);
+  std::vector<Vector> genomes;
+  for (std::size_t i = 0; i < 11; ++i)  // one full batch of 8 and a partial one
+    genomes.push_back(exp1().sample_initial(engine) * (1.0 + static_cast<double>(i % 4)));
+  const std::vector<Evaluation> batch = exp1().evaluate_batch(genomes);
+  ASSERT_EQ(batch.size(), genomes.size());
+  for (std::size_t i = 0; i < genomes.size(); ++i) {
+    const Evaluation single = exp1().evaluate(genomes[i]);
+    EXPECT_EQ(batch[i].objectives, single.objectives) << i;
+    EXPECT_EQ(batch[i].behaviour, single.behaviour) << i;
+  }
+  EXPECT_EQ(exp1().batch_size(), policy_lanes);
+  const Problem erased(exp1());
+  EXPECT_EQ(erased.batch_size(), policy_lanes);
+  EXPECT_EQ(erased.evaluate_batch(genomes)[3].behaviour, batch[3].behaviour);
 }
 
 RunResult short_run(std::size_t threads, std::uint64_t seed) {

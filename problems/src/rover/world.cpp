@@ -4,6 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include <moshape/core/errors.hpp>
+
+#include "world_lanes.hpp"
+
 namespace moshape::rover {
 
 RoverWorld::RoverWorld(RoverScenario scenario) : scenario_(std::move(scenario)) {
@@ -54,109 +58,67 @@ double RoverWorld::wall_distance(Vec2 from, Vec2 direction, double range) const 
   return nearest;
 }
 
+namespace {
+
+// One episode's positions in every lane (the lane kernels' layout).
+struct SameInEveryLane {
+  explicit SameInEveryLane(std::span<const Vec2> positions)
+      : x(positions.size() * lanes::L), y(positions.size() * lanes::L) {
+    for (std::size_t r = 0; r < positions.size(); ++r) {
+      std::fill_n(x.begin() + static_cast<std::ptrdiff_t>(r * lanes::L), lanes::L, positions[r].x);
+      std::fill_n(y.begin() + static_cast<std::ptrdiff_t>(r * lanes::L), lanes::L, positions[r].y);
+    }
+  }
+  std::vector<double> x;
+  std::vector<double> y;
+};
+
+}  // namespace
+
 void RoverWorld::observe(std::span<const Vec2> positions, std::size_t rover,
                          float* readings) const {
-  const RoverSpec& spec = scenario_.rovers[rover];
-  const SensorSettings& sensors = scenario_.sensors;
-  const std::size_t cones = spec.cones;
-  const std::size_t groups = scenario_.poi_groups;
-  const bool density = sensors.mode == ObservationMode::density;
-  const double radius2 = spec.observation_radius * spec.observation_radius;
-  const Vec2 self = positions[rover];
-
-  // Channels: groups * cones POI channels, then cones rover channels. Sums and counts first.
-  constexpr std::size_t max_channels = 512;
-  double sum[max_channels];
-  double count[max_channels];
-  const std::size_t channels = (groups + 1) * cones;
-  std::fill(sum, sum + channels, 0.0);
-  std::fill(count, count + channels, 0.0);
-
-  const double poi_scale = -1.0 / sensors.poi_temperature;
-  for (std::size_t p = 0; p < scenario_.pois.size(); ++p) {
-    const Poi& poi = scenario_.pois[p];
-    const Vec2 d = poi.location - self;
-    const double d2 = squared_norm(d);
-    if (d2 > radius2) continue;
-    const std::size_t c = poi.group * cones + cone_of(d, cones);
-    count[c] += 1.0;
-    if (density) sum[c] += std::exp(std::sqrt(d2) * poi_scale);
+  if (positions.size() != rovers()) {
+    throw InvalidArgument("rover world: observe got " + std::to_string(positions.size()) +
+                          " positions; expected " + std::to_string(rovers()));
   }
-  const double rover_scale = -1.0 / sensors.rover_temperature;
-  const std::size_t rover_base = groups * cones;
-  for (std::size_t q = 0; q < positions.size(); ++q) {
-    if (q == rover) continue;
-    const Vec2 d = positions[q] - self;
-    const double d2 = squared_norm(d);
-    if (d2 > radius2) continue;
-    const std::size_t c = rover_base + cone_of(d, cones);
-    count[c] += 1.0;
-    if (density) sum[c] += std::exp(std::sqrt(d2) * rover_scale);
-  }
-
-  const auto poi_total = static_cast<double>(scenario_.pois.size());
-  const auto rover_total = static_cast<double>(positions.size());
-  for (std::size_t c = 0; c < channels; ++c) {
-    double value = 0.0;
-    if (density) {
-      value = count[c] > 0.0 ? sum[c] / count[c] : 0.0;
-    } else {
-      value = count[c] / (c < rover_base ? poi_total : rover_total);
-    }
-    readings[c] = static_cast<float>(value);
-  }
-  std::size_t next = channels;
-  if (sensors.own_position) {
-    readings[next++] = static_cast<float>(self.x);
-    readings[next++] = static_cast<float>(self.y);
-  }
-  if (sensors.wall_channels) {
-    for (std::size_t c = 0; c < cones; ++c) {
-      const double angle =
-          (static_cast<double>(c) + 0.5) * 2.0 * std::numbers::pi / static_cast<double>(cones);
-      const double range = spec.observation_radius;
-      const double d = wall_distance(self, {std::cos(angle), std::sin(angle)}, range);
-      readings[next++] = static_cast<float>(1.0 - d / range);
-    }
-  }
+  const SameInEveryLane team(positions);
+  std::vector<double> scratch(detail::WorldLanes::observe_scratch(*this));
+  std::vector<float> all(input_sizes_[rover] * lanes::L);
+  detail::WorldLanes::observe(*this, team.x.data(), team.y.data(), rover, all.data(),
+                              scratch.data());
+  for (std::size_t c = 0; c < input_sizes_[rover]; ++c)
+    readings[c] = all[c * lanes::L];
 }
 
 Vec2 RoverWorld::move(std::size_t rover, Vec2 from, Vec2 action) const {
-  const double max_step = scenario_.rovers[rover].max_step;
-  const Vec2 a{std::clamp(action.x, -1.0, 1.0), std::clamp(action.y, -1.0, 1.0)};
-  const double length = std::sqrt(squared_norm(a));
-  if (length == 0.0) return from;
-  Vec2 delta{};
-  if (scenario_.move_mode == MoveMode::rescale || length > 1.0) {
-    delta = (max_step / length) * a;
-  } else {
-    delta = max_step * a;
-  }
-  const Vec2 target{std::clamp(from.x + delta.x, 0.0, scenario_.width),
-                    std::clamp(from.y + delta.y, 0.0, scenario_.height)};
-  if (scenario_.walls.empty()) return target;
-  return move_with_walls(from, target, scenario_.walls, scenario_.wall_settings);
+  std::vector<double> x(rovers() * lanes::L, 0.0);
+  std::vector<double> y(rovers() * lanes::L, 0.0);
+  std::fill_n(x.begin() + static_cast<std::ptrdiff_t>(rover * lanes::L), lanes::L, from.x);
+  std::fill_n(y.begin() + static_cast<std::ptrdiff_t>(rover * lanes::L), lanes::L, from.y);
+  double actions[2 * lanes::L];
+  std::fill_n(actions, lanes::L, action.x);
+  std::fill_n(actions + lanes::L, lanes::L, action.y);
+  detail::WorldLanes::move(*this, rover, actions, x.data(), y.data());
+  return {x[rover * lanes::L], y[rover * lanes::L]};
 }
 
 void RoverWorld::reward(std::span<const Vec2> positions, std::size_t step, std::uint8_t* paid,
-                        double* objectives) const {
-  for (std::size_t p = 0; p < scenario_.pois.size(); ++p) {
-    const Poi& poi = scenario_.pois[p];
-    if (step < poi.window_begin || step > poi.window_end) continue;
-    if (!poi.repeat && paid[p]) continue;
-    std::size_t observers = 0;
-    for (const Vec2 position : positions) {
-      if (squared_norm(position - poi.location) < poi_radius2_[p]) ++observers;
-    }
-    if (observers < poi.coupling) continue;
-    paid[p] = 1;
-    for (std::size_t k = poi_objective_offsets_[p]; k < poi_objective_offsets_[p + 1]; ++k) {
-      const ObjectiveSpec& objective = scenario_.objectives[poi_objectives_[k]];
-      if (step >= objective.first_step && step <= objective.last_step) {
-        objectives[poi_objectives_[k]] += poi.reward;
-      }
-    }
-  }
+                        double* totals_out) const {
+  const SameInEveryLane team(positions);
+  std::vector<std::int64_t> paid_lanes(scenario_.pois.size() * lanes::L);
+  for (std::size_t p = 0; p < scenario_.pois.size(); ++p)
+    std::fill_n(paid_lanes.begin() + static_cast<std::ptrdiff_t>(p * lanes::L), lanes::L,
+                paid[p] ? std::int64_t{-1} : std::int64_t{0});
+  std::vector<double> totals(objectives() * lanes::L);
+  for (std::size_t o = 0; o < objectives(); ++o)
+    std::fill_n(totals.begin() + static_cast<std::ptrdiff_t>(o * lanes::L), lanes::L,
+                totals_out[o]);
+  detail::WorldLanes::reward(*this, team.x.data(), team.y.data(), step, paid_lanes.data(),
+                             totals.data());
+  for (std::size_t p = 0; p < scenario_.pois.size(); ++p)
+    paid[p] = paid_lanes[p * lanes::L] != 0 ? 1 : 0;
+  for (std::size_t o = 0; o < objectives(); ++o)
+    totals_out[o] = totals[o * lanes::L];
 }
 
 Rollout simulate(const RoverWorld& world, const Controller& controller) {

@@ -10,11 +10,17 @@
 //   std::vector<std::string> objective_names() const;  // default: f1, f2, ...
 //   bool thread_safe() const;                       // default: true
 //   Vector sample_initial(Engine& engine) const;    // default: uniform in the bounds
+//   std::vector<Evaluation> evaluate_batch(std::span<const Vector> xs) const;
+//   std::size_t batch_size() const;                 // genomes evaluate_batch prefers at once
+// A problem that evaluates several genomes faster together (the rover domain runs episodes side
+// by side in vector lanes) provides the last two; each result must equal what evaluate() gives
+// for that genome alone. Without them, a batch is evaluate() in a loop and batch_size() is 1.
 // Problem checks the shapes at construction and at every evaluate() call, so a faulty user type
 // fails early with a message naming it.
 
 #include <concepts>
 #include <memory>
+#include <span>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -62,6 +68,11 @@ template <class T>
 concept HasThreadSafety = requires(const T& p) {
   { p.thread_safe() } -> std::convertible_to<bool>;
 };
+template <class T>
+concept HasBatchEvaluation = requires(const T& p, std::span<const Vector> xs) {
+  { p.evaluate_batch(xs) } -> std::convertible_to<std::vector<Evaluation>>;
+  { p.batch_size() } -> std::convertible_to<std::size_t>;
+};
 
 struct ProblemInterface {
   virtual ~ProblemInterface() = default;
@@ -69,6 +80,8 @@ struct ProblemInterface {
   virtual Bounds bounds() const = 0;
   virtual std::vector<Sense> senses() const = 0;
   virtual Evaluation evaluate(const Vector& x) const = 0;
+  virtual std::vector<Evaluation> evaluate_batch(std::span<const Vector> xs) const = 0;
+  virtual std::size_t batch_size() const = 0;
   virtual std::string name() const = 0;
   virtual std::vector<std::string> objective_names() const = 0;
   virtual bool thread_safe() const = 0;
@@ -87,6 +100,24 @@ struct ProblemModel final : ProblemInterface {
   Bounds bounds() const override { return problem.bounds(); }
   std::vector<Sense> senses() const override { return problem.senses(); }
   Evaluation evaluate(const Vector& x) const override { return problem.evaluate(x); }
+  std::vector<Evaluation> evaluate_batch(std::span<const Vector> xs) const override {
+    if constexpr (HasBatchEvaluation<T>) {
+      return problem.evaluate_batch(xs);
+    } else {
+      std::vector<Evaluation> results;
+      results.reserve(xs.size());
+      for (const Vector& x : xs)
+        results.push_back(problem.evaluate(x));
+      return results;
+    }
+  }
+  std::size_t batch_size() const override {
+    if constexpr (HasBatchEvaluation<T>) {
+      return problem.batch_size();
+    } else {
+      return 1;
+    }
+  }
   std::string name() const override {
     if constexpr (HasName<T>) {
       return problem.name();
@@ -144,9 +175,13 @@ class Problem {
   std::size_t objective_count() const { return senses_.size(); }
   const std::vector<std::string>& objective_names() const { return objective_names_; }
   bool thread_safe() const { return thread_safe_; }
+  // Genomes evaluate_batch() works on best at once (>= 1).
+  std::size_t batch_size() const { return batch_size_; }
 
   // Evaluates x (checked against the dimension) and checks the returned shapes.
   Evaluation evaluate(const Vector& x) const;
+  // Evaluates every x as evaluate() would, through the problem's batch path when it has one.
+  std::vector<Evaluation> evaluate_batch(std::span<const Vector> xs) const;
 
   // A genome for an initial population: the problem's own sampler (e.g. a policy network's
   // initialisation) or uniform in the bounds; checked against the dimension and the bounds.
@@ -161,6 +196,8 @@ class Problem {
 
  private:
   void cache_and_validate();
+  void check_input(const Vector& x) const;
+  void check_output(const Evaluation& result) const;
 
   std::unique_ptr<detail::ProblemInterface> impl_;
   std::string name_;
@@ -168,6 +205,7 @@ class Problem {
   std::vector<Sense> senses_;
   std::vector<std::string> objective_names_;
   bool thread_safe_ = true;
+  std::size_t batch_size_ = 1;
 };
 
 }  // namespace moshape

@@ -2,6 +2,7 @@
 // Explicitly seeded random engines. There is no global engine: every draw comes from an engine
 // derived from the run's seed and passed by reference.
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -39,6 +40,19 @@ class Xoshiro256pp {
 };
 
 using Engine = Xoshiro256pp;
+
+// Four xoshiro256++ streams side by side, seeded from four draws of a parent engine: bulk
+// random bits (e.g. a mutation touching every parameter of a 1000-parameter policy) at vector
+// speed, where one engine's serial state update would be the bottleneck.
+class Xoshiro256ppX4 {
+ public:
+  explicit Xoshiro256ppX4(Engine& parent);
+  // Writes `count` draws: lane l's i-th output is out[4 i + l] (a partial last group is cut).
+  void generate(std::uint64_t* out, std::size_t count);
+
+ private:
+  std::uint64_t state_[4][4];  // [word][lane], so each step is one vector operation per word
+};
 
 // SplitMix64 finaliser: a bijective mix used to derive independent stream seeds.
 std::uint64_t mix_seed(std::uint64_t value);

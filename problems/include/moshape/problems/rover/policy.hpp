@@ -3,9 +3,9 @@
 // and the layout of the team's genome (all rovers' parameters, rover after rover).
 //
 // Genome layout of one rover, layer after layer: the weights in PyTorch's order (row = output
-// unit, column = input), then the biases. The network itself runs in float over a padded,
-// input-major copy of the parameters (see PolicyNetworks), with a fixed evaluation order and no
-// fused multiply-add, so results are the same for every instruction set the kernel is built for.
+// unit, column = input), then the biases. The network itself runs in float over lane-interleaved
+// copies of the parameters (see PolicyNetworks), with a fixed evaluation order and no fused
+// multiply-add, so results are the same for every instruction set the kernel is built for.
 
 #include <cstddef>
 #include <span>
@@ -40,18 +40,21 @@ struct NetworkShape {
 
 NetworkShape network_shape(std::size_t inputs, const PolicySettings& settings);
 
-namespace detail {
-// One layer as the kernel reads it: where its weights start in the storage, inputs, padded
-// outputs (a multiple of 8).
-struct PolicyKernelLayer {
-  std::size_t offset = 0;
-  std::size_t inputs = 0;
-  std::size_t padded_outputs = 0;
-};
-}  // namespace detail
+// Episodes a batch runs side by side (one per vector lane of the kernels).
+inline constexpr std::size_t policy_lanes = 8;
 
-// The networks of a team in the kernel's layout. Built once per genome; then forward() is
-// allocation-free.
+// One layer of a rover's network: where its parameters start in the team's genome (weights
+// [outputs][inputs], then biases), and its sizes.
+struct PolicyLayer {
+  std::size_t genome_offset = 0;
+  std::size_t inputs = 0;
+  std::size_t outputs = 0;
+};
+
+// The networks of a team, and the kernel's storage: `policy_lanes` teams' parameters in float,
+// interleaved (parameter k of lane l at k * policy_lanes + l), so one vector instruction works
+// on the same parameter of every lane. Every lane computes in a fixed order with no fused
+// multiply-add, so a lane's outputs do not depend on what the other lanes hold.
 class PolicyNetworks {
  public:
   PolicyNetworks() = default;
@@ -61,38 +64,27 @@ class PolicyNetworks {
   std::size_t rovers() const { return rovers_.size(); }
   // [begin, end) of each rover's parameters in the genome.
   std::vector<std::pair<std::size_t, std::size_t>> genome_blocks() const;
-  // Floats of kernel storage that load() fills.
-  std::size_t storage_size() const { return storage_size_; }
+  // The layers of rover `rover`'s network, input to output.
+  std::span<const PolicyLayer> layers(std::size_t rover) const;
+  // Floats of kernel storage that load() fills (policy_lanes teams).
+  std::size_t storage_size() const { return genome_size_ * policy_lanes; }
 
-  // Copies `genome` (genome_size() values) into `storage` (storage_size() floats).
-  void load(const double* genome, float* storage) const;
-  // Output (2 values in [-1, 1]) of rover `rover`'s network for `input`.
+  // Copies `genome` (genome_size() values) into lane `lane` of `storage`.
+  void load(const double* genome, std::size_t lane, float* storage) const;
+  // Rover `rover`'s network in every lane: input c of lane l is input[c * policy_lanes + l];
+  // output o (0, 1; in [-1, 1]) of lane l goes to output[o * policy_lanes + l].
   void forward(std::size_t rover, const float* storage, const float* input, float* output) const;
-  // Every rover's output at once: rover r reads input + r * input_stride and writes
-  // output[2r], output[2r + 1]. Bit-identical to forward() for each rover; faster, because
-  // pairs of networks of the same depth run side by side.
-  void forward_team(const float* storage, const float* input, std::size_t input_stride,
-                    float* output) const;
 
  private:
-  struct Layer {
-    std::size_t inputs = 0;
-    std::size_t outputs = 0;         // real units
-    std::size_t padded_outputs = 0;  // multiple of 8: the kernel's row length
-    std::size_t storage_offset = 0;  // weights [inputs][padded_outputs], then biases
-    std::size_t genome_offset = 0;   // weights [outputs][inputs], then biases
-  };
   struct Rover {
     std::size_t first_layer = 0;
     std::size_t layer_count = 0;
     std::size_t genome_begin = 0;
     std::size_t genome_end = 0;
   };
-  std::vector<Layer> layers_;
-  std::vector<detail::PolicyKernelLayer> kernel_;  // one per layer, as layers_
+  std::vector<PolicyLayer> layers_;
   std::vector<Rover> rovers_;
   std::size_t genome_size_ = 0;
-  std::size_t storage_size_ = 0;
 };
 
 // The float tanh approximation the kernel uses (Eigen's rational approximation; |error| about

@@ -6,11 +6,12 @@
 //   moshape::rover::RoverProblem problem(scenario);     // Table 1 policies: [16, 16], init ±0.2
 //   moshape::Problem erased(problem);
 //
-// Copies share the immutable world; evaluate() keeps its scratch memory per thread, so it is
-// thread-safe and allocates only the Evaluation it returns.
+// Copies share the immutable world; evaluation keeps its scratch memory per thread, so it is
+// thread-safe and allocates only the Evaluations it returns.
 
 #include <cstddef>
 #include <memory>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,7 +44,11 @@ class RoverProblem {
   Bounds bounds() const;                            // ±policy.genome_limit for every parameter
   std::vector<Sense> senses() const;                // all maximise
   Evaluation evaluate(const Vector& genome) const;  // objectives, T x 2R trajectory
-  std::string name() const;                         // "rover:<scenario name>"
+  // Several genomes at once, policy_lanes episodes side by side (each result exactly as
+  // evaluate() gives it): the fast path PopulationEvaluator takes.
+  std::vector<Evaluation> evaluate_batch(std::span<const Vector> genomes) const;
+  std::size_t batch_size() const { return policy_lanes; }
+  std::string name() const;  // "rover:<scenario name>"
   std::vector<std::string> objective_names() const;
   bool thread_safe() const { return true; }
 

@@ -1,7 +1,7 @@
 #pragma once
-// The rover world prepared for fast episodes: sensing, moving and rewarding, each an
-// allocation-free call on flat arrays. RoverProblem drives it with policies; tests and tools
-// drive it with scripted controllers through simulate().
+// The rover world: sensing, moving and rewarding. RoverProblem runs them for several episodes at
+// once (one per vector lane, see src/rover/world_lanes.hpp); the one-episode methods here run
+// the same code, for tests and for scripted controllers through simulate().
 //
 // One step t = 0..steps-1, as in the paper authors' code: every rover observes, then acts, then
 // all move, then POIs pay for the rovers' new positions. The start is never rewarded.
@@ -16,6 +16,10 @@
 #include <moshape/problems/rover/scenario.hpp>
 
 namespace moshape::rover {
+
+namespace detail {
+struct WorldLanes;  // the lane-parallel kernels behind observe, move and reward
+}
 
 class RoverWorld {
  public:
@@ -39,6 +43,7 @@ class RoverWorld {
               double* objectives) const;
 
  private:
+  friend struct detail::WorldLanes;
   std::size_t cone_of(Vec2 offset, std::size_t cones) const;
   double wall_distance(Vec2 from, Vec2 direction, double range) const;
 

@@ -1,0 +1,242 @@
+#pragma once
+// Lanes: the rover kernels run `policy_lanes` episodes side by side, one per vector lane, so
+// the work of one step is wide and independent instead of one long dependency chain.
+//
+// Every value is computed per lane with plain IEEE operations (no fused multiply-add: the rover
+// library builds with -ffp-contract=off), so a lane's result does not depend on the other lanes,
+// on the vector width the compiler picks, or on the instruction-set clone that runs.
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+#include <moshape/problems/rover/policy.hpp>
+
+namespace moshape::rover::lanes {
+
+inline constexpr std::size_t L = policy_lanes;
+static_assert(L == 8, "the vector types below hold 8 lanes");
+
+// GCC's generic vectors, at most one AVX register wide: a conditional on a wider vector is
+// lowered element by element. The world kernels work on the lanes in halves of D4.
+using F8 = float __attribute__((vector_size(32)));
+using I32x8 = int __attribute__((vector_size(32)));
+using F4 = float __attribute__((vector_size(16)));
+using D4 = double __attribute__((vector_size(32)));
+using I4 = std::int64_t __attribute__((vector_size(32)));  // masks of D4 comparisons (0 / -1)
+inline constexpr std::size_t H = 4;                        // lanes of a D4
+
+// Vectors never cross a function boundary by value (helpers take references), so no calling
+// convention depends on the target (GCC's -Wpsabi).
+template <class V, class T>
+[[gnu::always_inline]] inline void load(V& v, const T* p) {
+  std::memcpy(&v, p, sizeof v);
+}
+template <class V, class T>
+[[gnu::always_inline]] inline void store(T* p, const V& v) {
+  std::memcpy(p, &v, sizeof v);
+}
+[[gnu::always_inline]] inline void splat(F8& v, float x) {
+  v = __builtin_shuffle(F8{x}, I32x8{});  // x in every lane (not F8{} + x, which turns -0 into +0)
+}
+[[gnu::always_inline]] inline void splat(D4& v, double x) {
+  v = __builtin_shuffle(D4{x}, I4{});
+}
+[[gnu::always_inline]] inline void narrow(F4& out, const D4& in) {
+  out = __builtin_convertvector(in, F4);
+}
+[[gnu::always_inline]] inline bool none(const I4& mask) {
+  return !(mask[0] | mask[1] | mask[2] | mask[3]);
+}
+[[gnu::always_inline]] inline void sqrt4(D4& v) {
+#pragma GCC unroll 4
+  for (std::size_t l = 0; l < H; ++l)
+    v[l] = __builtin_sqrt(v[l]);  // exactly rounded; vectorised (the library has -fno-math-errno)
+}
+// std::clamp's order: below lo gives lo, above hi gives hi, else (also NaN) v.
+[[gnu::always_inline]] inline void clamp4(D4& v, double lo, double hi) {
+  D4 low;
+  D4 high;
+  splat(low, lo);
+  splat(high, hi);
+  v = v < low ? low : v;
+  v = high < v ? high : v;
+}
+
+// e^x for x in [-700, 700] to about 1e-15 relative (below -700: 0), by the same operations in
+// every lane: x = k ln 2 + r with |r| <= ln 2 / 2, a degree-11 Taylor polynomial of e^r, and
+// 2^k added into the exponent bits. std::exp is not used because it cannot be vectorised
+// identically on every target.
+[[gnu::always_inline]] inline void exp4(D4& v) {
+  constexpr double log2e = 1.4426950408889634;
+  constexpr double ln2_hi = 0x1.62e42fee00000p-1;  // trailing zeros: k * ln2_hi is exact
+  constexpr double ln2_lo = 0x1.a39ef35793c76p-33;
+  constexpr double shifter = 0x1.8p52;  // adding it rounds to an integer kept in the low bits
+  D4 x = v;
+  clamp4(x, -700.0, 700.0);
+  const D4 t = x * log2e + shifter;
+  const D4 k = t - shifter;
+  const D4 r = (x - k * ln2_hi) - k * ln2_lo;
+  // Horner's scheme, 1/11! ... 1/0!.
+  D4 p = r * (1.0 / 39916800.0) + (1.0 / 3628800.0);
+  p = p * r + (1.0 / 362880.0);
+  p = p * r + (1.0 / 40320.0);
+  p = p * r + (1.0 / 5040.0);
+  p = p * r + (1.0 / 720.0);
+  p = p * r + (1.0 / 120.0);
+  p = p * r + (1.0 / 24.0);
+  p = p * r + (1.0 / 6.0);
+  p = p * r + 0.5;
+  p = p * r + 1.0;
+  p = p * r + 1.0;
+  I4 bits;
+  I4 scale;
+  std::memcpy(&bits, &p, sizeof bits);
+  std::memcpy(&scale, &t, sizeof scale);
+  bits += scale << 52;  // the low bits of t hold k (two's complement): p * 2^k
+  D4 result;
+  std::memcpy(&result, &bits, sizeof result);
+  const D4 zero{};
+  v = v < -700.0 ? zero : result;
+}
+
+// Eigen's generic_fast_tanh_float (the non-FMA clamp): a 13/6 rational approximation, with the
+// polynomials evaluated by Estrin's scheme (the same coefficients, about half the dependent
+// latency). N independent vectors at once, statement by statement, so their latencies overlap.
+template <std::size_t N>
+[[gnu::always_inline]] inline void tanh_n(F8 (&v)[N]) {
+  const F8 limit = F8{} + 7.90531110763549805f;
+  const F8 tiny = F8{} + 0.0004f;
+  F8 x[N], x2[N], x4[N], t[N], u[N], w[N];
+#pragma GCC unroll 16
+  for (std::size_t n = 0; n < N; ++n) {
+    x[n] = v[n] < -limit ? -limit : v[n];
+    x[n] = x[n] > limit ? limit : x[n];
+  }
+#pragma GCC unroll 16
+  for (std::size_t n = 0; n < N; ++n)
+    x2[n] = x[n] * x[n];
+#pragma GCC unroll 16
+  for (std::size_t n = 0; n < N; ++n)
+    x4[n] = x2[n] * x2[n];
+// p(x2) = c0 + c1 x2 + ... + c6 x2^6 and q(x2) = d0 + ... + d3 x2^3 (Horner's order reversed).
+#pragma GCC unroll 16
+  for (std::size_t n = 0; n < N; ++n) {
+    const F8 e01 = x2[n] * 6.37261928875436e-04f + 4.89352455891786e-03f;
+    const F8 e23 = x2[n] * 5.12229709037114e-08f + 1.48572235717979e-05f;
+    t[n] = x4[n] * e23 + e01;  // c0..c3
+  }
+#pragma GCC unroll 16
+  for (std::size_t n = 0; n < N; ++n) {
+    const F8 e45 = x2[n] * 2.00018790482477e-13f + -8.60467152213735e-11f;
+    u[n] = x4[n] * -2.76076847742355e-16f + e45;  // c4..c6
+  }
+#pragma GCC unroll 16
+  for (std::size_t n = 0; n < N; ++n) {
+    const F8 q01 = x2[n] * 2.26843463243900e-03f + 4.89352518554385e-03f;
+    const F8 q23 = x2[n] * 1.19825839466702e-06f + 1.18534705686654e-04f;
+    w[n] = x4[n] * q23 + q01;  // q
+  }
+#pragma GCC unroll 16
+  for (std::size_t n = 0; n < N; ++n)
+    t[n] = x[n] * ((x4[n] * x4[n]) * u[n] + t[n]);  // p
+#pragma GCC unroll 16
+  for (std::size_t n = 0; n < N; ++n) {
+    const F8 r = t[n] / w[n];
+    v[n] = (v[n] < tiny && v[n] > -tiny) ? x[n] : r;
+  }
+}
+
+// One dense layer for every lane: out_o = tanh(b_o + sum_i w_oi in_i), summed in ascending i
+// from w_o0 in_0. `w` is the layer's weights in the genome's order (row o = output o), each
+// parameter stored as L lane values; the biases follow. Outputs go in blocks of N so N chains
+// of additions run at once.
+template <std::size_t N>
+[[gnu::always_inline]] inline void dense_block(const float* w, const float* bias, const float* in,
+                                               std::size_t inputs, float* out) {
+  F8 acc[N];
+  F8 x;
+  load(x, in);
+#pragma GCC unroll 16
+  for (std::size_t j = 0; j < N; ++j) {
+    F8 wj;
+    load(wj, w + j * inputs * L);
+    acc[j] = wj * x;
+  }
+  for (std::size_t i = 1; i < inputs; ++i) {
+    load(x, in + i * L);
+#pragma GCC unroll 16
+    for (std::size_t j = 0; j < N; ++j) {
+      F8 wj;
+      load(wj, w + (j * inputs + i) * L);
+      acc[j] += wj * x;
+    }
+  }
+#pragma GCC unroll 16
+  for (std::size_t j = 0; j < N; ++j) {
+    F8 b;
+    load(b, bias + j * L);
+    acc[j] += b;
+  }
+  tanh_n<N>(acc);
+#pragma GCC unroll 16
+  for (std::size_t j = 0; j < N; ++j)
+    store(out + j * L, acc[j]);
+}
+
+[[gnu::always_inline]] inline void dense(const float* w, std::size_t inputs, std::size_t outputs,
+                                         const float* in, float* out) {
+  const float* bias = w + inputs * outputs * L;
+  std::size_t o = 0;
+  for (; o + 8 <= outputs; o += 8)
+    dense_block<8>(w + o * inputs * L, bias + o * L, in, inputs, out + o * L);
+  const float* wr = w + o * inputs * L;
+  const float* br = bias + o * L;
+  float* outr = out + o * L;
+  switch (outputs - o) {
+    case 0:
+      return;
+    case 1:
+      return dense_block<1>(wr, br, in, inputs, outr);
+    case 2:
+      return dense_block<2>(wr, br, in, inputs, outr);
+    case 3:
+      return dense_block<3>(wr, br, in, inputs, outr);
+    case 4:
+      return dense_block<4>(wr, br, in, inputs, outr);
+    case 5:
+      return dense_block<5>(wr, br, in, inputs, outr);
+    case 6:
+      return dense_block<6>(wr, br, in, inputs, outr);
+    default:
+      return dense_block<7>(wr, br, in, inputs, outr);
+  }
+}
+
+// A rover's whole network for every lane: `input` holds inputs x L floats (input c of lane l at
+// c * L + l), `output` gets 2 x L. `storage` is the team's lane-interleaved parameters.
+[[gnu::always_inline]] inline void forward(const float* storage, const PolicyLayer* layers,
+                                           std::size_t count, const float* input, float* output) {
+  // Not zeroed: every layer writes all its outputs before the next reads them.
+  alignas(64) float a[max_layer_width * L];
+  alignas(64) float b[max_layer_width * L];
+  const float* in = input;
+  float* out = a;
+  for (std::size_t l = 0; l < count; ++l) {
+    float* target = (l + 1 == count) ? output : out;
+    dense(storage + layers[l].genome_offset * L, layers[l].inputs, layers[l].outputs, in, target);
+    in = target;
+    out = (out == a) ? b : a;
+  }
+}
+
+}  // namespace moshape::rover::lanes
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(__SANITIZE_ADDRESS__)
+// The hot kernels, cloned for AVX2 and baseline x86-64 (chosen at load time); both compute
+// identically (see above).
+#define MOSHAPE_ROVER_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define MOSHAPE_ROVER_CLONES
+#endif
