@@ -49,6 +49,17 @@ if(TARGET bench_rover)
     MOSHAPE_ROVER_SCENARIOS="${PROJECT_SOURCE_DIR}/problems/rover/scenarios")
 endif()
 
+# The paper's whole study (2 experiments x 5 betas x seeds), timed on every core.
+find_package(TBB REQUIRED)
+add_executable(time_rover_study time_rover_study.cpp)
+target_link_libraries(time_rover_study PRIVATE moshape::rover moshape::algorithms
+                      moshape::shaping TBB::tbb)
+target_compile_definitions(time_rover_study PRIVATE
+  MOSHAPE_ROVER_SCENARIOS="${PROJECT_SOURCE_DIR}/problems/rover/scenarios")
+moshape_set_warnings(time_rover_study)
+add_test(NAME time_rover_study_smoke COMMAND time_rover_study --seeds 1 --generations 5)
+set_tests_properties(time_rover_study_smoke PROPERTIES LABELS benchmark)
+
 # NSGA-II with NLopt refinement against NSGA-II alone at equal evaluations (docs/results/refinement.md).
 add_executable(compare_refinement compare_refinement.cpp)
 target_link_libraries(compare_refinement PRIVATE moshape::algorithms moshape::problems

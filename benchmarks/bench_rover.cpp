@@ -3,6 +3,7 @@
 // of Table 1 settings on exp1-wall.yaml (the target: at most 5 s on one core).
 #include <benchmark/benchmark.h>
 
+#include <exception>
 #include <memory>
 #include <string>
 #include <vector>
@@ -50,14 +51,37 @@ void BM_RoverRollout(benchmark::State& state) {
   }
   const double rover_steps =
       static_cast<double>(exp1().scenario().steps * exp1().scenario().rovers.size());
-  state.counters["ns_per_rover_step"] =
-      benchmark::Counter(rover_steps * static_cast<double>(state.iterations()),
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["ns_per_rover_step"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * rover_steps,
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
 }
 BENCHMARK(BM_RoverRollout);
+
+// One batch: policy_lanes episodes side by side (how PopulationEvaluator calls the problem), per
+// build of the kernel (0: baseline x86-64, 1: AVX2 + FMA, 2: AVX-512 + FMA; all compute the
+// same numbers).
+void BM_RoverBatch(benchmark::State& state) {
+  using moshape::rover::detail::KernelIsa;
+  const KernelIsa isa = state.range(0) == 0   ? KernelIsa::baseline
+                        : state.range(0) == 1 ? KernelIsa::avx2
+                                              : KernelIsa::avx512;
+  try {
+    moshape::rover::detail::force_kernel_isa(isa);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  const auto population = genomes(moshape::rover::policy_lanes);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(exp1().evaluate_batch(population));
+  moshape::rover::detail::force_kernel_isa(KernelIsa::automatic);
+  const double rover_steps = static_cast<double>(
+      exp1().scenario().steps * exp1().scenario().rovers.size() * moshape::rover::policy_lanes);
+  state.counters["ns_per_rover_step"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * rover_steps,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
+}
+BENCHMARK(BM_RoverBatch)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 // Split of one generation: the 75 offspring rollouts...
 void BM_RoverGenerationRollouts(benchmark::State& state) {

@@ -13,7 +13,7 @@
 namespace moshape {
 
 namespace {
-constexpr std::size_t policy_mutation_block_draws = 128;  // a multiple of 4
+constexpr std::size_t policy_mutation_block_draws = 128;  // a multiple of the engine lanes
 }  // namespace
 namespace {
 
@@ -213,8 +213,9 @@ std::string PolicyMutation::description() const {
 // on [0, 1), so the same uniform also gives the noise (u / rate) * 2 * scale - scale. Each 64-bit
 // draw gives two such uniforms (32 bits each: noise steps of scale / 2^31 / rate, far below
 // anything selection can tell apart), a quarter of the draws of the textbook two-draw loop.
-// The uniforms are drawn into a block first (the engine is serial), then the block is applied
-// by a branch-free loop the compiler vectorises: the 75% coin flip would mispredict as a branch.
+// The uniforms are drawn into a block first, from eight streams side by side (one engine's
+// serial state update was the bottleneck), then the block is applied by a branch-free loop the
+// compiler vectorises: the 75% coin flip would mispredict as a branch.
 // The noise is capped at scale, which rounding of u * (2 * scale / rate) could exceed by an ulp.
 namespace {
 
@@ -257,14 +258,16 @@ void PolicyMutation::mutate(Vector& genome, const Bounds& bounds, Engine& engine
   const double width =
       rate > 0.0 ? std::min(2.0 * scale / rate, std::numeric_limits<double>::max()) : 0.0;
   const auto size = static_cast<std::size_t>(genome.size());
-  // Every parameter needs one uniform, so the bits come from four streams at once; each 64-bit
+  // Every parameter needs one uniform, so the bits come from eight streams at once; each 64-bit
   // draw gives two 32-bit uniforms (finer than any mutation scale needs).
-  Xoshiro256ppX4 streams(engine);
+  Xoshiro256ppLanes streams(engine);
   constexpr std::size_t block = 2 * policy_mutation_block_draws;
   std::uint64_t bits[policy_mutation_block_draws];
   for (std::size_t begin = 0; begin < size; begin += block) {
     const std::size_t count = std::min(block, size - begin);
-    const std::size_t draws = (count + 7) / 8 * 4;  // whole groups of four, two uniforms each
+    // Whole groups of draws, two uniforms each.
+    constexpr std::size_t group = Xoshiro256ppLanes::lanes;
+    const std::size_t draws = (count + 2 * group - 1) / (2 * group) * group;
     streams.generate(bits, draws);
     mutate_block(genome.data() + begin, bounds.lower.data() + begin, bounds.upper.data() + begin,
                  bits, count, draws, rate, width, scale);

@@ -266,9 +266,17 @@ template <class V, int W>
 using Double2 = double __attribute__((vector_size(16)));
 using Double4 = double __attribute__((vector_size(32)));
 constexpr Eigen::Index network_max_d = 4;
-constexpr Eigen::Index network_row_multiple = 4;  // the widest W
+constexpr Eigen::Index network_row_multiple = 8;  // the widest W
+
+using Double8 = double __attribute__((vector_size(64)));
 
 #if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx512f,avx512vl"))) void network_avx512(const double* columns,
+                                                                Eigen::Index n, Eigen::Index d,
+                                                                Eigen::Index stride, int k,
+                                                                double* kth) {
+  network_dispatch<Double8, 8>(columns, n, d, stride, k, kth);
+}
 __attribute__((target("avx2"))) void network_avx2(const double* columns, Eigen::Index n,
                                                   Eigen::Index d, Eigen::Index stride, int k,
                                                   double* kth) {
@@ -285,7 +293,10 @@ bool network_applies(const SampleMatrix& samples, int k) {
 void network_kth(const double* columns, Eigen::Index n, Eigen::Index d, Eigen::Index stride, int k,
                  double* kth) {
 #if defined(__x86_64__) && defined(__GNUC__)
+  static const bool avx512 =
+      __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
   static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx512) return network_avx512(columns, n, d, stride, k, kth);
   if (avx2) return network_avx2(columns, n, d, stride, k, kth);
 #endif
   network_dispatch<Double2, 2>(columns, n, d, stride, k, kth);

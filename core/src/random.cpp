@@ -26,15 +26,15 @@ Xoshiro256pp::Xoshiro256pp(std::uint64_t seed) {
   }
 }
 
-Xoshiro256ppX4::Xoshiro256ppX4(Engine& parent) {
-  for (std::size_t lane = 0; lane < 4; ++lane) {
+Xoshiro256ppLanes::Xoshiro256ppLanes(Engine& parent) {
+  for (std::size_t lane = 0; lane < lanes; ++lane) {
     std::uint64_t seed = parent();
     for (std::size_t word = 0; word < 4; ++word) {
       seed += 0x9e3779b97f4a7c15ULL;  // SplitMix64, as the single engine seeds itself
       std::uint64_t z = seed;
       z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
       z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-      state_[word][lane] = z ^ (z >> 31);
+      state_[lane / 4][word][lane % 4] = z ^ (z >> 31);
     }
   }
 }
@@ -46,34 +46,41 @@ template <int K>
 [[gnu::always_inline]] inline void rotl(U64x4& x) {
   x = (x << K) | (x >> (64 - K));
 }
+[[gnu::always_inline]] inline void step(U64x4 (&s)[4], U64x4& result) {
+  result = s[0] + s[3];
+  rotl<23>(result);
+  result += s[0];
+  const U64x4 t = s[1] << 17;
+  s[2] ^= s[0];
+  s[3] ^= s[1];
+  s[1] ^= s[2];
+  s[0] ^= s[3];
+  s[2] ^= t;
+  rotl<45>(s[3]);
+}
 }  // namespace
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
     !defined(__SANITIZE_ADDRESS__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-void Xoshiro256ppX4::generate(std::uint64_t* out, std::size_t count) {
-  U64x4 s[4];
-  std::memcpy(s, state_, sizeof s);
-  std::size_t i = 0;
-  for (; i < count; i += 4) {
-    U64x4 result = s[0] + s[3];
-    rotl<23>(result);
-    result += s[0];
-    const U64x4 t = s[1] << 17;
-    s[2] ^= s[0];
-    s[3] ^= s[1];
-    s[1] ^= s[2];
-    s[0] ^= s[3];
-    s[2] ^= t;
-    rotl<45>(s[3]);
-    if (i + 4 <= count) {
-      std::memcpy(out + i, &result, sizeof result);
+void Xoshiro256ppLanes::generate(std::uint64_t* out, std::size_t count) {
+  U64x4 a[4];
+  U64x4 b[4];
+  std::memcpy(a, state_[0], sizeof a);
+  std::memcpy(b, state_[1], sizeof b);
+  for (std::size_t i = 0; i < count; i += lanes) {
+    U64x4 result[2];
+    step(a, result[0]);
+    step(b, result[1]);
+    if (i + lanes <= count) {
+      std::memcpy(out + i, result, sizeof result);  // a fixed size: two vector stores
     } else {
-      std::memcpy(out + i, &result, sizeof(std::uint64_t) * (count - i));
+      std::memcpy(out + i, result, sizeof(std::uint64_t) * (count - i));
     }
   }
-  std::memcpy(state_, s, sizeof s);
+  std::memcpy(state_[0], a, sizeof a);
+  std::memcpy(state_[1], b, sizeof b);
 }
 
 Engine make_engine(std::uint64_t seed, std::uint64_t stream) {

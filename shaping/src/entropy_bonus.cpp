@@ -72,25 +72,22 @@ class EntropyCache {
     }
     return false;
   }
-  // A multiply-xorshift mix over the raw bits of every coordinate and the shape, in four
-  // independent lanes (a single chain of multiplies would be latency-bound).
+  // Picks the bucket only (every hit compares all bytes): a multiply-xorshift mix over the shape
+  // and the raw bits of sixteen coordinates spread over the matrix, including the last, where
+  // trajectories that start alike have parted.
   static std::uint64_t hash(const SampleMatrix& samples) {
     constexpr std::uint64_t multiplier = 0xff51afd7ed558ccdULL;
-    std::uint64_t lane[4] = {0x9e3779b97f4a7c15ULL ^ static_cast<std::uint64_t>(samples.rows()),
-                             0xc2b2ae3d27d4eb4fULL ^ static_cast<std::uint64_t>(samples.cols()),
-                             0x165667b19e3779f9ULL, 0x27d4eb2f165667c5ULL};
+    constexpr std::size_t picks = 16;
+    std::uint64_t h = 0x9e3779b97f4a7c15ULL ^ static_cast<std::uint64_t>(samples.rows());
+    h = (h ^ static_cast<std::uint64_t>(samples.cols())) * multiplier;
     const double* data = samples.data();
     const auto size = static_cast<std::size_t>(samples.size());
-    for (std::size_t i = 0; i < size; ++i) {
+    for (std::size_t p = 0; p < picks && size > 0; ++p) {
       std::uint64_t bits = 0;
-      std::memcpy(&bits, data + i, sizeof bits);
-      std::uint64_t& h = lane[i % 4];
+      std::memcpy(&bits, data + (size - 1) - p * (size - 1) / (picks - 1), sizeof bits);
       h = (h ^ bits) * multiplier;
       h ^= h >> 29;
     }
-    std::uint64_t h = lane[0];
-    for (std::size_t k = 1; k < 4; ++k)
-      h = (h ^ (h >> 31) ^ lane[k]) * multiplier;
     return h ^ (h >> 32);
   }
 

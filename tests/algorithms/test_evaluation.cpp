@@ -3,7 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <memory>
+#include <mutex>
 #include <thread>
 
 #include <moshape/core/errors.hpp>
@@ -40,6 +43,40 @@ std::vector<Vector> genomes(std::size_t count) {
     result.push_back(Vector::Constant(2, static_cast<double>(i) / static_cast<double>(count)));
   }
   return result;
+}
+
+// Records the size of every batch it is given; each result depends on its genome only.
+struct RecordsBatches {
+  std::shared_ptr<std::vector<std::size_t>> sizes = std::make_shared<std::vector<std::size_t>>();
+  std::shared_ptr<std::mutex> lock = std::make_shared<std::mutex>();
+  Bounds bounds() const { return {Vector::Zero(2), Vector::Ones(2)}; }
+  std::vector<Sense> senses() const { return {Sense::minimise, Sense::minimise}; }
+  Evaluation evaluate(const Vector& x) const { return {x, x.transpose()}; }
+  std::size_t batch_size() const { return 4; }
+  std::vector<Evaluation> evaluate_batch(std::span<const Vector> xs) const {
+    {
+      const std::lock_guard<std::mutex> guard(*lock);
+      sizes->push_back(xs.size());
+    }
+    std::vector<Evaluation> results;
+    for (const Vector& x : xs)
+      results.push_back(evaluate(x));
+    return results;
+  }
+};
+
+TEST(PopulationEvaluator, EvaluatesInBlocksOfTheProblemsBatchSize) {
+  for (const std::size_t threads : {1, 2}) {
+    const RecordsBatches recorder;
+    const Problem problem = recorder;
+    const PopulationEvaluator evaluator(problem, threads);
+    const EvaluatedPopulation population = evaluator.evaluate(genomes(10));
+    std::vector<std::size_t> sizes = *recorder.sizes;
+    std::sort(sizes.begin(), sizes.end());
+    EXPECT_EQ(sizes, (std::vector<std::size_t>{2, 4, 4})) << threads << " threads";
+    for (Eigen::Index i = 0; i < 10; ++i)
+      EXPECT_DOUBLE_EQ(population.raw(i, 0), static_cast<double>(i) / 10.0);
+  }
 }
 
 TEST(PopulationEvaluator, ConvertsToMinimisationAndKeepsOrder) {

@@ -42,6 +42,21 @@ struct WrongObjectiveCount : Minimal {
   Evaluation evaluate(const Vector& x) const { return {Vector::Zero(3), x.transpose()}; }
 };
 
+// Evaluates several at once; `short_by` drops results to test the holder's check.
+struct Batched : Minimal {
+  std::size_t short_by = 0;
+  std::size_t batch_size() const { return 3; }
+  std::vector<Evaluation> evaluate_batch(std::span<const Vector> xs) const {
+    std::vector<Evaluation> results;
+    for (std::size_t i = 0; i + short_by < xs.size(); ++i) {
+      Evaluation e = evaluate(xs[i]);
+      e.objectives[0] += 100.0;  // tells the batch path from evaluate() in the test
+      results.push_back(std::move(e));
+    }
+    return results;
+  }
+};
+
 TEST(Problem, OptionalMethodsHaveDefaults) {
   const Problem problem = Minimal{};
   EXPECT_EQ(problem.name(), "unnamed problem");
@@ -49,6 +64,31 @@ TEST(Problem, OptionalMethodsHaveDefaults) {
   EXPECT_TRUE(problem.thread_safe());
   EXPECT_EQ(problem.dimension(), 2);
   EXPECT_EQ(problem.objective_count(), 2u);
+}
+
+TEST(Problem, WithoutABatchMethodABatchIsEvaluateInALoop) {
+  const Problem problem = Minimal{};
+  EXPECT_EQ(problem.batch_size(), 1u);
+  const std::vector<Vector> xs = {Vector::Constant(2, 0.25), Vector::Constant(2, 0.5)};
+  const std::vector<Evaluation> results = problem.evaluate_batch(xs);
+  ASSERT_EQ(results.size(), 2u);
+  EXPECT_EQ(results[1].objectives, problem.evaluate(xs[1]).objectives);
+}
+
+TEST(Problem, TheBatchMethodIsUsedAndChecked) {
+  const Problem problem = Batched{};
+  EXPECT_EQ(problem.batch_size(), 3u);
+  const std::vector<Vector> xs = {Vector::Constant(2, 0.25), Vector::Constant(2, 0.5)};
+  EXPECT_DOUBLE_EQ(problem.evaluate_batch(xs)[1].objectives[0], 100.5);
+  const std::vector<Vector> wrong = {Vector::Zero(2), Vector::Zero(3)};
+  EXPECT_THAT([&] { problem.evaluate_batch(wrong); },
+              ThrowsMessage<InvalidArgument>(HasSubstr("decision vector has 3 entries")));
+  Batched lossy;
+  lossy.short_by = 1;
+  const Problem short_problem = lossy;
+  EXPECT_THAT([&] { short_problem.evaluate_batch(xs); },
+              ThrowsMessage<InvalidArgument>(
+                  HasSubstr("evaluate_batch returned 1 evaluations for 2 genomes")));
 }
 
 TEST(Problem, OptionalMethodsAreUsedWhenPresent) {

@@ -100,4 +100,26 @@ TEST(Random, EngineBitsAreBalanced) {
 }
 
 }  // namespace
+// Lane l of the side-by-side engines is exactly the single engine seeded with the parent's
+// l-th draw, whatever the count asked for at a time.
+TEST(Random, SideBySideStreamsEqualSingleEnginesSeededFromTheParent) {
+  moshape::Engine parent = moshape::make_engine(17);
+  moshape::Engine copy = parent;
+  moshape::Xoshiro256ppLanes lanes(parent);
+  constexpr std::size_t L = moshape::Xoshiro256ppLanes::lanes;
+  std::vector<moshape::Engine> singles;
+  for (std::size_t l = 0; l < L; ++l)
+    singles.emplace_back(copy());
+  std::vector<std::uint64_t> out(5 * L);
+  lanes.generate(out.data(), 2 * L);
+  lanes.generate(out.data() + 2 * L, 3 * L);
+  for (std::size_t i = 0; i < 5; ++i)
+    for (std::size_t l = 0; l < L; ++l)
+      EXPECT_EQ(out[i * L + l], singles[l]()) << "draw " << i << " lane " << l;
+  EXPECT_EQ(parent, copy);  // the parent advanced by exactly one draw per lane
+  std::vector<std::uint64_t> partial(3);
+  lanes.generate(partial.data(), 3);  // a partial group is cut short
+  EXPECT_EQ(partial[2], singles[2]());
+}
+
 }  // namespace moshape

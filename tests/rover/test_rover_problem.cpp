@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include <moshape/algorithms/nsga2.hpp>
+#include <moshape/core/errors.hpp>
 #include <moshape/problems/rover/rover.hpp>
 #include <moshape/shaping/registry.hpp>
 
@@ -167,7 +168,7 @@ TEST(RoverPolicy, LanesAreIndependentBitForBit) {
 TEST(RoverProblem, BatchEvaluationEqualsSingleEvaluations) {
   Engine engine = make_engine(5);
   std::vector<Vector> genomes;
-  for (std::size_t i = 0; i < 11; ++i)  // one full batch of 8 and a partial one
+  for (std::size_t i = 0; i < policy_lanes + 3; ++i)  // a full batch and a partial one
     genomes.push_back(exp1().sample_initial(engine) * (1.0 + static_cast<double>(i % 4)));
   const std::vector<Evaluation> batch = exp1().evaluate_batch(genomes);
   ASSERT_EQ(batch.size(), genomes.size());
@@ -180,6 +181,37 @@ TEST(RoverProblem, BatchEvaluationEqualsSingleEvaluations) {
   const Problem erased(exp1());
   EXPECT_EQ(erased.batch_size(), policy_lanes);
   EXPECT_EQ(erased.evaluate_batch(genomes)[3].behaviour, batch[3].behaviour);
+}
+
+// Every build of the episode kernel the processor can run gives the same bits (baseline x86-64
+// with the C library's fmaf, AVX2 + FMA, AVX-512 + FMA), on both shipped scenarios.
+TEST(RoverProblem, EveryKernelBuildComputesIdentically) {
+  for (const char* file : {"exp1-wall.yaml", "exp2-temporal.yaml"}) {
+    const RoverProblem problem(load_rover_scenario(testing::scenario_path(file)));
+    Engine engine = make_engine(8);
+    std::vector<Vector> genomes;
+    for (std::size_t i = 0; i < policy_lanes + 3; ++i)
+      genomes.push_back(problem.sample_initial(engine) * (1.0 + 3.0 * static_cast<double>(i % 3)));
+    detail::force_kernel_isa(detail::KernelIsa::baseline);
+    const std::vector<Evaluation> reference = problem.evaluate_batch(genomes);
+    std::size_t compared = 0;
+    for (const auto isa : {detail::KernelIsa::avx2, detail::KernelIsa::avx512}) {
+      try {
+        detail::force_kernel_isa(isa);
+      } catch (const InvalidArgument&) {
+        continue;  // this processor cannot run it
+      }
+      EXPECT_EQ(detail::kernel_isa(), isa);
+      const std::vector<Evaluation> results = problem.evaluate_batch(genomes);
+      for (std::size_t i = 0; i < genomes.size(); ++i) {
+        EXPECT_EQ(results[i].objectives, reference[i].objectives) << file << " genome " << i;
+        EXPECT_EQ(results[i].behaviour, reference[i].behaviour) << file << " genome " << i;
+      }
+      ++compared;
+    }
+    detail::force_kernel_isa(detail::KernelIsa::automatic);
+    RecordProperty(std::string("builds_compared_") + file, static_cast<int>(compared));
+  }
 }
 
 RunResult short_run(std::size_t threads, std::uint64_t seed) {

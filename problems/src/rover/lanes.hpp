@@ -2,9 +2,10 @@
 // Lanes: the rover kernels run `policy_lanes` episodes side by side, one per vector lane, so
 // the work of one step is wide and independent instead of one long dependency chain.
 //
-// Every value is computed per lane with plain IEEE operations (no fused multiply-add: the rover
-// library builds with -ffp-contract=off), so a lane's result does not depend on the other lanes,
-// on the vector width the compiler picks, or on the instruction-set clone that runs.
+// Every value is computed per lane with exactly rounded IEEE operations (fused multiply-adds
+// only where the code says so, never by the compiler's contraction: the rover library builds
+// with -ffp-contract=off), so a lane's result does not depend on the other lanes, on the vector
+// width, or on the instruction-set build that runs.
 
 #include <cstddef>
 #include <cstdint>
@@ -15,7 +16,7 @@
 namespace moshape::rover::lanes {
 
 inline constexpr std::size_t L = policy_lanes;
-static_assert(L == 8, "the vector types below hold 8 lanes");
+static_assert(L == 8, "the network kernels hold the lanes in one vector of eight floats");
 
 // GCC's generic vectors, at most one AVX register wide: a conditional on a wider vector is
 // lowered element by element. The world kernels work on the lanes in halves of D4.
@@ -100,12 +101,81 @@ template <class V, class T>
   v = v < -700.0 ? zero : result;
 }
 
-// Eigen's generic_fast_tanh_float (the non-FMA clamp): a 13/6 rational approximation, with the
+// Parameters [0, size) of L genomes into the lane-interleaved storage (parameter k of lane l
+// at k * L + l), converted to float: four parameters of every lane at a time, transposed with
+// shuffles instead of 32 scattered stores.
+[[gnu::always_inline]] inline void load_genomes(const double* const (&genomes)[L], std::size_t size,
+                                                float* storage) {
+  using I32x4 = int __attribute__((vector_size(16)));
+  std::size_t k = 0;
+  for (; k + 4 <= size; k += 4) {
+    for (std::size_t group = 0; group < L; group += 8) {
+      F4 c[8];
+#pragma GCC unroll 8
+      for (std::size_t l = 0; l < 8; ++l) {
+        D4 g;
+        load(g, genomes[group + l] + k);
+        c[l] = __builtin_convertvector(g, F4);
+      }
+      // lows[p] = (c[2p][0], c[2p+1][0], c[2p][1], c[2p+1][1]); highs the same for [2], [3].
+      F4 lows[4];
+      F4 highs[4];
+#pragma GCC unroll 4
+      for (std::size_t p = 0; p < 4; ++p) {
+        lows[p] = __builtin_shuffle(c[2 * p], c[2 * p + 1], I32x4{0, 4, 1, 5});
+        highs[p] = __builtin_shuffle(c[2 * p], c[2 * p + 1], I32x4{2, 6, 3, 7});
+      }
+      float* out = storage + k * L + group;
+#pragma GCC unroll 2
+      for (std::size_t q = 0; q < 2; ++q) {  // lanes 0-3 of the group, then 4-7
+        const F4& l01 = lows[2 * q];
+        const F4& l23 = lows[2 * q + 1];
+        const F4& h01 = highs[2 * q];
+        const F4& h23 = highs[2 * q + 1];
+        store(out + 0 * L + 4 * q, F4(__builtin_shuffle(l01, l23, I32x4{0, 1, 4, 5})));
+        store(out + 1 * L + 4 * q, F4(__builtin_shuffle(l01, l23, I32x4{2, 3, 6, 7})));
+        store(out + 2 * L + 4 * q, F4(__builtin_shuffle(h01, h23, I32x4{0, 1, 4, 5})));
+        store(out + 3 * L + 4 * q, F4(__builtin_shuffle(h01, h23, I32x4{2, 3, 6, 7})));
+      }
+    }
+  }
+  for (; k < size; ++k) {
+    for (std::size_t l = 0; l < L; ++l)
+      storage[k * L + l] = static_cast<float>(genomes[l][k]);
+  }
+}
+
+// acc = a * b + acc with one rounding, exactly the same in every build: with Fma (kernels built
+// for a target with the FMA instruction) one vfmadd, otherwise the C library's correctly
+// rounded fmaf per lane.
+template <bool Fma>
+[[gnu::always_inline]] inline void fused_add(F8& acc, const F8& a, const F8& b) {
+  float x[8];
+  float y[8];
+  float z[8];
+  std::memcpy(x, &a, sizeof x);
+  std::memcpy(y, &b, sizeof y);
+  std::memcpy(z, &acc, sizeof z);
+  for (std::size_t l = 0; l < 8; ++l)
+    z[l] = __builtin_fmaf(x[l], y[l], z[l]);
+  std::memcpy(&acc, z, sizeof z);
+}
+// out = a * b + c, fused.
+template <bool Fma>
+[[gnu::always_inline]] inline void fused(F8& out, const F8& a, float b, float c) {
+  F8 vb;
+  splat(vb, b);
+  splat(out, c);
+  fused_add<Fma>(out, a, vb);
+}
+
+// tanh by Eigen's rational approximation for FMA targets (generic_fast_tanh_float: a 13/6
+// rational in x, |error| about 1e-7, exactly 0 at 0, odd, within [-1, 1]), with the
 // polynomials evaluated by Estrin's scheme (the same coefficients, about half the dependent
 // latency). N independent vectors at once, statement by statement, so their latencies overlap.
-template <std::size_t N>
+template <std::size_t N, bool Fma>
 [[gnu::always_inline]] inline void tanh_n(F8 (&v)[N]) {
-  const F8 limit = F8{} + 7.90531110763549805f;
+  const F8 limit = F8{} + 7.99881172180175781f;
   const F8 tiny = F8{} + 0.0004f;
   F8 x[N], x2[N], x4[N], t[N], u[N], w[N];
 #pragma GCC unroll 16
@@ -119,27 +189,40 @@ template <std::size_t N>
 #pragma GCC unroll 16
   for (std::size_t n = 0; n < N; ++n)
     x4[n] = x2[n] * x2[n];
-// p(x2) = c0 + c1 x2 + ... + c6 x2^6 and q(x2) = d0 + ... + d3 x2^3 (Horner's order reversed).
+// p(x2) = c0 + c1 x2 + ... + c6 x2^6 and q(x2) = d0 + ... + d3 x2^3.
 #pragma GCC unroll 16
   for (std::size_t n = 0; n < N; ++n) {
-    const F8 e01 = x2[n] * 6.37261928875436e-04f + 4.89352455891786e-03f;
-    const F8 e23 = x2[n] * 5.12229709037114e-08f + 1.48572235717979e-05f;
-    t[n] = x4[n] * e23 + e01;  // c0..c3
+    F8 e01;
+    F8 e23;
+    fused<Fma>(e01, x2[n], 6.37261928875436e-04f, 4.89352455891786e-03f);
+    fused<Fma>(e23, x2[n], 5.12229709037114e-08f, 1.48572235717979e-05f);
+    t[n] = e01;
+    fused_add<Fma>(t[n], x4[n], e23);  // c0..c3
   }
 #pragma GCC unroll 16
   for (std::size_t n = 0; n < N; ++n) {
-    const F8 e45 = x2[n] * 2.00018790482477e-13f + -8.60467152213735e-11f;
-    u[n] = x4[n] * -2.76076847742355e-16f + e45;  // c4..c6
+    F8 e45;
+    fused<Fma>(e45, x2[n], 2.00018790482477e-13f, -8.60467152213735e-11f);
+    F8 c6;
+    splat(c6, -2.76076847742355e-16f);
+    u[n] = e45;
+    fused_add<Fma>(u[n], x4[n], c6);  // c4..c6
   }
 #pragma GCC unroll 16
   for (std::size_t n = 0; n < N; ++n) {
-    const F8 q01 = x2[n] * 2.26843463243900e-03f + 4.89352518554385e-03f;
-    const F8 q23 = x2[n] * 1.19825839466702e-06f + 1.18534705686654e-04f;
-    w[n] = x4[n] * q23 + q01;  // q
+    F8 q01;
+    F8 q23;
+    fused<Fma>(q01, x2[n], 2.26843463243900e-03f, 4.89352518554385e-03f);
+    fused<Fma>(q23, x2[n], 1.19825839466702e-06f, 1.18534705686654e-04f);
+    w[n] = q01;
+    fused_add<Fma>(w[n], x4[n], q23);  // q
   }
 #pragma GCC unroll 16
-  for (std::size_t n = 0; n < N; ++n)
-    t[n] = x[n] * ((x4[n] * x4[n]) * u[n] + t[n]);  // p
+  for (std::size_t n = 0; n < N; ++n) {
+    const F8 x8 = x4[n] * x4[n];
+    fused_add<Fma>(t[n], x8, u[n]);
+    t[n] *= x[n];  // p
+  }
 #pragma GCC unroll 16
   for (std::size_t n = 0; n < N; ++n) {
     const F8 r = t[n] / w[n];
@@ -147,49 +230,40 @@ template <std::size_t N>
   }
 }
 
-// One dense layer for every lane: out_o = tanh(b_o + sum_i w_oi in_i), summed in ascending i
-// from w_o0 in_0. `w` is the layer's weights in the genome's order (row o = output o), each
-// parameter stored as L lane values; the biases follow. Outputs go in blocks of N so N chains
-// of additions run at once.
-template <std::size_t N>
+// One dense layer for every lane: out_o = tanh(b_o + sum_i w_oi in_i), accumulated from the
+// bias by fused multiply-adds in ascending i. `w` is the layer's weights in the genome's order
+// (row o = output o), each parameter stored as L lane values; the biases follow. Outputs go in
+// blocks of N, so N chains of additions run at once.
+template <std::size_t N, bool Fma>
 [[gnu::always_inline]] inline void dense_block(const float* w, const float* bias, const float* in,
                                                std::size_t inputs, float* out) {
   F8 acc[N];
-  F8 x;
-  load(x, in);
 #pragma GCC unroll 16
-  for (std::size_t j = 0; j < N; ++j) {
-    F8 wj;
-    load(wj, w + j * inputs * L);
-    acc[j] = wj * x;
-  }
-  for (std::size_t i = 1; i < inputs; ++i) {
+  for (std::size_t j = 0; j < N; ++j)
+    load(acc[j], bias + j * L);
+  for (std::size_t i = 0; i < inputs; ++i) {
+    F8 x;
     load(x, in + i * L);
 #pragma GCC unroll 16
     for (std::size_t j = 0; j < N; ++j) {
       F8 wj;
       load(wj, w + (j * inputs + i) * L);
-      acc[j] += wj * x;
+      fused_add<Fma>(acc[j], wj, x);
     }
   }
-#pragma GCC unroll 16
-  for (std::size_t j = 0; j < N; ++j) {
-    F8 b;
-    load(b, bias + j * L);
-    acc[j] += b;
-  }
-  tanh_n<N>(acc);
+  tanh_n<N, Fma>(acc);
 #pragma GCC unroll 16
   for (std::size_t j = 0; j < N; ++j)
     store(out + j * L, acc[j]);
 }
 
+template <bool Fma>
 [[gnu::always_inline]] inline void dense(const float* w, std::size_t inputs, std::size_t outputs,
                                          const float* in, float* out) {
   const float* bias = w + inputs * outputs * L;
   std::size_t o = 0;
   for (; o + 8 <= outputs; o += 8)
-    dense_block<8>(w + o * inputs * L, bias + o * L, in, inputs, out + o * L);
+    dense_block<8, Fma>(w + o * inputs * L, bias + o * L, in, inputs, out + o * L);
   const float* wr = w + o * inputs * L;
   const float* br = bias + o * L;
   float* outr = out + o * L;
@@ -197,24 +271,25 @@ template <std::size_t N>
     case 0:
       return;
     case 1:
-      return dense_block<1>(wr, br, in, inputs, outr);
+      return dense_block<1, Fma>(wr, br, in, inputs, outr);
     case 2:
-      return dense_block<2>(wr, br, in, inputs, outr);
+      return dense_block<2, Fma>(wr, br, in, inputs, outr);
     case 3:
-      return dense_block<3>(wr, br, in, inputs, outr);
+      return dense_block<3, Fma>(wr, br, in, inputs, outr);
     case 4:
-      return dense_block<4>(wr, br, in, inputs, outr);
+      return dense_block<4, Fma>(wr, br, in, inputs, outr);
     case 5:
-      return dense_block<5>(wr, br, in, inputs, outr);
+      return dense_block<5, Fma>(wr, br, in, inputs, outr);
     case 6:
-      return dense_block<6>(wr, br, in, inputs, outr);
+      return dense_block<6, Fma>(wr, br, in, inputs, outr);
     default:
-      return dense_block<7>(wr, br, in, inputs, outr);
+      return dense_block<7, Fma>(wr, br, in, inputs, outr);
   }
 }
 
 // A rover's whole network for every lane: `input` holds inputs x L floats (input c of lane l at
 // c * L + l), `output` gets 2 x L. `storage` is the team's lane-interleaved parameters.
+template <bool Fma>
 [[gnu::always_inline]] inline void forward(const float* storage, const PolicyLayer* layers,
                                            std::size_t count, const float* input, float* output) {
   // Not zeroed: every layer writes all its outputs before the next reads them.
@@ -224,7 +299,8 @@ template <std::size_t N>
   float* out = a;
   for (std::size_t l = 0; l < count; ++l) {
     float* target = (l + 1 == count) ? output : out;
-    dense(storage + layers[l].genome_offset * L, layers[l].inputs, layers[l].outputs, in, target);
+    dense<Fma>(storage + layers[l].genome_offset * L, layers[l].inputs, layers[l].outputs, in,
+               target);
     in = target;
     out = (out == a) ? b : a;
   }
@@ -232,11 +308,8 @@ template <std::size_t N>
 
 }  // namespace moshape::rover::lanes
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
-    !defined(__SANITIZE_ADDRESS__)
-// The hot kernels, cloned for AVX2 and baseline x86-64 (chosen at load time); both compute
-// identically (see above).
-#define MOSHAPE_ROVER_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define MOSHAPE_ROVER_CLONES
+#if defined(__x86_64__) && defined(__GNUC__)
+// Kernels built for AVX-512 and AVX2 (both with FMA) besides baseline x86-64, chosen at run
+// time; all compute identically (see above).
+#define MOSHAPE_ROVER_ISA_VARIANTS 1
 #endif

@@ -12,7 +12,7 @@ namespace moshape::rover {
 float fast_tanh(float x) {
   lanes::F8 v[1];
   lanes::splat(v[0], x);
-  lanes::tanh_n<1>(v);
+  lanes::tanh_n<1, false>(v);
   return v[0][0];
 }
 
@@ -92,6 +92,8 @@ std::span<const PolicyLayer> PolicyNetworks::layers(std::size_t rover) const {
   return {layers_.data() + r.first_layer, r.layer_count};
 }
 
+// One lane at a time (tests, tools); the episode kernel fills all lanes with
+// lanes::load_genomes, which stores the same floats.
 void PolicyNetworks::load(const double* genome, std::size_t lane, float* storage) const {
   for (std::size_t k = 0; k < genome_size_; ++k)
     storage[k * policy_lanes + lane] = static_cast<float>(genome[k]);
@@ -100,7 +102,7 @@ void PolicyNetworks::load(const double* genome, std::size_t lane, float* storage
 void PolicyNetworks::forward(std::size_t rover, const float* storage, const float* input,
                              float* output) const {
   const std::span<const PolicyLayer> net = layers(rover);
-  lanes::forward(storage, net.data(), net.size(), input, output);
+  lanes::forward<false>(storage, net.data(), net.size(), input, output);
 }
 
 Vector sample_policy_genome(const std::vector<NetworkShape>& shapes, const PolicySettings& settings,

@@ -1,6 +1,7 @@
 #include <moshape/problems/rover/rover_problem.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 
 #include <moshape/core/errors.hpp>
@@ -26,6 +27,7 @@ struct RoverProblem::Model {
 
 namespace {
 
+using detail::KernelIsa;
 constexpr std::size_t L = lanes::L;
 
 // Per-thread scratch of the episodes: grows to the largest problem seen, then never allocates.
@@ -51,21 +53,39 @@ void ensure_size(Container& c, std::size_t n) {
   if (c.size() < n) c.resize(n);
 }
 
-// Up to L episodes side by side, one per lane: lane l runs genomes[l] and writes its
+// One call's episodes: up to L, one per lane. Lane l runs genomes[l] and writes its
 // objectives (objectives[l], in the scenario's sense) and `steps` rows of positions before each
 // move (positions[l], row-major (steps [+ 1]) x 2R), plus the final positions when `final_row`.
 // Unused lanes repeat lane 0's policy; their results are dropped.
-MOSHAPE_ROVER_CLONES
-void run_episodes(const RoverWorld& world, const PolicyNetworks& networks,
-                  const double* const* genomes, std::size_t count, double* const* objectives,
-                  double* const* positions, bool final_row, Scratch& s) {
+struct EpisodeBatch {
+  const RoverWorld& world;
+  const PolicyNetworks& networks;
+  const double* const* genomes;
+  std::size_t count;
+  double* const* objectives;
+  double* const* positions;
+  bool final_row;
+  Scratch& s;
+};
+
+template <bool Fma>
+[[gnu::always_inline]] inline void run_episodes_inline(const EpisodeBatch& batch) {
+  const RoverWorld& world = batch.world;
+  const PolicyNetworks& networks = batch.networks;
+  const double* const* genomes = batch.genomes;
+  const std::size_t count = batch.count;
+  double* const* objectives = batch.objectives;
+  double* const* positions = batch.positions;
+  Scratch& s = batch.s;
   using detail::WorldLanes;
   const RoverScenario& scenario = world.scenario();
   const std::size_t rovers = world.rovers();
   const std::size_t steps = world.steps();
   const std::size_t stride = world.max_input_size() * L;
+  const double* lanes_genomes[L];
   for (std::size_t l = 0; l < L; ++l)
-    networks.load(genomes[l < count ? l : 0], l, s.parameters.data());
+    lanes_genomes[l] = genomes[l < count ? l : 0];
+  lanes::load_genomes(lanes_genomes, networks.genome_size(), s.parameters.data());
   for (std::size_t r = 0; r < rovers; ++r) {
     std::fill_n(s.x.data() + r * L, L, scenario.rovers[r].start.x);
     std::fill_n(s.y.data() + r * L, L, scenario.rovers[r].start.y);
@@ -91,8 +111,8 @@ void run_episodes(const RoverWorld& world, const PolicyNetworks& networks,
     }
     for (std::size_t r = 0; r < rovers; ++r) {
       const std::span<const PolicyLayer> layers = networks.layers(r);
-      lanes::forward(s.parameters.data(), layers.data(), layers.size(),
-                     s.readings.data() + r * stride, s.outputs.data() + r * 2 * L);
+      lanes::forward<Fma>(s.parameters.data(), layers.data(), layers.size(),
+                          s.readings.data() + r * stride, s.outputs.data() + r * 2 * L);
     }
     for (std::size_t r = 0; r < rovers; ++r) {
       for (std::size_t k = 0; k < 2 * L; ++k)
@@ -101,11 +121,53 @@ void run_episodes(const RoverWorld& world, const PolicyNetworks& networks,
     }
     WorldLanes::reward(world, s.x.data(), s.y.data(), t, s.paid.data(), s.totals.data());
   }
-  if (final_row) record(steps);
+  if (batch.final_row) record(steps);
   for (std::size_t l = 0; l < count; ++l) {
     for (std::size_t o = 0; o < world.objectives(); ++o)
       objectives[l][o] = s.totals[o * L + l];
   }
+}
+
+// The same episodes built for three instruction sets; the widest the processor has runs.
+#ifdef MOSHAPE_ROVER_ISA_VARIANTS
+__attribute__((target("avx512f,avx512vl,avx512dq,avx512bw,fma"))) void run_episodes_avx512(
+    const EpisodeBatch& batch) {
+  run_episodes_inline<true>(batch);
+}
+__attribute__((target("avx2,fma"))) void run_episodes_avx2(const EpisodeBatch& batch) {
+  run_episodes_inline<true>(batch);
+}
+#endif
+void run_episodes_baseline(const EpisodeBatch& batch) {
+  run_episodes_inline<false>(batch);
+}
+
+std::atomic<KernelIsa> forced_isa{KernelIsa::automatic};
+
+KernelIsa best_isa() {
+#ifdef MOSHAPE_ROVER_ISA_VARIANTS
+  static const KernelIsa best =
+      (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+       __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw") &&
+       __builtin_cpu_supports("fma"))
+          ? KernelIsa::avx512
+          : ((__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+                 ? KernelIsa::avx2
+                 : KernelIsa::baseline);
+  return best;
+#else
+  return KernelIsa::baseline;
+#endif
+}
+
+void run_episodes(const EpisodeBatch& batch) {
+  KernelIsa isa = forced_isa.load(std::memory_order_relaxed);
+  if (isa == KernelIsa::automatic) isa = best_isa();
+#ifdef MOSHAPE_ROVER_ISA_VARIANTS
+  if (isa == KernelIsa::avx512) return run_episodes_avx512(batch);
+  if (isa == KernelIsa::avx2) return run_episodes_avx2(batch);
+#endif
+  run_episodes_baseline(batch);
 }
 
 // Prepares the scratch and runs `genomes` (any number) in groups of L.
@@ -127,8 +189,8 @@ void run_batches(const RoverWorld& world, const PolicyNetworks& networks,
     const double* lane_genomes[L];
     for (std::size_t l = 0; l < count; ++l)
       lane_genomes[l] = genomes[begin + l]->data();
-    run_episodes(world, networks, lane_genomes, count, objectives.data() + begin,
-                 positions.data() + begin, final_row, s);
+    run_episodes({world, networks, lane_genomes, count, objectives.data() + begin,
+                  positions.data() + begin, final_row, s});
   }
 }
 
@@ -221,4 +283,19 @@ Rollout RoverProblem::trajectory(const Vector& genome) const {
   return rollout;
 }
 
+namespace detail {
+
+void force_kernel_isa(KernelIsa isa) {
+  if (isa != KernelIsa::automatic && isa != KernelIsa::baseline && isa > best_isa()) {
+    throw InvalidArgument("rover: this processor cannot run the requested episode kernel");
+  }
+  forced_isa.store(isa, std::memory_order_relaxed);
+}
+
+KernelIsa kernel_isa() {
+  const KernelIsa isa = forced_isa.load(std::memory_order_relaxed);
+  return isa == KernelIsa::automatic ? best_isa() : isa;
+}
+
+}  // namespace detail
 }  // namespace moshape::rover

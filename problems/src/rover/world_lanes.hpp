@@ -203,30 +203,90 @@ struct WorldLanes {
     lanes::clamp4(ty, 0.0, scenario.height);
     D4 nx = moving ? tx : fx;
     D4 ny = moving ? ty : fy;
-    if (!scenario.walls.empty()) {
-      // A move that stays strictly on one side of every wall's line is never blocked (what
-      // first_contact decides first); only the others take the exact scalar path.
-      I4 one_side_of_all = moving;
-      for (const Segment& wall : scenario.walls) {
-        const double ex = wall.b.x - wall.a.x;
-        const double ey = wall.b.y - wall.a.y;
-        const D4 side_from = ex * (fy - wall.a.y) - ey * (fx - wall.a.x);
-        const D4 side_to = ex * (ty - wall.a.y) - ey * (tx - wall.a.x);
-        const I4 one_side =
-            ((side_from > zero) & (side_to > zero)) | ((side_from < zero) & (side_to < zero));
-        one_side_of_all &= one_side;
-      }
-      const I4 clear = ~moving | one_side_of_all;
-      for (std::size_t l = 0; l < H; ++l) {
-        if (clear[l]) continue;
-        const Vec2 end =
-            move_with_walls({fx[l], fy[l]}, {tx[l], ty[l]}, scenario.walls, scenario.wall_settings);
-        nx[l] = end.x;
-        ny[l] = end.y;
-      }
-    }
+    if (!scenario.walls.empty()) stop_at_walls(world, moving, fx, fy, tx, ty, nx, ny);
     lanes::store(x + rover * L + h, nx);
     lanes::store(y + rover * L + h, ny);
+  }
+
+  // first_contact for every lane: the fraction t in [0, 1] of the move (fx, fy) -> (tx, ty) at
+  // which it touches `wall`, else 2; `exact` is cleared in the lanes whose move runs along the
+  // wall's line (those take the scalar path).
+  [[gnu::always_inline]] static void first_contact4(const Segment& wall, double end_margin,
+                                                    const D4& fx, const D4& fy, const D4& tx,
+                                                    const D4& ty, D4& hit, I4& exact) {
+    const D4 zero{};
+    const D4 none = zero + 2.0;
+    const double ex = wall.b.x - wall.a.x;
+    const double ey = wall.b.y - wall.a.y;
+    const D4 side_from = ex * (fy - wall.a.y) - ey * (fx - wall.a.x);
+    const D4 side_to = ex * (ty - wall.a.y) - ey * (tx - wall.a.x);
+    const I4 one_side =
+        ((side_from > zero) & (side_to > zero)) | ((side_from < zero) & (side_to < zero));
+    const D4 dx = tx - fx;
+    const D4 dy = ty - fy;
+    const double length2 = ex * ex + ey * ey;
+    const I4 still = (dx * dx + dy * dy) == zero;
+    if (length2 == 0.0) {
+      hit = none;
+      return;
+    }
+    const double margin = end_margin / std::sqrt(length2);
+    const I4 along = (side_from == zero) & (side_to == zero);
+    exact &= ~(along & ~one_side & ~still);
+    const I4 open = one_side | still | along | (side_from == zero);
+    const D4 denominator = side_from - side_to;
+    const D4 t = side_from / (open ? zero + 1.0 : denominator);
+    const D4 u = (((fx + t * dx) - wall.a.x) * ex + ((fy + t * dy) - wall.a.y) * ey) / length2;
+    const I4 on_segment = (u >= -margin) & (u <= 1.0 + margin);
+    hit = (open | ~on_segment) ? none : t;
+  }
+
+  // move_with_walls for every moving lane, exactly: the earliest contact, the back-off, and a
+  // check that the stop touches nothing; a lane where any of that needs more (a move along a
+  // wall, a back-off that still touches, a halving) takes the scalar function.
+  [[gnu::always_inline]] static void stop_at_walls(const RoverWorld& world, const I4& moving,
+                                                   const D4& fx, const D4& fy, const D4& tx,
+                                                   const D4& ty, D4& nx, D4& ny) {
+    const RoverScenario& scenario = world.scenario_;
+    const WallSettings& settings = scenario.wall_settings;
+    const D4 zero{};
+    I4 exact = moving;
+    D4 hit = zero + 2.0;
+    for (const Segment& wall : scenario.walls) {
+      D4 contact;
+      first_contact4(wall, settings.end_margin, fx, fy, tx, ty, contact, exact);
+      hit = contact < hit ? contact : hit;  // std::min(hit, contact)
+    }
+    const I4 blocked = moving & (hit <= 1.0);
+    if (!lanes::none(blocked & exact)) {
+      const D4 dx = tx - fx;
+      const D4 dy = ty - fy;
+      D4 length = dx * dx + dy * dy;
+      lanes::sqrt4(length);
+      const D4 safe = blocked ? length : zero + 1.0;
+      const D4 t = hit - settings.backoff / safe;
+      const D4 sx = fx + t * dx;
+      const D4 sy = fy + t * dy;
+      I4 clear = moving | ~moving;  // every lane
+      I4 exact_stop = exact;
+      for (const Segment& wall : scenario.walls) {
+        D4 contact;
+        first_contact4(wall, settings.end_margin, fx, fy, sx, sy, contact, exact_stop);
+        clear &= contact > 1.0;
+      }
+      // t <= 0: the scalar loop never runs and the rover stays where it was.
+      const I4 stays = t <= zero;
+      nx = blocked ? (stays ? fx : sx) : nx;
+      ny = blocked ? (stays ? fy : sy) : ny;
+      exact = blocked ? (exact & (stays | (clear & exact_stop))) : exact;
+    }
+    for (std::size_t l = 0; l < H; ++l) {
+      if (!moving[l] || exact[l]) continue;
+      const Vec2 end =
+          move_with_walls({fx[l], fy[l]}, {tx[l], ty[l]}, scenario.walls, scenario.wall_settings);
+      nx[l] = end.x;
+      ny[l] = end.y;
+    }
   }
 
   [[gnu::always_inline]] static void move(const RoverWorld& world, std::size_t rover,

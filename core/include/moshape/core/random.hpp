@@ -41,17 +41,22 @@ class Xoshiro256pp {
 
 using Engine = Xoshiro256pp;
 
-// Four xoshiro256++ streams side by side, seeded from four draws of a parent engine: bulk
+// Eight xoshiro256++ streams side by side, seeded from eight draws of a parent engine: bulk
 // random bits (e.g. a mutation touching every parameter of a 1000-parameter policy) at vector
-// speed, where one engine's serial state update would be the bottleneck.
-class Xoshiro256ppX4 {
+// speed, where one engine's serial state update would be the bottleneck. Lane l is exactly
+// Xoshiro256pp(l-th parent draw).
+class Xoshiro256ppLanes {
  public:
-  explicit Xoshiro256ppX4(Engine& parent);
-  // Writes `count` draws: lane l's i-th output is out[4 i + l] (a partial last group is cut).
+  static constexpr std::size_t lanes = 8;
+  explicit Xoshiro256ppLanes(Engine& parent);
+  // Writes `count` draws: lane l's i-th output is out[lanes * i + l] (a partial last group is
+  // cut short).
   void generate(std::uint64_t* out, std::size_t count);
 
  private:
-  std::uint64_t state_[4][4];  // [word][lane], so each step is one vector operation per word
+  // [group][word][lane]: two independent groups of four lanes, each step one vector operation
+  // per word, the two groups' dependency chains interleaved.
+  std::uint64_t state_[2][4][4];
 };
 
 // SplitMix64 finaliser: a bijective mix used to derive independent stream seeds.

@@ -4,8 +4,9 @@
 //
 // Genome layout of one rover, layer after layer: the weights in PyTorch's order (row = output
 // unit, column = input), then the biases. The network itself runs in float over lane-interleaved
-// copies of the parameters (see PolicyNetworks), with a fixed evaluation order and no fused
-// multiply-add, so results are the same for every instruction set the kernel is built for.
+// copies of the parameters (see PolicyNetworks), in a fixed evaluation order with exactly rounded
+// operations only (fused multiply-adds are the FMA instruction or the C library's fmaf, both
+// correctly rounded), so results are the same for every instruction set the kernel is built for.
 
 #include <cstddef>
 #include <span>
@@ -40,7 +41,8 @@ struct NetworkShape {
 
 NetworkShape network_shape(std::size_t inputs, const PolicySettings& settings);
 
-// Episodes a batch runs side by side (one per vector lane of the kernels).
+// Episodes a batch runs side by side (one per vector lane of the kernels: one AVX-512 register
+// of floats, two AVX2 ones).
 inline constexpr std::size_t policy_lanes = 8;
 
 // One layer of a rover's network: where its parameters start in the team's genome (weights
@@ -53,8 +55,8 @@ struct PolicyLayer {
 
 // The networks of a team, and the kernel's storage: `policy_lanes` teams' parameters in float,
 // interleaved (parameter k of lane l at k * policy_lanes + l), so one vector instruction works
-// on the same parameter of every lane. Every lane computes in a fixed order with no fused
-// multiply-add, so a lane's outputs do not depend on what the other lanes hold.
+// on the same parameter of every lane. Every lane computes in the same fixed order, so a lane's
+// outputs do not depend on what the other lanes hold.
 class PolicyNetworks {
  public:
   PolicyNetworks() = default;
@@ -87,8 +89,8 @@ class PolicyNetworks {
   std::size_t genome_size_ = 0;
 };
 
-// The float tanh approximation the kernel uses (Eigen's rational approximation; |error| about
-// 1e-7, exactly 0 at 0, odd, within [-1, 1]).
+// The float tanh approximation the kernel uses (Eigen's rational approximation for FMA targets;
+// |error| about 1e-7, exactly 0 at 0, odd, within [-1, 1]).
 float fast_tanh(float x);
 
 // A genome drawn as Table 1 initialises policies: weights and biases uniform in ±limit.

@@ -68,4 +68,12 @@ class RoverProblem {
   std::shared_ptr<const Model> model_;
 };
 
+namespace detail {
+// Which build of the episode kernel runs (all compute identically): chosen from the processor
+// unless forced, which tests use to compare the builds. Not for concurrent use with runs.
+enum class KernelIsa { automatic, baseline, avx2, avx512 };
+void force_kernel_isa(KernelIsa isa);  // throws InvalidArgument if the processor lacks it
+KernelIsa kernel_isa();                // the one that runs
+}  // namespace detail
+
 }  // namespace moshape::rover
