@@ -62,13 +62,15 @@ BENCHMARK(BM_EvaluatePopulation)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
-// The rover problem itself: 75 Table 1 policies (population size of the paper) on exp1-wall.
+// The rover problem itself on exp1-wall: `policies` Table 1 policies per call (75, the paper's
+// population; 600, a call where evaluation dominates the threads' fixed cost of waking up).
 void BM_EvaluateRoverPopulation(benchmark::State& state) {
   const moshape::Problem problem = moshape::rover::RoverProblem(moshape::rover::load_rover_scenario(
       std::string(MOSHAPE_ROVER_SCENARIOS) + "/exp1-wall.yaml"));
   moshape::Engine engine = moshape::make_engine(2);
+  const auto count = static_cast<std::size_t>(state.range(1));
   std::vector<moshape::Vector> policies;
-  for (int i = 0; i < 75; ++i)
+  for (std::size_t i = 0; i < count; ++i)
     policies.push_back(problem.sample_initial(engine));
   const moshape::PopulationEvaluator evaluator(problem, static_cast<std::size_t>(state.range(0)));
   const moshape::ObjectiveMatrix serial =
@@ -78,12 +80,11 @@ void BM_EvaluateRoverPopulation(benchmark::State& state) {
     benchmark::DoNotOptimize(population.raw.data());
     if (population.raw != serial) state.SkipWithError("results depend on the thread count");
   }
-  state.SetItemsProcessed(state.iterations() * 75);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(count));
 }
 BENCHMARK(BM_EvaluateRoverPopulation)
-    ->ArgName("threads")
-    ->Arg(1)
-    ->Arg(2)
+    ->ArgNames({"threads", "policies"})
+    ->ArgsProduct({{1, 2}, {75, 600}})
     ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
 

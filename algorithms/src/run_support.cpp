@@ -242,12 +242,23 @@ std::vector<Vector> make_offspring(const std::vector<Vector>& parents, std::size
     // Both parents are drawn before any variation draw, so the order of draws is fixed.
     const std::size_t a = pick_parent();
     const std::size_t b = pick_parent();
-    Vector first = parents[a];
-    Vector second = parents[b];
-    if (variation.crossover) variation.crossover->cross(first, second, bounds, engine);
-    if (variation.mutation) {
-      variation.mutation->mutate(first, bounds, engine);
-      variation.mutation->mutate(second, bounds, engine);
+    Vector first;
+    Vector second;
+    if (variation.crossover) {
+      first = parents[a];
+      second = parents[b];
+      variation.crossover->cross(first, second, bounds, engine);
+      if (variation.mutation) {
+        variation.mutation->mutate(first, bounds, engine);
+        variation.mutation->mutate(second, bounds, engine);
+      }
+    } else if (variation.mutation) {
+      // Mutated straight from the parents: no copy first.
+      variation.mutation->mutate_copy(parents[a], first, bounds, engine);
+      variation.mutation->mutate_copy(parents[b], second, bounds, engine);
+    } else {
+      first = parents[a];
+      second = parents[b];
     }
     children.push_back(std::move(first));
     children.push_back(std::move(second));

@@ -230,9 +230,9 @@ namespace {
 // i < draws, else the low half of bits[i - draws]. Vectorised loops, cloned for AVX2 (without
 // FMA, so both clones compute identically).
 MOSHAPE_VARIATION_CLONES
-void mutate_block(double* __restrict xs, const double* __restrict lo, const double* __restrict hi,
-                  const std::uint64_t* __restrict bits, std::size_t count, std::size_t draws,
-                  double rate, double width, double scale) {
+void mutate_block(const double* from, double* to, const double* __restrict lo,
+                  const double* __restrict hi, const std::uint64_t* __restrict bits,
+                  std::size_t count, std::size_t draws, double rate, double width, double scale) {
   double u[2 * policy_mutation_block_draws];
   // A 32-bit integer v as a double, exactly: the bits of 2^52 + v, minus 2^52.
   for (std::size_t j = 0; j < draws; ++j) {
@@ -241,23 +241,23 @@ void mutate_block(double* __restrict xs, const double* __restrict lo, const doub
         (std::bit_cast<double>((bits[j] & 0xffffffffU) | 0x4330000000000000ULL) - 0x1.0p52) *
         0x1.0p-32;
   }
+  // `from` may be `to` (in place); each element is read before it is written.
   for (std::size_t i = 0; i < count; ++i) {
     // Times 0 or 1 exactly; an unmutated x + 0 is x, and the clamp leaves it in its bounds.
     const double mutated = static_cast<double>(u[i] < rate);
     const double noise = mutated * std::min(u[i] * width - scale, scale);
-    xs[i] = std::min(std::max(xs[i] + noise, lo[i]), hi[i]);
+    to[i] = std::min(std::max(from[i] + noise, lo[i]), hi[i]);
   }
 }
 
-}  // namespace
-
-void PolicyMutation::mutate(Vector& genome, const Bounds& bounds, Engine& engine) const {
-  const double rate = settings_.rate;
-  const double scale = settings_.scale;
+// Parameters of `from` mutated into `to` (the same vector for in-place).
+void policy_mutate(const PolicyMutationSettings& settings, const double* from, double* to,
+                   std::size_t size, const Bounds& bounds, Engine& engine) {
+  const double rate = settings.rate;
+  const double scale = settings.scale;
   // Finite even for a tiny rate, so that an unmutated parameter always gets 0 * finite = 0.
   const double width =
       rate > 0.0 ? std::min(2.0 * scale / rate, std::numeric_limits<double>::max()) : 0.0;
-  const auto size = static_cast<std::size_t>(genome.size());
   // Every parameter needs one uniform, so the bits come from eight streams at once; each 64-bit
   // draw gives two 32-bit uniforms (finer than any mutation scale needs).
   Xoshiro256ppLanes streams(engine);
@@ -269,9 +269,23 @@ void PolicyMutation::mutate(Vector& genome, const Bounds& bounds, Engine& engine
     constexpr std::size_t group = Xoshiro256ppLanes::lanes;
     const std::size_t draws = (count + 2 * group - 1) / (2 * group) * group;
     streams.generate(bits, draws);
-    mutate_block(genome.data() + begin, bounds.lower.data() + begin, bounds.upper.data() + begin,
+    mutate_block(from + begin, to + begin, bounds.lower.data() + begin, bounds.upper.data() + begin,
                  bits, count, draws, rate, width, scale);
   }
+}
+
+}  // namespace
+
+void PolicyMutation::mutate(Vector& genome, const Bounds& bounds, Engine& engine) const {
+  policy_mutate(settings_, genome.data(), genome.data(), static_cast<std::size_t>(genome.size()),
+                bounds, engine);
+}
+
+void PolicyMutation::mutate_copy(const Vector& parent, Vector& child, const Bounds& bounds,
+                                 Engine& engine) const {
+  child.resize(parent.size());
+  policy_mutate(settings_, parent.data(), child.data(), static_cast<std::size_t>(parent.size()),
+                bounds, engine);
 }
 
 std::string VariationSettings::description() const {

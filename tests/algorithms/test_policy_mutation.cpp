@@ -45,6 +45,25 @@ TEST(PolicyMutation, ClampsIntoTheBounds) {
   }
 }
 
+// Mutating into a fresh child equals copying the parent and mutating it, draw for draw.
+TEST(PolicyMutation, MutateCopyEqualsCopyThenMutate) {
+  const PolicyMutation mutation({0.75, 0.5});
+  const Bounds bounds{Vector::Constant(1029, -1.0), Vector::Constant(1029, 1.0)};
+  Engine source = make_engine(4);
+  Vector parent(1029);
+  for (Eigen::Index i = 0; i < parent.size(); ++i)
+    parent[i] = uniform(source, -1.0, 1.0);
+  Engine a = make_engine(5);
+  Engine b = a;
+  Vector copied = parent;
+  mutation.mutate(copied, bounds, a);
+  Vector child;
+  mutation.mutate_copy(parent, child, bounds, b);
+  EXPECT_EQ(child, copied);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(child, parent);
+}
+
 TEST(PolicyMutation, InvalidSettingsNameFieldValueAndRule) {
   EXPECT_EQ((PolicyMutationSettings{.rate = 1.2}).validation_error(),
             "policy mutation: rate = 1.2 is invalid; expected a value in [0, 1]");

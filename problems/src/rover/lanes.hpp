@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 
 #include <moshape/problems/rover/policy.hpp>
 
@@ -64,10 +65,25 @@ template <class V, class T>
   v = high < v ? high : v;
 }
 
-// e^x for x in [-700, 700] to about 1e-15 relative (below -700: 0), by the same operations in
-// every lane: x = k ln 2 + r with |r| <= ln 2 / 2, a degree-11 Taylor polynomial of e^r, and
-// 2^k added into the exponent bits. std::exp is not used because it cannot be vectorised
-// identically on every target.
+// acc = a * b + acc with one rounding (see fused_add for floats below).
+template <bool Fma>
+[[gnu::always_inline]] inline void fused_add(D4& acc, const D4& a, const D4& b) {
+  double x[H];
+  double y[H];
+  double z[H];
+  std::memcpy(x, &a, sizeof x);
+  std::memcpy(y, &b, sizeof y);
+  std::memcpy(z, &acc, sizeof z);
+  for (std::size_t l = 0; l < H; ++l)
+    z[l] = __builtin_fma(x[l], y[l], z[l]);
+  std::memcpy(&acc, z, sizeof z);
+}
+
+// e^x for x in [-700, 700] to about 3e-10 relative (the sensors store it as float; below
+// -700: 0), by the same operations in every lane: x = k ln 2 + r with |r| <= ln 2 / 2, a
+// degree-8 Taylor polynomial of e^r by fused multiply-adds, and 2^k added into the exponent
+// bits. std::exp is not used because it cannot be vectorised identically on every target.
+template <bool Fma>
 [[gnu::always_inline]] inline void exp4(D4& v) {
   constexpr double log2e = 1.4426950408889634;
   constexpr double ln2_hi = 0x1.62e42fee00000p-1;  // trailing zeros: k * ln2_hi is exact
@@ -78,18 +94,17 @@ template <class V, class T>
   const D4 t = x * log2e + shifter;
   const D4 k = t - shifter;
   const D4 r = (x - k * ln2_hi) - k * ln2_lo;
-  // Horner's scheme, 1/11! ... 1/0!.
-  D4 p = r * (1.0 / 39916800.0) + (1.0 / 3628800.0);
-  p = p * r + (1.0 / 362880.0);
-  p = p * r + (1.0 / 40320.0);
-  p = p * r + (1.0 / 5040.0);
-  p = p * r + (1.0 / 720.0);
-  p = p * r + (1.0 / 120.0);
-  p = p * r + (1.0 / 24.0);
-  p = p * r + (1.0 / 6.0);
-  p = p * r + 0.5;
-  p = p * r + 1.0;
-  p = p * r + 1.0;
+  // Horner's scheme, 1/8! ... 1/0!.
+  constexpr double coefficients[] = {
+      1.0 / 40320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0};
+  D4 p;
+  splat(p, coefficients[0]);
+  for (std::size_t i = 1; i < std::size(coefficients); ++i) {
+    D4 next;
+    splat(next, coefficients[i]);
+    fused_add<Fma>(next, p, r);
+    p = next;
+  }
   I4 bits;
   I4 scale;
   std::memcpy(&bits, &p, sizeof bits);

@@ -106,8 +106,8 @@ template <bool Fma>
     record(t);
     // Everyone observes before anyone moves.
     for (std::size_t r = 0; r < rovers; ++r) {
-      WorldLanes::observe(world, s.x.data(), s.y.data(), r, s.readings.data() + r * stride,
-                          s.sensing.data());
+      WorldLanes::observe<Fma>(world, s.x.data(), s.y.data(), r, s.readings.data() + r * stride,
+                               s.sensing.data());
     }
     for (std::size_t r = 0; r < rovers; ++r) {
       const std::span<const PolicyLayer> layers = networks.layers(r);

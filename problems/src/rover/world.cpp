@@ -84,8 +84,8 @@ void RoverWorld::observe(std::span<const Vec2> positions, std::size_t rover,
   const SameInEveryLane team(positions);
   std::vector<double> scratch(detail::WorldLanes::observe_scratch(*this));
   std::vector<float> all(input_sizes_[rover] * lanes::L);
-  detail::WorldLanes::observe(*this, team.x.data(), team.y.data(), rover, all.data(),
-                              scratch.data());
+  detail::WorldLanes::observe<false>(*this, team.x.data(), team.y.data(), rover, all.data(),
+                                     scratch.data());
   for (std::size_t c = 0; c < input_sizes_[rover]; ++c)
     readings[c] = all[c * lanes::L];
 }

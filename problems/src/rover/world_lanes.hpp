@@ -15,6 +15,8 @@
 
 namespace moshape::rover::detail {
 
+// Fma: whether the kernel is built for a target with the FMA instruction (else the C library's
+// fma, which rounds identically).
 struct WorldLanes {
   using D4 = lanes::D4;
   using F4 = lanes::F4;
@@ -45,6 +47,7 @@ struct WorldLanes {
 
   // Adds one sensed item at offset (dx, dy) from the rover to the sums and counts of channels
   // [base, base + cones) (lane-major, already offset to this half) when within radius2.
+  template <bool Fma>
   [[gnu::always_inline]] static void sense4(const RoverWorld& world, const D4& dx, const D4& dy,
                                             std::size_t cones, double radius2, bool density,
                                             double scale, std::size_t base, double* sum,
@@ -59,7 +62,7 @@ struct WorldLanes {
       value = d2;
       lanes::sqrt4(value);
       value *= scale;
-      lanes::exp4(value);
+      lanes::exp4<Fma>(value);
     }
     const D4 zero{};
     const D4 one = zero + 1.0;
@@ -77,6 +80,7 @@ struct WorldLanes {
   }
 
   // Sensor readings of `rover` in lanes [h, h + H): readings[c * L + l] for channel c.
+  template <bool Fma>
   [[gnu::always_inline]] static void observe_half(const RoverWorld& world, const double* x,
                                                   const double* y, std::size_t rover, std::size_t h,
                                                   float* readings, double* scratch) {
@@ -104,7 +108,7 @@ struct WorldLanes {
     for (const Poi& poi : scenario.pois) {
       const D4 dx = poi.location.x - sx;
       const D4 dy = poi.location.y - sy;
-      sense4(world, dx, dy, cones, radius2, density, poi_scale, poi.group * cones, sum, count);
+      sense4<Fma>(world, dx, dy, cones, radius2, density, poi_scale, poi.group * cones, sum, count);
     }
     const double rover_scale = -1.0 / sensors.rover_temperature;
     for (std::size_t q = 0; q < rovers; ++q) {
@@ -113,8 +117,8 @@ struct WorldLanes {
       D4 qy;
       lanes::load(qx, x + q * L + h);
       lanes::load(qy, y + q * L + h);
-      sense4(world, qx - sx, qy - sy, cones, radius2, density, rover_scale, groups * cones, sum,
-             count);
+      sense4<Fma>(world, qx - sx, qy - sy, cones, radius2, density, rover_scale, groups * cones,
+                  sum, count);
     }
 
     const auto poi_total = static_cast<double>(scenario.pois.size());
@@ -164,11 +168,12 @@ struct WorldLanes {
 
   // Sensor readings of `rover` in every lane (readings[c * L + l]); `scratch` holds
   // observe_scratch() doubles.
+  template <bool Fma>
   [[gnu::always_inline]] static void observe(const RoverWorld& world, const double* x,
                                              const double* y, std::size_t rover, float* readings,
                                              double* scratch) {
     for (std::size_t h = 0; h < L; h += H)
-      observe_half(world, x, y, rover, h, readings, scratch);
+      observe_half<Fma>(world, x, y, rover, h, readings, scratch);
   }
 
   // Moves `rover` in lanes [h, h + H) by its action (actions[o * L + l], o = 0, 1; each

@@ -31,6 +31,13 @@ class Mutation {
   virtual std::string description() const = 0;
   // Mutates `genome` in place, keeping it inside `bounds`.
   virtual void mutate(Vector& genome, const Bounds& bounds, Engine& engine) const = 0;
+  // `child` = `parent` mutated, exactly as a copy then mutate() (the same draws); a rule may
+  // override it to write the child in one pass instead of copying first.
+  virtual void mutate_copy(const Vector& parent, Vector& child, const Bounds& bounds,
+                           Engine& engine) const {
+    child = parent;
+    mutate(child, bounds, engine);
+  }
 };
 
 // Simulated binary crossover, bounded form (Deb and Agrawal 1995; Deb's NSGA-II code, pagmo2).
@@ -106,6 +113,8 @@ class PolicyMutation final : public Mutation {
   const PolicyMutationSettings& settings() const { return settings_; }
   std::string description() const override;
   void mutate(Vector& genome, const Bounds& bounds, Engine& engine) const override;
+  void mutate_copy(const Vector& parent, Vector& child, const Bounds& bounds,
+                   Engine& engine) const override;
 
  private:
   PolicyMutationSettings settings_;
