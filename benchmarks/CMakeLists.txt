@@ -53,7 +53,7 @@ endif()
 find_package(TBB REQUIRED)
 add_executable(time_rover_study time_rover_study.cpp)
 target_link_libraries(time_rover_study PRIVATE moshape::rover moshape::algorithms
-                      moshape::shaping TBB::tbb)
+                      moshape::shaping TBB::tbb Boost::program_options)
 target_compile_definitions(time_rover_study PRIVATE
   MOSHAPE_ROVER_SCENARIOS="${PROJECT_SOURCE_DIR}/problems/rover/scenarios")
 moshape_set_warnings(time_rover_study)

@@ -83,13 +83,12 @@ void BM_RoverBatch(benchmark::State& state) {
 }
 BENCHMARK(BM_RoverBatch)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
-// Split of one generation: the 75 offspring rollouts...
+// Split of one generation: the 75 offspring rollouts, in batches as PopulationEvaluator runs
+// them...
 void BM_RoverGenerationRollouts(benchmark::State& state) {
   const auto population = genomes(75);
-  for (auto _ : state) {
-    for (const auto& genome : population)
-      benchmark::DoNotOptimize(exp1().evaluate(genome));
-  }
+  for (auto _ : state)
+    benchmark::DoNotOptimize(exp1().evaluate_batch(population));
 }
 BENCHMARK(BM_RoverGenerationRollouts)->Unit(benchmark::kMicrosecond);
 

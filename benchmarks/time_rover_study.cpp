@@ -7,6 +7,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <boost/program_options.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,6 +16,7 @@
 #include <iostream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <moshape/algorithms/nsga2.hpp>
@@ -29,37 +32,32 @@ struct Options {
   std::size_t threads = 2;
 };
 
-std::size_t positive(const std::string& option, const std::string& text) {
-  std::size_t used = 0;
-  unsigned long value = 0;
-  try {
-    value = std::stoul(text, &used);
-  } catch (const std::logic_error&) {
-    used = 0;
+// Throws with the option, the value and what was expected; false after printing --help.
+bool parse(int argc, char** argv, Options& options) {
+  namespace po = boost::program_options;
+  po::options_description description("time_rover_study options");
+  description.add_options()("help", "this text")(
+      "seeds", po::value(&options.seeds)->default_value(options.seeds), "seeds per cell (> 0)")(
+      "generations", po::value(&options.generations)->default_value(options.generations),
+      "generations per trial (> 0)")("threads",
+                                     po::value(&options.threads)->default_value(options.threads),
+                                     "trials run at once (> 0)");
+  po::variables_map values;
+  po::store(po::parse_command_line(argc, argv, description), values);
+  if (values.count("help") != 0) {
+    std::cout << description;
+    return false;
   }
-  if (used == 0 || used != text.size() || value == 0) {
-    throw std::invalid_argument(option + " '" + text + "' is invalid; expected a positive integer");
-  }
-  return value;
-}
-
-Options parse(int argc, char** argv) {
-  Options options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (i + 1 >= argc) throw std::invalid_argument("option '" + arg + "' needs a value");
-    if (arg == "--seeds") {
-      options.seeds = positive(arg, argv[++i]);
-    } else if (arg == "--generations") {
-      options.generations = positive(arg, argv[++i]);
-    } else if (arg == "--threads") {
-      options.threads = positive(arg, argv[++i]);
-    } else {
-      throw std::invalid_argument("unknown option '" + arg +
-                                  "'; expected --seeds, --generations or --threads");
+  po::notify(values);
+  for (const auto& [name, value] : {std::pair<const char*, std::size_t>{"seeds", options.seeds},
+                                    {"generations", options.generations},
+                                    {"threads", options.threads}}) {
+    if (value == 0) {
+      throw std::invalid_argument(std::string("--") + name +
+                                  " 0 is invalid; expected a positive integer");
     }
   }
-  return options;
+  return true;
 }
 
 double thread_cpu_seconds() {
@@ -79,7 +77,8 @@ struct Trial {
 
 int main(int argc, char** argv) {
   try {
-    const Options options = parse(argc, argv);
+    Options options;
+    if (!parse(argc, argv, options)) return 0;
     const std::vector<std::string> experiments = {"exp1-wall", "exp2-temporal"};
     const std::vector<double> betas = {0.0, 0.05, 0.1, 0.25, 0.5};
     std::vector<moshape::rover::RoverProblem> problems;

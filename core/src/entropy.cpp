@@ -508,7 +508,8 @@ double EntropyWorkspace::estimate(const SampleMatrix& samples, const EntropySett
   const Eigen::Index k = settings.k;
 
   double* kth = nullptr;
-  if (use_brute_force(samples, settings.search) && network_applies(samples, settings.k)) {
+  const bool brute_force = use_brute_force(samples, settings.search);
+  if (brute_force && network_applies(samples, settings.k)) {
     const Eigen::Index stride =
         (n + network_row_multiple - 1) / network_row_multiple * network_row_multiple;
     scratch_.resize(static_cast<std::size_t>(stride * d + n));
@@ -519,7 +520,7 @@ double EntropyWorkspace::estimate(const SampleMatrix& samples, const EntropySett
     }
     kth = scratch_.data() + stride * d;
     network_kth(columns, n, d, stride, settings.k, kth);
-  } else if (use_brute_force(samples, settings.search)) {
+  } else if (brute_force) {
     scratch_.resize(static_cast<std::size_t>(n * (d + 2 + k)));
     BruteForceScratch scratch{scratch_.data(), scratch_.data() + d * n,
                               scratch_.data() + (d + 1) * n};

@@ -16,26 +16,24 @@ std::uint64_t mix_seed(std::uint64_t value) {
   return value ^ (value >> 31);
 }
 
+// The state of xoshiro256++ seeded with `seed`: SplitMix64 outputs, mix_seed(seed + i * gamma)
+// for word i (never all zero).
+static void seed_state(std::uint64_t seed, std::uint64_t (&words)[4]) {
+  constexpr std::uint64_t gamma = 0x9e3779b97f4a7c15ULL;
+  for (std::uint64_t i = 0; i < 4; ++i)
+    words[i] = mix_seed(seed + i * gamma);
+}
+
 Xoshiro256pp::Xoshiro256pp(std::uint64_t seed) {
-  for (std::uint64_t& word : state_) {
-    seed += 0x9e3779b97f4a7c15ULL;  // SplitMix64 step; never yields an all-zero state
-    std::uint64_t z = seed;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    word = z ^ (z >> 31);
-  }
+  seed_state(seed, state_);
 }
 
 Xoshiro256ppLanes::Xoshiro256ppLanes(Engine& parent) {
   for (std::size_t lane = 0; lane < lanes; ++lane) {
-    std::uint64_t seed = parent();
-    for (std::size_t word = 0; word < 4; ++word) {
-      seed += 0x9e3779b97f4a7c15ULL;  // SplitMix64, as the single engine seeds itself
-      std::uint64_t z = seed;
-      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-      z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-      state_[lane / 4][word][lane % 4] = z ^ (z >> 31);
-    }
+    std::uint64_t words[4];
+    seed_state(parent(), words);  // lane l is Xoshiro256pp(l-th draw)
+    for (std::size_t word = 0; word < 4; ++word)
+      state_[lane / 4][word][lane % 4] = words[word];
   }
 }
 

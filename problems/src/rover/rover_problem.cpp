@@ -181,8 +181,8 @@ void run_batches(const RoverWorld& world, const PolicyNetworks& networks,
   ensure_size(s.actions, 2 * L);
   ensure_size(s.x, world.rovers() * L);
   ensure_size(s.y, world.rovers() * L);
-  s.paid.assign(world.scenario().pois.size() * L, 0);
-  s.totals.assign(world.objectives() * L, 0.0);
+  ensure_size(s.paid, world.scenario().pois.size() * L);  // reset by each batch
+  ensure_size(s.totals, world.objectives() * L);
   ensure_size(s.sensing, detail::WorldLanes::observe_scratch(world));
   for (std::size_t begin = 0; begin < genomes.size(); begin += L) {
     const std::size_t count = std::min(L, genomes.size() - begin);
