@@ -184,64 +184,101 @@ template <bool Fma>
   fused_add<Fma>(out, a, vb);
 }
 
-// tanh by Eigen's rational approximation for FMA targets (generic_fast_tanh_float: a 13/6
-// rational in x, |error| about 1e-7, exactly 0 at 0, odd, within [-1, 1]), with the
-// polynomials evaluated by Estrin's scheme (the same coefficients, about half the dependent
-// latency). N independent vectors at once, statement by statement, so their latencies overlap.
+// tanh exactly as Eigen's generic_fast_tanh_float on FMA targets (a 13/6 rational in x, |error|
+// about 1e-7, exactly x for |x| < 4e-4, odd, within [-1, 1]): the same clamp, coefficients and
+// Horner steps as fused multiply-adds. N independent vectors at once, step by step, so their
+// latencies overlap. Written with one instruction per step in mind: the clamps as IEEE min/max
+// (a < b ? a : b), each Horner step as one fused multiply-add into its own accumulator.
 template <std::size_t N, bool Fma>
 [[gnu::always_inline]] inline void tanh_n(F8 (&v)[N]) {
-  const F8 limit = F8{} + 7.99881172180175781f;
-  const F8 tiny = F8{} + 0.0004f;
-  F8 x[N], x2[N], x4[N], t[N], u[N], w[N];
+  F8 high;
+  F8 low;
+  F8 tiny;
+  splat(high, 7.99881172180175781f);
+  splat(low, -7.99881172180175781f);
+  splat(tiny, 0.0004f);
+  // p(x) = x (a1 + a3 x^2 + ... + a13 x^12), q(x) = b0 + b2 x^2 + b4 x^4 + b6 x^6.
+  constexpr float alpha[] = {-2.76076847742355e-16f, 2.00018790482477e-13f, -8.60467152213735e-11f,
+                             5.12229709037114e-08f,  1.48572235717979e-05f, 6.37261928875436e-04f,
+                             4.89352455891786e-03f};
+  constexpr float beta[] = {1.19825839466702e-06f, 1.18534705686654e-04f, 2.26843463243900e-03f,
+                            4.89352518554385e-03f};
+  F8 x[N], x2[N], p[N], q[N];
 #pragma GCC unroll 16
   for (std::size_t n = 0; n < N; ++n) {
-    x[n] = v[n] < -limit ? -limit : v[n];
-    x[n] = x[n] > limit ? limit : x[n];
-  }
-#pragma GCC unroll 16
-  for (std::size_t n = 0; n < N; ++n)
+    x[n] = v[n] < high ? v[n] : high;  // min(v, high)
+    x[n] = low < x[n] ? x[n] : low;    // max(x, low)
     x2[n] = x[n] * x[n];
-#pragma GCC unroll 16
-  for (std::size_t n = 0; n < N; ++n)
-    x4[n] = x2[n] * x2[n];
-// p(x2) = c0 + c1 x2 + ... + c6 x2^6 and q(x2) = d0 + ... + d3 x2^3.
-#pragma GCC unroll 16
-  for (std::size_t n = 0; n < N; ++n) {
-    F8 e01;
-    F8 e23;
-    fused<Fma>(e01, x2[n], 6.37261928875436e-04f, 4.89352455891786e-03f);
-    fused<Fma>(e23, x2[n], 5.12229709037114e-08f, 1.48572235717979e-05f);
-    t[n] = e01;
-    fused_add<Fma>(t[n], x4[n], e23);  // c0..c3
   }
 #pragma GCC unroll 16
   for (std::size_t n = 0; n < N; ++n) {
-    F8 e45;
-    fused<Fma>(e45, x2[n], 2.00018790482477e-13f, -8.60467152213735e-11f);
-    F8 c6;
-    splat(c6, -2.76076847742355e-16f);
-    u[n] = e45;
-    fused_add<Fma>(u[n], x4[n], c6);  // c4..c6
+    splat(p[n], alpha[1]);
+    F8 a;
+    splat(a, alpha[0]);
+    fused_add<Fma>(p[n], x2[n], a);
+  }
+  for (std::size_t k = 2; k < std::size(alpha); ++k) {
+#pragma GCC unroll 16
+    for (std::size_t n = 0; n < N; ++n) {
+      F8 next;
+      splat(next, alpha[k]);
+      fused_add<Fma>(next, x2[n], p[n]);
+      p[n] = next;
+    }
   }
 #pragma GCC unroll 16
   for (std::size_t n = 0; n < N; ++n) {
-    F8 q01;
-    F8 q23;
-    fused<Fma>(q01, x2[n], 2.26843463243900e-03f, 4.89352518554385e-03f);
-    fused<Fma>(q23, x2[n], 1.19825839466702e-06f, 1.18534705686654e-04f);
-    w[n] = q01;
-    fused_add<Fma>(w[n], x4[n], q23);  // q
+    splat(q[n], beta[1]);
+    F8 b;
+    splat(b, beta[0]);
+    fused_add<Fma>(q[n], x2[n], b);
+  }
+  for (std::size_t k = 2; k < std::size(beta); ++k) {
+#pragma GCC unroll 16
+    for (std::size_t n = 0; n < N; ++n) {
+      F8 next;
+      splat(next, beta[k]);
+      fused_add<Fma>(next, x2[n], q[n]);
+      q[n] = next;
+    }
   }
 #pragma GCC unroll 16
   for (std::size_t n = 0; n < N; ++n) {
-    const F8 x8 = x4[n] * x4[n];
-    fused_add<Fma>(t[n], x8, u[n]);
-    t[n] *= x[n];  // p
+    const F8 r = (x[n] * p[n]) / q[n];
+    // |v| < tiny: the sign bit cleared, then one comparison.
+    I32x8 bits;
+    std::memcpy(&bits, &v[n], sizeof bits);
+    bits &= 0x7fffffff;
+    F8 magnitude;
+    std::memcpy(&magnitude, &bits, sizeof magnitude);
+    v[n] = magnitude < tiny ? x[n] : r;
   }
+}
+
+// tanh_n in groups of at most four vectors: enough to overlap their latencies, few enough that
+// a group's temporaries stay in registers.
+template <std::size_t N, bool Fma>
+[[gnu::always_inline]] inline void tanh_blocks(F8 (&v)[N]) {
+  constexpr std::size_t group = 4;
+  if constexpr (N <= group) {
+    tanh_n<N, Fma>(v);
+  } else {
+    F8 part[group];
+    F8 rest[N - group];
 #pragma GCC unroll 16
-  for (std::size_t n = 0; n < N; ++n) {
-    const F8 r = t[n] / w[n];
-    v[n] = (v[n] < tiny && v[n] > -tiny) ? x[n] : r;
+    for (std::size_t n = 0; n < group; ++n)
+      part[n] = v[n];
+#pragma GCC unroll 16
+    for (std::size_t n = group; n < N; ++n)
+      rest[n - group] = v[n];
+    tanh_n<group, Fma>(part);
+    tanh_blocks<N - group, Fma>(rest);
+#pragma GCC unroll 16
+    for (std::size_t n = 0; n < group; ++n)
+      v[n] = part[n];
+#pragma GCC unroll 16
+    for (std::size_t n = group; n < N; ++n)
+      v[n] = rest[n - group];
   }
 }
 
@@ -266,7 +303,7 @@ template <std::size_t N, bool Fma>
       fused_add<Fma>(acc[j], wj, x);
     }
   }
-  tanh_n<N, Fma>(acc);
+  tanh_blocks<N, Fma>(acc);
 #pragma GCC unroll 16
   for (std::size_t j = 0; j < N; ++j)
     store(out + j * L, acc[j]);

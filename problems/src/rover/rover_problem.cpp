@@ -68,7 +68,13 @@ struct EpisodeBatch {
   Scratch& s;
 };
 
-template <bool Fma>
+// A rover's network in every lane (lanes::forward), built per instruction set. Kept out of line:
+// inlined into the episode loop its registers are allocated worse (measured).
+using ForwardFunction = void (*)(const float*, const PolicyLayer*, std::size_t, const float*,
+                                 float*);
+
+// Forward: the network for the kernel's instruction set.
+template <bool Fma, ForwardFunction Forward>
 [[gnu::always_inline]] inline void run_episodes_inline(const EpisodeBatch& batch) {
   const RoverWorld& world = batch.world;
   const PolicyNetworks& networks = batch.networks;
@@ -111,8 +117,8 @@ template <bool Fma>
     }
     for (std::size_t r = 0; r < rovers; ++r) {
       const std::span<const PolicyLayer> layers = networks.layers(r);
-      lanes::forward<Fma>(s.parameters.data(), layers.data(), layers.size(),
-                          s.readings.data() + r * stride, s.outputs.data() + r * 2 * L);
+      Forward(s.parameters.data(), layers.data(), layers.size(), s.readings.data() + r * stride,
+              s.outputs.data() + r * 2 * L);
     }
     for (std::size_t r = 0; r < rovers; ++r) {
       for (std::size_t k = 0; k < 2 * L; ++k)
@@ -130,16 +136,32 @@ template <bool Fma>
 
 // The same episodes built for three instruction sets; the widest the processor has runs.
 #ifdef MOSHAPE_ROVER_ISA_VARIANTS
+[[gnu::noinline]] __attribute__((target("avx512f,avx512vl,avx512dq,avx512bw,fma"))) void
+forward_avx512(const float* storage, const PolicyLayer* layers, std::size_t count,
+               const float* input, float* output) {
+  lanes::forward<true>(storage, layers, count, input, output);
+}
 __attribute__((target("avx512f,avx512vl,avx512dq,avx512bw,fma"))) void run_episodes_avx512(
     const EpisodeBatch& batch) {
-  run_episodes_inline<true>(batch);
+  run_episodes_inline<true, forward_avx512>(batch);
+}
+[[gnu::noinline]] __attribute__((target("avx2,fma"))) void forward_avx2(const float* storage,
+                                                                        const PolicyLayer* layers,
+                                                                        std::size_t count,
+                                                                        const float* input,
+                                                                        float* output) {
+  lanes::forward<true>(storage, layers, count, input, output);
 }
 __attribute__((target("avx2,fma"))) void run_episodes_avx2(const EpisodeBatch& batch) {
-  run_episodes_inline<true>(batch);
+  run_episodes_inline<true, forward_avx2>(batch);
 }
 #endif
+[[gnu::noinline]] void forward_baseline(const float* storage, const PolicyLayer* layers,
+                                        std::size_t count, const float* input, float* output) {
+  lanes::forward<false>(storage, layers, count, input, output);
+}
 void run_episodes_baseline(const EpisodeBatch& batch) {
-  run_episodes_inline<false>(batch);
+  run_episodes_inline<false, forward_baseline>(batch);
 }
 
 std::atomic<KernelIsa> forced_isa{KernelIsa::automatic};

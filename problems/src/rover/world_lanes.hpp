@@ -231,7 +231,8 @@ struct WorldLanes {
     const D4 dy = ty - fy;
     const double length2 = ex * ex + ey * ey;
     const I4 still = (dx * dx + dy * dy) == zero;
-    if (length2 == 0.0) {
+    // The common case: no lane's move reaches the wall's line (nor runs along it).
+    if (length2 == 0.0 || lanes::none(~(one_side | still))) {
       hit = none;
       return;
     }
