@@ -88,6 +88,10 @@ template <bool Fma, ForwardFunction Forward>
   const std::size_t rovers = world.rovers();
   const std::size_t steps = world.steps();
   const std::size_t stride = world.max_input_size() * L;
+  // The world runs only the halves of the lanes that hold episodes (a single evaluation or the
+  // tail of a population: half the world's work); the networks always run all L lanes, the
+  // unused ones on stale but finite readings, and their results are dropped.
+  const std::size_t used = count <= lanes::H ? lanes::H : L;
   const double* lanes_genomes[L];
   for (std::size_t l = 0; l < L; ++l)
     lanes_genomes[l] = genomes[l < count ? l : 0];
@@ -113,7 +117,7 @@ template <bool Fma, ForwardFunction Forward>
     // Everyone observes before anyone moves.
     for (std::size_t r = 0; r < rovers; ++r) {
       WorldLanes::observe<Fma>(world, s.x.data(), s.y.data(), r, s.readings.data() + r * stride,
-                               s.sensing.data());
+                               s.sensing.data(), used);
     }
     for (std::size_t r = 0; r < rovers; ++r) {
       const std::span<const PolicyLayer> layers = networks.layers(r);
@@ -123,9 +127,9 @@ template <bool Fma, ForwardFunction Forward>
     for (std::size_t r = 0; r < rovers; ++r) {
       for (std::size_t k = 0; k < 2 * L; ++k)
         s.actions[k] = static_cast<double>(s.outputs[r * 2 * L + k]);
-      WorldLanes::move(world, r, s.actions.data(), s.x.data(), s.y.data());
+      WorldLanes::move(world, r, s.actions.data(), s.x.data(), s.y.data(), used);
     }
-    WorldLanes::reward(world, s.x.data(), s.y.data(), t, s.paid.data(), s.totals.data());
+    WorldLanes::reward(world, s.x.data(), s.y.data(), t, s.paid.data(), s.totals.data(), used);
   }
   if (batch.final_row) record(steps);
   for (std::size_t l = 0; l < count; ++l) {

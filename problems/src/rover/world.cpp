@@ -16,6 +16,8 @@ RoverWorld::RoverWorld(RoverScenario scenario) : scenario_(std::move(scenario)) 
     input_sizes_.push_back(scenario_.input_size(r));
     max_input_size_ = std::max(max_input_size_, input_sizes_.back());
   }
+  poi_density_scale_ = -1.0 / scenario_.sensors.poi_temperature;
+  rover_density_scale_ = -1.0 / scenario_.sensors.rover_temperature;
   poi_count_per_group_.assign(scenario_.poi_groups, 0.0);
   poi_objective_offsets_.push_back(0);
   for (std::size_t p = 0; p < scenario_.pois.size(); ++p) {

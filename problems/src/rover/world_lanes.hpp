@@ -104,13 +104,13 @@ struct WorldLanes {
     lanes::load(sx, x + rover * L + h);
     lanes::load(sy, y + rover * L + h);
 
-    const double poi_scale = -1.0 / sensors.poi_temperature;
+    const double poi_scale = world.poi_density_scale_;
     for (const Poi& poi : scenario.pois) {
       const D4 dx = poi.location.x - sx;
       const D4 dy = poi.location.y - sy;
       sense4<Fma>(world, dx, dy, cones, radius2, density, poi_scale, poi.group * cones, sum, count);
     }
-    const double rover_scale = -1.0 / sensors.rover_temperature;
+    const double rover_scale = world.rover_density_scale_;
     for (std::size_t q = 0; q < rovers; ++q) {
       if (q == rover) continue;
       D4 qx;
@@ -166,13 +166,13 @@ struct WorldLanes {
     }
   }
 
-  // Sensor readings of `rover` in every lane (readings[c * L + l]); `scratch` holds
-  // observe_scratch() doubles.
+  // Sensor readings of `rover` in lanes [0, used) (readings[c * L + l]; `used` a multiple of H,
+  // the other lanes' readings are left as they were); `scratch` holds observe_scratch() doubles.
   template <bool Fma>
   [[gnu::always_inline]] static void observe(const RoverWorld& world, const double* x,
                                              const double* y, std::size_t rover, float* readings,
-                                             double* scratch) {
-    for (std::size_t h = 0; h < L; h += H)
+                                             double* scratch, std::size_t used = L) {
+    for (std::size_t h = 0; h < used; h += H)
       observe_half<Fma>(world, x, y, rover, h, readings, scratch);
   }
 
@@ -295,9 +295,11 @@ struct WorldLanes {
     }
   }
 
+  // Moves `rover` in lanes [0, used) (a multiple of H).
   [[gnu::always_inline]] static void move(const RoverWorld& world, std::size_t rover,
-                                          const double* actions, double* x, double* y) {
-    for (std::size_t h = 0; h < L; h += H)
+                                          const double* actions, double* x, double* y,
+                                          std::size_t used = L) {
+    for (std::size_t h = 0; h < used; h += H)
       move_half(world, rover, h, actions, x, y);
   }
 
@@ -346,10 +348,11 @@ struct WorldLanes {
     }
   }
 
+  // Rewards of lanes [0, used) (a multiple of H).
   [[gnu::always_inline]] static void reward(const RoverWorld& world, const double* x,
                                             const double* y, std::size_t step, std::int64_t* paid,
-                                            double* objectives) {
-    for (std::size_t h = 0; h < L; h += H)
+                                            double* objectives, std::size_t used = L) {
+    for (std::size_t h = 0; h < used; h += H)
       reward_half(world, x, y, step, h, paid, objectives);
   }
 };

@@ -55,6 +55,9 @@ class RoverWorld {
   std::vector<std::size_t> poi_objective_offsets_;
   std::vector<std::size_t> poi_objectives_;
   std::vector<double> poi_count_per_group_;
+  // Density sensors: exp(scale * distance), scale = -1 / temperature.
+  double poi_density_scale_ = 0.0;
+  double rover_density_scale_ = 0.0;
 };
 
 // One episode's record.
