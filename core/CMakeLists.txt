@@ -8,3 +8,5 @@ target_include_directories(moshape_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
 target_link_libraries(moshape_core PUBLIC Eigen3::Eigen PRIVATE nanoflann::nanoflann)
 install(DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# No errno from sqrt: the entropy's per-point square roots vectorise (values are unchanged).
+set_source_files_properties(src/entropy.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
