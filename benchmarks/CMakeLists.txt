@@ -29,12 +29,15 @@ endforeach()
 if(pagmo_FOUND)
   add_executable(compare_nsga2_pagmo compare_nsga2_pagmo.cpp)
   target_link_libraries(compare_nsga2_pagmo PRIVATE moshape::algorithms moshape::problems
-                        moshape::shaping Pagmo::pagmo)
+                        moshape::shaping Pagmo::pagmo Boost::program_options)
   target_compile_definitions(compare_nsga2_pagmo PRIVATE MOSHAPE_BINARY="$<TARGET_FILE:moshape>")
   add_dependencies(compare_nsga2_pagmo moshape)
   moshape_set_warnings(compare_nsga2_pagmo)
   add_test(NAME compare_nsga2_pagmo_smoke COMMAND compare_nsga2_pagmo --seeds 1)
   set_tests_properties(compare_nsga2_pagmo_smoke PROPERTIES LABELS benchmark)
+  add_test(NAME compare_nsga2_pagmo_bad_option COMMAND compare_nsga2_pagmo --seeds 0)
+  set_tests_properties(compare_nsga2_pagmo_bad_option PROPERTIES LABELS benchmark
+    PASS_REGULAR_EXPRESSION "--seeds 0 is invalid; expected a positive integer")
 endif()
 
 if(TARGET bench_evaluation)
@@ -59,11 +62,18 @@ target_compile_definitions(time_rover_study PRIVATE
 moshape_set_warnings(time_rover_study)
 add_test(NAME time_rover_study_smoke COMMAND time_rover_study --seeds 1 --generations 5)
 set_tests_properties(time_rover_study_smoke PROPERTIES LABELS benchmark)
+# A negative count is refused by name (an unsigned read would take it as a huge number).
+add_test(NAME time_rover_study_bad_option COMMAND time_rover_study --seeds -1)
+set_tests_properties(time_rover_study_bad_option PROPERTIES LABELS benchmark
+  PASS_REGULAR_EXPRESSION "--seeds -1 is invalid; expected a positive integer")
 
 # NSGA-II with NLopt refinement against NSGA-II alone at equal evaluations (docs/results/refinement.md).
 add_executable(compare_refinement compare_refinement.cpp)
 target_link_libraries(compare_refinement PRIVATE moshape::algorithms moshape::problems
-                      moshape::shaping)
+                      moshape::shaping Boost::program_options)
 moshape_set_warnings(compare_refinement)
 add_test(NAME compare_refinement_smoke COMMAND compare_refinement --seeds 1 --evaluations 3000)
 set_tests_properties(compare_refinement_smoke PROPERTIES LABELS benchmark)
+add_test(NAME compare_refinement_bad_option COMMAND compare_refinement --evaluations -5)
+set_tests_properties(compare_refinement_bad_option PROPERTIES LABELS benchmark
+  PASS_REGULAR_EXPRESSION "--evaluations -5 is invalid; expected a positive integer")

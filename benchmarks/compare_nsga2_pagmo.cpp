@@ -20,13 +20,18 @@
 #include <filesystem>
 #include <iostream>
 #include <numeric>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <boost/program_options.hpp>
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/nsga2.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
 #include <pagmo/problems/zdt.hpp>
-#include <string>
-#include <vector>
+
+#include "positive_option.hpp"
 
 #include <moshape/algorithms/nsga2.hpp>
 #include <moshape/core/hypervolume.hpp>
@@ -132,22 +137,30 @@ void report_difference(const char* name, const std::vector<double>& ours,
 
 int main(int argc, char** argv) {
   try {
-    unsigned seeds = 10;
+    namespace po = boost::program_options;
+    long long seed_count = 10;
     std::string moshape_binary = MOSHAPE_BINARY;
-    for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
-      if (arg == "--pagmo-process" && i + 1 < argc) {
-        std::cout << pagmo_hypervolume(static_cast<unsigned>(std::stoul(argv[++i]))) << '\n';
-        return 0;
-      } else if (arg == "--seeds" && i + 1 < argc) {
-        seeds = static_cast<unsigned>(std::stoul(argv[++i]));
-      } else if (arg == "--moshape" && i + 1 < argc) {
-        moshape_binary = argv[++i];
-      } else {
-        std::cerr << "usage: compare_nsga2_pagmo [--seeds N] [--moshape PATH]\n";
-        return 1;
-      }
+    long long pagmo_seed = 0;
+    po::options_description description("compare_nsga2_pagmo options");
+    description.add_options()("help", "this text")(
+        "seeds", po::value(&seed_count)->default_value(seed_count), "seeds 1..N (> 0)")(
+        "moshape", po::value(&moshape_binary)->default_value(moshape_binary),
+        "the moshape binary whose whole-process time is measured")(
+        "pagmo-process", po::value(&pagmo_seed),
+        "internal: run pagmo2's NSGA-II once with this seed and print its hypervolume");
+    po::variables_map values;
+    po::store(po::parse_command_line(argc, argv, description), values);
+    if (values.count("help") != 0) {
+      std::cout << description;
+      return 0;
     }
+    po::notify(values);
+    if (values.count("pagmo-process") != 0) {
+      const std::size_t seed = moshape::benchmarks::positive_count("pagmo-process", pagmo_seed);
+      std::cout << pagmo_hypervolume(static_cast<unsigned>(seed)) << '\n';
+      return 0;
+    }
+    const std::size_t seeds = moshape::benchmarks::positive_count("seeds", seed_count);
     std::vector<double> crowding, pruning, theirs, crowding_seconds, pruning_seconds, their_seconds;
     const std::filesystem::path scratch =
         std::filesystem::temp_directory_path() / ("moshape_compare_" + std::to_string(getpid()));
@@ -180,7 +193,7 @@ int main(int argc, char** argv) {
                   pruning_seconds.back());
     }
     std::filesystem::remove_all(scratch);
-    std::printf("mean hypervolume over seeds 1-%u (sample sd):\n", seeds);
+    std::printf("mean hypervolume over seeds 1-%zu (sample sd):\n", seeds);
     std::printf("  pagmo2                     %.6f  (%.1e)\n", mean(theirs), deviation(theirs));
     std::printf("  moshape crowding           %.6f  (%.1e)\n", mean(crowding), deviation(crowding));
     std::printf("  moshape pruning-crowding   %.6f  (%.1e)\n", mean(pruning), deviation(pruning));

@@ -10,11 +10,15 @@
 // evaluations actually used, as a Markdown table.
 // Usage: compare_refinement [--seeds N] [--evaluations E] [--after SPEC] [--inside SPEC]
 #include <cmath>
-#include <cstdlib>
 #include <iomanip>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <boost/program_options.hpp>
+
+#include "positive_option.hpp"
 
 #include <moshape/algorithms/nsga2.hpp>
 #include <moshape/algorithms/refinement.hpp>
@@ -27,7 +31,7 @@
 namespace {
 
 struct Options {
-  unsigned seeds = 10;
+  std::size_t seeds = 10;
   std::size_t evaluations = 25000;
   std::string after = "bobyqa:members=10,budget=200";
   std::string inside = "bobyqa:every=25,members=5,budget=100";
@@ -90,32 +94,42 @@ Sample run_once(const moshape::Problem& problem, Variant variant, const Options&
   return measure(problem, result);
 }
 
-Options parse(int argc, char** argv) {
-  Options options;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string key = argv[i];
-    const std::string value = argv[i + 1];
-    if (key == "--seeds") {
-      options.seeds = static_cast<unsigned>(std::stoul(value));
-    } else if (key == "--evaluations") {
-      options.evaluations = std::stoul(value);
-    } else if (key == "--after") {
-      options.after = value;
-    } else if (key == "--inside") {
-      options.inside = value;
-    } else {
-      std::cerr << "unknown option " << key
-                << "; expected --seeds, --evaluations, --after, --inside\n";
-      std::exit(2);
-    }
+// Throws with the option, the value and what was expected; false after printing --help.
+bool parse(int argc, char** argv, Options& options) {
+  namespace po = boost::program_options;
+  using moshape::benchmarks::positive_count;
+  auto seeds = static_cast<long long>(options.seeds);
+  auto evaluations = static_cast<long long>(options.evaluations);
+  po::options_description description("compare_refinement options");
+  description.add_options()("help", "this text")("seeds", po::value(&seeds)->default_value(seeds),
+                                                 "seeds 1..N (> 0)")(
+      "evaluations", po::value(&evaluations)->default_value(evaluations),
+      "evaluations per run (> 0)")("after", po::value(&options.after)->default_value(options.after),
+                                   "refinement spec applied after the run")(
+      "inside", po::value(&options.inside)->default_value(options.inside),
+      "refinement spec applied inside the run");
+  po::variables_map values;
+  po::store(po::parse_command_line(argc, argv, description), values);
+  if (values.count("help") != 0) {
+    std::cout << description;
+    return false;
   }
-  return options;
+  po::notify(values);
+  options.seeds = positive_count("seeds", seeds);
+  options.evaluations = positive_count("evaluations", evaluations);
+  return true;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Options options = parse(argc, argv);
+  Options options;
+  try {
+    if (!parse(argc, argv, options)) return 0;
+  } catch (const std::exception& error) {
+    std::cerr << "compare_refinement: " << error.what() << '\n';
+    return 2;
+  }
   struct Case {
     std::string name;
     moshape::Problem problem;

@@ -9,6 +9,8 @@
 
 #include <boost/program_options.hpp>
 
+#include "positive_option.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -35,12 +37,15 @@ struct Options {
 // Throws with the option, the value and what was expected; false after printing --help.
 bool parse(int argc, char** argv, Options& options) {
   namespace po = boost::program_options;
+  using moshape::benchmarks::positive_count;
+  auto seeds = static_cast<long long>(options.seeds);
+  auto generations = static_cast<long long>(options.generations);
+  auto threads = static_cast<long long>(options.threads);
   po::options_description description("time_rover_study options");
-  description.add_options()("help", "this text")(
-      "seeds", po::value(&options.seeds)->default_value(options.seeds), "seeds per cell (> 0)")(
-      "generations", po::value(&options.generations)->default_value(options.generations),
-      "generations per trial (> 0)")("threads",
-                                     po::value(&options.threads)->default_value(options.threads),
+  description.add_options()("help", "this text")("seeds", po::value(&seeds)->default_value(seeds),
+                                                 "seeds per cell (> 0)")(
+      "generations", po::value(&generations)->default_value(generations),
+      "generations per trial (> 0)")("threads", po::value(&threads)->default_value(threads),
                                      "trials run at once (> 0)");
   po::variables_map values;
   po::store(po::parse_command_line(argc, argv, description), values);
@@ -49,14 +54,9 @@ bool parse(int argc, char** argv, Options& options) {
     return false;
   }
   po::notify(values);
-  for (const auto& [name, value] : {std::pair<const char*, std::size_t>{"seeds", options.seeds},
-                                    {"generations", options.generations},
-                                    {"threads", options.threads}}) {
-    if (value == 0) {
-      throw std::invalid_argument(std::string("--") + name +
-                                  " 0 is invalid; expected a positive integer");
-    }
-  }
+  options.seeds = positive_count("seeds", seeds);
+  options.generations = positive_count("generations", generations);
+  options.threads = positive_count("threads", threads);
   return true;
 }
 
