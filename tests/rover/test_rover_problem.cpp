@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include <moshape/algorithms/nsga2.hpp>
 #include <moshape/core/errors.hpp>
@@ -75,6 +78,36 @@ TEST(RoverPolicy, FastTanhMatchesTanh) {
   }
   EXPECT_EQ(fast_tanh(0.0f), 0.0f);
   EXPECT_LE(fast_tanh(100.0f), 1.0f);
+}
+
+// Eigen's generic_fast_tanh_float (Eigen/src/Core/MathFunctionsImpl.h) as compiled for FMA
+// targets, transcribed step by step: the kernel's tanh must give its bits.
+float eigen_fma_tanh(float a) {
+  const float x = std::max(std::min(a, 7.99881172180175781f), -7.99881172180175781f);
+  const float x2 = x * x;
+  float p = std::fma(x2, -2.76076847742355e-16f, 2.00018790482477e-13f);
+  p = std::fma(x2, p, -8.60467152213735e-11f);
+  p = std::fma(x2, p, 5.12229709037114e-08f);
+  p = std::fma(x2, p, 1.48572235717979e-05f);
+  p = std::fma(x2, p, 6.37261928875436e-04f);
+  p = std::fma(x2, p, 4.89352455891786e-03f);
+  p = x * p;
+  float q = std::fma(x2, 1.19825839466702e-06f, 1.18534705686654e-04f);
+  q = std::fma(x2, q, 2.26843463243900e-03f);
+  q = std::fma(x2, q, 4.89352518554385e-03f);
+  return std::abs(a) < 0.0004f ? x : p / q;
+}
+
+TEST(RoverPolicy, FastTanhTakesEigensFmaSteps) {
+  std::vector<float> inputs = {0.0f,    -0.0f,  0.0004f, -0.0004f, 0.00039999f, 1e-30f,
+                               7.9988f, 7.999f, -7.999f, 8.0f,     50.0f,       -50.0f};
+  for (float x = -10.0f; x <= 10.0f; x += 0.000731f)
+    inputs.push_back(x);
+  for (const float x : inputs) {
+    const float expected = eigen_fma_tanh(x);
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(fast_tanh(x)), std::bit_cast<std::uint32_t>(expected))
+        << x;
+  }
 }
 
 // Input c of lane l sits at c * policy_lanes + l.
