@@ -31,7 +31,7 @@
 #include <pagmo/problem.hpp>
 #include <pagmo/problems/zdt.hpp>
 
-#include "positive_option.hpp"
+#include "command_line.hpp"
 
 #include <moshape/algorithms/nsga2.hpp>
 #include <moshape/core/hypervolume.hpp>

@@ -18,7 +18,7 @@
 
 #include <boost/program_options.hpp>
 
-#include "positive_option.hpp"
+#include "command_line.hpp"
 
 #include <moshape/algorithms/nsga2.hpp>
 #include <moshape/algorithms/refinement.hpp>
@@ -108,13 +108,7 @@ bool parse(int argc, char** argv, Options& options) {
                                    "refinement spec applied after the run")(
       "inside", po::value(&options.inside)->default_value(options.inside),
       "refinement spec applied inside the run");
-  po::variables_map values;
-  po::store(po::parse_command_line(argc, argv, description), values);
-  if (values.count("help") != 0) {
-    std::cout << description;
-    return false;
-  }
-  po::notify(values);
+  if (!moshape::benchmarks::parse_command_line(argc, argv, description)) return false;
   options.seeds = positive_count("seeds", seeds);
   options.evaluations = positive_count("evaluations", evaluations);
   return true;

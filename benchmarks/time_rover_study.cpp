@@ -9,7 +9,7 @@
 
 #include <boost/program_options.hpp>
 
-#include "positive_option.hpp"
+#include "command_line.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -47,13 +47,7 @@ bool parse(int argc, char** argv, Options& options) {
       "generations", po::value(&generations)->default_value(generations),
       "generations per trial (> 0)")("threads", po::value(&threads)->default_value(threads),
                                      "trials run at once (> 0)");
-  po::variables_map values;
-  po::store(po::parse_command_line(argc, argv, description), values);
-  if (values.count("help") != 0) {
-    std::cout << description;
-    return false;
-  }
-  po::notify(values);
+  if (!moshape::benchmarks::parse_command_line(argc, argv, description)) return false;
   options.seeds = positive_count("seeds", seeds);
   options.generations = positive_count("generations", generations);
   options.threads = positive_count("threads", threads);
