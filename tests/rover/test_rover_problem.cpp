@@ -6,6 +6,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <moshape/algorithms/nsga2.hpp>
@@ -80,8 +81,10 @@ TEST(RoverPolicy, FastTanhMatchesTanh) {
   EXPECT_LE(fast_tanh(100.0f), 1.0f);
 }
 
-// Eigen's generic_fast_tanh_float (Eigen/src/Core/MathFunctionsImpl.h) as compiled for FMA
-// targets, transcribed step by step: the kernel's tanh must give its bits.
+// Eigen 3.4's generic_fast_tanh_float (Eigen/src/Core/MathFunctionsImpl.h) as compiled for FMA
+// targets, transcribed step by step (pmin(a, b) is minps(b, a), as std::min(a, b): a NaN `a`
+// passes through). fast_tanh runs the kernel's tanh in the baseline build (fmaf); the FMA builds
+// are checked against it by RoverProblem.EveryKernelBuildComputesIdentically.
 float eigen_fma_tanh(float a) {
   const float x = std::max(std::min(a, 7.99881172180175781f), -7.99881172180175781f);
   const float x2 = x * x;
@@ -99,15 +102,24 @@ float eigen_fma_tanh(float a) {
 }
 
 TEST(RoverPolicy, FastTanhTakesEigensFmaSteps) {
-  std::vector<float> inputs = {0.0f,    -0.0f,  0.0004f, -0.0004f, 0.00039999f, 1e-30f,
-                               7.9988f, 7.999f, -7.999f, 8.0f,     50.0f,       -50.0f};
-  for (float x = -10.0f; x <= 10.0f; x += 0.000731f)
-    inputs.push_back(x);
+  constexpr float infinity = std::numeric_limits<float>::infinity();
+  constexpr float largest = std::numeric_limits<float>::max();
+  std::vector<float> inputs = {0.0f,    -0.0f,    0.0004f,  -0.0004f, 0.00039999f, 1e-30f,
+                               7.9988f, 7.999f,   -7.999f,  8.0f,     50.0f,       -50.0f,
+                               largest, -largest, infinity, -infinity};
+  for (int i = 0; i <= 40000; ++i)
+    inputs.push_back(-10.0f + 0.0005f * static_cast<float>(i));
+  int mismatches = 0;
   for (const float x : inputs) {
     const float expected = eigen_fma_tanh(x);
-    EXPECT_EQ(std::bit_cast<std::uint32_t>(fast_tanh(x)), std::bit_cast<std::uint32_t>(expected))
-        << x;
+    if (std::bit_cast<std::uint32_t>(fast_tanh(x)) != std::bit_cast<std::uint32_t>(expected)) {
+      if (++mismatches <= 5)
+        ADD_FAILURE() << "x = " << x << ": " << fast_tanh(x) << " != " << expected;
+    }
   }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_TRUE(std::isnan(fast_tanh(std::numeric_limits<float>::quiet_NaN())));
+  EXPECT_TRUE(std::isnan(eigen_fma_tanh(std::numeric_limits<float>::quiet_NaN())));
 }
 
 // Input c of lane l sits at c * policy_lanes + l.

@@ -184,11 +184,12 @@ template <bool Fma>
   fused_add<Fma>(out, a, vb);
 }
 
-// tanh exactly as Eigen's generic_fast_tanh_float on FMA targets (a 13/6 rational in x, |error|
-// about 1e-7, exactly x for |x| < 4e-4, odd, within [-1, 1]): the same clamp, coefficients and
-// Horner steps as fused multiply-adds. N independent vectors at once, step by step, so their
-// latencies overlap. Written with one instruction per step in mind: the clamps as IEEE min/max
-// (a < b ? a : b), each Horner step as one fused multiply-add into its own accumulator.
+// tanh exactly as Eigen 3.4's generic_fast_tanh_float on FMA targets (a 13/6 rational in x,
+// |error| about 1e-7, exactly x for |x| < 4e-4, odd, within [-1, 1], NaN for NaN): the same
+// clamp, coefficients and Horner steps as fused multiply-adds. N independent vectors at once,
+// step by step, so their latencies overlap. Written with one instruction per step in mind: the
+// clamps in the operand order of x86 minps/maxps as Eigen's pmin/pmax use them (a NaN input
+// passes through), each Horner step as one fused multiply-add into its own accumulator.
 template <std::size_t N, bool Fma>
 [[gnu::always_inline]] inline void tanh_n(F8 (&v)[N]) {
   F8 high;
@@ -206,8 +207,8 @@ template <std::size_t N, bool Fma>
   F8 x[N], x2[N], p[N], q[N];
 #pragma GCC unroll 16
   for (std::size_t n = 0; n < N; ++n) {
-    x[n] = v[n] < high ? v[n] : high;  // min(v, high)
-    x[n] = low < x[n] ? x[n] : low;    // max(x, low)
+    x[n] = high < v[n] ? high : v[n];  // Eigen's pmin(v, high): minps(high, v)
+    x[n] = low > x[n] ? low : x[n];    // Eigen's pmax(x, low): maxps(low, x)
     x2[n] = x[n] * x[n];
   }
 #pragma GCC unroll 16

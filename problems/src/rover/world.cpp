@@ -86,8 +86,9 @@ void RoverWorld::observe(std::span<const Vec2> positions, std::size_t rover,
   const SameInEveryLane team(positions);
   std::vector<double> scratch(detail::WorldLanes::observe_scratch(*this));
   std::vector<float> all(input_sizes_[rover] * lanes::L);
+  // Every lane holds the same episode: one half of them is enough.
   detail::WorldLanes::observe<false>(*this, team.x.data(), team.y.data(), rover, all.data(),
-                                     scratch.data());
+                                     scratch.data(), lanes::H);
   for (std::size_t c = 0; c < input_sizes_[rover]; ++c)
     readings[c] = all[c * lanes::L];
 }
@@ -100,7 +101,7 @@ Vec2 RoverWorld::move(std::size_t rover, Vec2 from, Vec2 action) const {
   double actions[2 * lanes::L];
   std::fill_n(actions, lanes::L, action.x);
   std::fill_n(actions + lanes::L, lanes::L, action.y);
-  detail::WorldLanes::move(*this, rover, actions, x.data(), y.data());
+  detail::WorldLanes::move(*this, rover, actions, x.data(), y.data(), lanes::H);
   return {x[rover * lanes::L], y[rover * lanes::L]};
 }
 
@@ -116,7 +117,7 @@ void RoverWorld::reward(std::span<const Vec2> positions, std::size_t step, std::
     std::fill_n(totals.begin() + static_cast<std::ptrdiff_t>(o * lanes::L), lanes::L,
                 totals_out[o]);
   detail::WorldLanes::reward(*this, team.x.data(), team.y.data(), step, paid_lanes.data(),
-                             totals.data());
+                             totals.data(), lanes::H);
   for (std::size_t p = 0; p < scenario_.pois.size(); ++p)
     paid[p] = paid_lanes[p * lanes::L] != 0 ? 1 : 0;
   for (std::size_t o = 0; o < objectives(); ++o)
