@@ -45,7 +45,7 @@ int run_generate(const std::vector<std::string>& args, Streams streams) {
       "points,n", po::value<long>()->default_value(1000), "points per set")(
       "dimension,m", po::value<long>()->default_value(3), "values per point")(
       "sets", po::value<long>()->default_value(1), "number of sets")(
-      "seed", po::value<unsigned long>()->default_value(1), "random seed")(
+      "seed", po::value<std::string>()->default_value("1"), "random seed")(
       "input", po::value<std::vector<std::string>>(), "(no positional arguments)");
   const ParsedOptions parsed = parse_options(args, options, "input");
   if (parsed.help) {
@@ -63,7 +63,7 @@ int run_generate(const std::vector<std::string>& args, Streams streams) {
   if (n < 1) throw Error("--points = " + std::to_string(n) + " is invalid; expected >= 1");
   if (m < 1) throw Error("--dimension = " + std::to_string(m) + " is invalid; expected >= 1");
   if (sets < 1) throw Error("--sets = " + std::to_string(sets) + " is invalid; expected >= 1");
-  Engine engine = make_engine(values["seed"].as<unsigned long>());
+  Engine engine = make_engine(unsigned_value(values, "seed"));
   std::vector<ObjectiveMatrix> output;
   for (long s = 0; s < sets; ++s)
     output.push_back(sample_set(values["kind"].as<std::string>(), n, m, engine));

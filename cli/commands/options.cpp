@@ -1,5 +1,7 @@
 #include "options.hpp"
 
+#include <charconv>
+#include <limits>
 #include <ostream>
 
 #include <moshape/core/errors.hpp>
@@ -31,6 +33,18 @@ ParsedOptions parse_options(const std::vector<std::string>& args, po::options_de
 void print_help(std::ostream& out, const std::string& synopsis, const std::string& about,
                 const po::options_description& options) {
   out << "usage: " << synopsis << "\n\n" << about << "\n\n" << options;
+}
+
+std::uint64_t unsigned_value(const po::variables_map& values, const std::string& name) {
+  const std::string text = values[name].as<std::string>();
+  std::uint64_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (text.empty() || error != std::errc() || stop != end) {
+    throw Error("--" + name + " '" + text + "' is invalid; expected an integer in [0, " +
+                std::to_string(std::numeric_limits<std::uint64_t>::max()) + "]");
+  }
+  return value;
 }
 
 std::vector<std::string> input_files(const po::variables_map& values,

@@ -2,6 +2,7 @@
 // Shared Boost.program_options plumbing for the moshape commands.
 
 #include <boost/program_options.hpp>
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -24,6 +25,12 @@ ParsedOptions parse_options(const std::vector<std::string>& args,
 // Usage text: one synopsis line, a paragraph, then every option.
 void print_help(std::ostream& out, const std::string& synopsis, const std::string& about,
                 const boost::program_options::options_description& options);
+
+// Option `name`, declared as po::value<std::string>(), as a non-negative integer. Counts and seeds
+// are read as text and parsed here because Boost reads "-3" into an unsigned variable as
+// 2^64 - 3. Throws an Error naming the option, the value and what was expected.
+std::uint64_t unsigned_value(const boost::program_options::variables_map& values,
+                             const std::string& name);
 
 // The input files of a command: the positional list, or "-" (stdin) when it is empty.
 std::vector<std::string> input_files(const boost::program_options::variables_map& values,

@@ -29,21 +29,21 @@ po::options_description run_options(const RunConfig& d) {
       "crossover, and also write trajectories.csv")(
       "problem", po::value<std::string>()->default_value(d.problem),
       "zdt1, zdt2, zdt3, zdt4, zdt6, dtlz1 ... dtlz7 (without --scenario)")(
-      "objectives", po::value<std::size_t>()->default_value(d.objectives),
+      "objectives", po::value<std::string>()->default_value(std::to_string(d.objectives)),
       "objectives of a DTLZ problem (0 = 3)")(
-      "variables", po::value<std::size_t>()->default_value(d.variables),
+      "variables", po::value<std::string>()->default_value(std::to_string(d.variables)),
       "decision variables (0 = the problem's standard count)")(
       "algorithm", po::value<std::string>()->default_value(d.algorithm), "nsga2 or spea2")(
-      "population", po::value<std::size_t>()->default_value(d.population),
+      "population", po::value<std::string>()->default_value(std::to_string(d.population)),
       "population size (offspring per generation)")(
-      "archive", po::value<std::size_t>()->default_value(d.archive),
+      "archive", po::value<std::string>()->default_value(std::to_string(d.archive)),
       "SPEA2 archive size (0 = population)")(
       "survival", po::value<std::string>()->default_value(nsga2_survival_name(d.survival)),
       "NSGA-II's truncation of the last front: crowding (Deb et al. 2002, at once) or\n"
       "pruning-crowding (Kukkonen and Deb 2006: the least crowded one at a time)")(
-      "generations", po::value<std::size_t>()->default_value(d.generations),
+      "generations", po::value<std::string>()->default_value(std::to_string(d.generations)),
       "generations after the initial population")(
-      "evaluations", po::value<std::size_t>()->default_value(d.evaluations),
+      "evaluations", po::value<std::string>()->default_value(std::to_string(d.evaluations)),
       "stop at this evaluation budget instead (then generations only limits if also given)")(
       "crossover", po::value<std::string>()->default_value(d.crossover),
       "sbx, none, or sbx-per-agent (rover: SBX on each rover's policy as a block)")(
@@ -70,8 +70,8 @@ po::options_description run_options(const RunConfig& d) {
       "objectives=raw|shaped; refinement evaluations count in the budget")(
       "plugin", po::value<std::vector<std::string>>(),
       "shared library adding shaping rules (repeatable)")(
-      "seed", po::value<std::uint64_t>()->default_value(d.seed), "random seed")(
-      "threads", po::value<std::size_t>()->default_value(d.threads),
+      "seed", po::value<std::string>()->default_value(std::to_string(d.seed)), "random seed")(
+      "threads", po::value<std::string>()->default_value(std::to_string(d.threads)),
       "evaluation threads (0 = all); results do not depend on it")(
       "reference", po::value<std::string>(),
       "hypervolume reference point in the problem's sense (default: the problem's)")(
@@ -86,7 +86,7 @@ void apply_flags(const po::variables_map& v, RunConfig& config) {
     if (given(name)) field = v[name].as<std::string>();
   };
   auto count = [&](const char* name, std::size_t& field) {
-    if (given(name)) field = v[name].as<std::size_t>();
+    if (given(name)) field = static_cast<std::size_t>(unsigned_value(v, name));
   };
   auto real = [&](const char* name, double& field) {
     if (given(name)) field = v[name].as<double>();
@@ -124,7 +124,7 @@ void apply_flags(const po::variables_map& v, RunConfig& config) {
   real("mutation-scale", config.mutation_scale);
   text("shaping", config.shaping);
   if (v.count("plugin")) config.plugins = v["plugin"].as<std::vector<std::string>>();
-  if (given("seed")) config.seed = v["seed"].as<std::uint64_t>();
+  if (given("seed")) config.seed = unsigned_value(v, "seed");
   count("threads", config.threads);
   if (v.count("reference")) {
     const Vector reference = parse_point(v["reference"].as<std::string>(), "--reference");

@@ -133,6 +133,29 @@ TEST_F(CliRun, BadInputLeavesNothingBehind) {
   EXPECT_FALSE(fs::exists(out + ".partial"));
 }
 
+// Counts and seeds are unsigned: "-3" must not wrap around to 2^64 - 3 (a run that never ends).
+TEST_F(CliRun, NegativeOrMalformedCountsAreRefusedByName) {
+  const std::string out = (dir_ / "a").string();
+  const std::string range = "expected an integer in [0, 18446744073709551615]";
+  const auto population = run({"run", "--population", "-3", "--out", out});
+  EXPECT_EQ(population.status, 1);
+  EXPECT_THAT(population.err, HasSubstr("--population '-3' is invalid; " + range));
+  EXPECT_THAT(run({"run", "--generations", "-1", "--out", out}).err,
+              HasSubstr("--generations '-1' is invalid; " + range));
+  EXPECT_THAT(run({"run", "--threads", "2x", "--out", out}).err,
+              HasSubstr("--threads '2x' is invalid; " + range));
+  EXPECT_THAT(run({"run", "--seed", "-1", "--out", out}).err,
+              HasSubstr("--seed '-1' is invalid; " + range));
+  EXPECT_THAT(run({"run", "--evaluations", "99999999999999999999", "--out", out}).err,
+              HasSubstr("--evaluations '99999999999999999999' is invalid; " + range));
+  EXPECT_FALSE(fs::exists(out));
+  // The largest seed is a seed.
+  EXPECT_EQ(run({"run", "--population", "8", "--generations", "1", "--seed", "18446744073709551615",
+                 "--out", out})
+                .status,
+            0);
+}
+
 TEST_F(CliRun, BadConfigFileNamesFileLineAndKey) {
   std::ofstream(dir_ / "bad.yaml") << "problem: zdt1\npopulation: many\n";
   const auto result =
