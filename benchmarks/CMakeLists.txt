@@ -37,7 +37,7 @@ if(pagmo_FOUND)
   set_tests_properties(compare_nsga2_pagmo_smoke PROPERTIES LABELS benchmark)
   add_test(NAME compare_nsga2_pagmo_bad_option COMMAND compare_nsga2_pagmo --seeds 0)
   set_tests_properties(compare_nsga2_pagmo_bad_option PROPERTIES LABELS benchmark
-    PASS_REGULAR_EXPRESSION "--seeds 0 is invalid; expected a positive integer")
+    PASS_REGULAR_EXPRESSION "--seeds 0 is invalid. expected an integer in .1, 4294967295.")
 endif()
 
 if(TARGET bench_evaluation)
@@ -65,7 +65,7 @@ set_tests_properties(time_rover_study_smoke PROPERTIES LABELS benchmark)
 # A negative count is refused by name (an unsigned read would take it as a huge number).
 add_test(NAME time_rover_study_bad_option COMMAND time_rover_study --seeds -1)
 set_tests_properties(time_rover_study_bad_option PROPERTIES LABELS benchmark
-  PASS_REGULAR_EXPRESSION "--seeds -1 is invalid; expected a positive integer")
+  PASS_REGULAR_EXPRESSION "--seeds -1 is invalid. expected a positive integer")
 
 # NSGA-II with NLopt refinement against NSGA-II alone at equal evaluations (docs/results/refinement.md).
 add_executable(compare_refinement compare_refinement.cpp)
@@ -76,4 +76,4 @@ add_test(NAME compare_refinement_smoke COMMAND compare_refinement --seeds 1 --ev
 set_tests_properties(compare_refinement_smoke PROPERTIES LABELS benchmark)
 add_test(NAME compare_refinement_bad_option COMMAND compare_refinement --evaluations -5)
 set_tests_properties(compare_refinement_bad_option PROPERTIES LABELS benchmark
-  PASS_REGULAR_EXPRESSION "--evaluations -5 is invalid; expected a positive integer")
+  PASS_REGULAR_EXPRESSION "--evaluations -5 is invalid. expected a positive integer")

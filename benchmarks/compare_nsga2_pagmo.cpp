@@ -19,6 +19,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -31,13 +32,13 @@
 #include <pagmo/problem.hpp>
 #include <pagmo/problems/zdt.hpp>
 
-#include "command_line.hpp"
-
 #include <moshape/algorithms/nsga2.hpp>
 #include <moshape/core/hypervolume.hpp>
 #include <moshape/core/pareto.hpp>
 #include <moshape/problems/synthetic.hpp>
 #include <moshape/shaping/registry.hpp>
+
+#include "command_line.hpp"
 
 extern char** environ;
 
@@ -148,19 +149,17 @@ int main(int argc, char** argv) {
         "the moshape binary whose whole-process time is measured")(
         "pagmo-process", po::value(&pagmo_seed),
         "internal: run pagmo2's NSGA-II once with this seed and print its hypervolume");
-    po::variables_map values;
-    po::store(po::parse_command_line(argc, argv, description), values);
-    if (values.count("help") != 0) {
-      std::cout << description;
-      return 0;
-    }
-    po::notify(values);
-    if (values.count("pagmo-process") != 0) {
-      const std::size_t seed = moshape::benchmarks::positive_count("pagmo-process", pagmo_seed);
+    const auto values = moshape::benchmarks::parse_command_line(argc, argv, description);
+    if (!values) return 0;
+    constexpr long long largest_seed = std::numeric_limits<unsigned>::max();  // pagmo2's seeds
+    if (values->count("pagmo-process") != 0) {
+      const std::size_t seed =
+          moshape::benchmarks::positive_count("pagmo-process", pagmo_seed, largest_seed);
       std::cout << pagmo_hypervolume(static_cast<unsigned>(seed)) << '\n';
       return 0;
     }
-    const std::size_t seeds = moshape::benchmarks::positive_count("seeds", seed_count);
+    const std::size_t seeds =
+        moshape::benchmarks::positive_count("seeds", seed_count, largest_seed);
     std::vector<double> crowding, pruning, theirs, crowding_seconds, pruning_seconds, their_seconds;
     const std::filesystem::path scratch =
         std::filesystem::temp_directory_path() / ("moshape_compare_" + std::to_string(getpid()));
@@ -181,7 +180,7 @@ int main(int argc, char** argv) {
     std::printf(
         "seed  pagmo2_hv             crowding_hv           pruning_hv            "
         "pagmo2_s  crowding_s  pruning_s\n");
-    for (unsigned seed = 1; seed <= seeds; ++seed) {
+    for (unsigned seed = 1; seed <= static_cast<unsigned>(seeds); ++seed) {
       theirs.push_back(pagmo_hypervolume(seed));
       crowding.push_back(moshape_hypervolume(seed, moshape::Nsga2Survival::crowding));
       pruning.push_back(moshape_hypervolume(seed, moshape::Nsga2Survival::pruning_crowding));

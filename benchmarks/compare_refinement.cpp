@@ -18,8 +18,6 @@
 
 #include <boost/program_options.hpp>
 
-#include "command_line.hpp"
-
 #include <moshape/algorithms/nsga2.hpp>
 #include <moshape/algorithms/refinement.hpp>
 #include <moshape/core/hypervolume.hpp>
@@ -27,6 +25,8 @@
 #include <moshape/core/pareto.hpp>
 #include <moshape/problems/synthetic.hpp>
 #include <moshape/shaping/registry.hpp>
+
+#include "command_line.hpp"
 
 namespace {
 
@@ -88,8 +88,9 @@ Sample run_once(const moshape::Problem& problem, Variant variant, const Options&
   if (variant == Variant::after) limits.evaluations -= after.members * after.budget;
   moshape::RunResult result = moshape::Nsga2(settings).run(problem, *shaper, limits, seed, {});
   if (variant == Variant::after) {
-    result = moshape::refine_result(problem, std::move(result), after, seed, nullptr,
-                                    options.evaluations - result.evaluations);
+    const std::size_t left =
+        options.evaluations > result.evaluations ? options.evaluations - result.evaluations : 0;
+    result = moshape::refine_result(problem, std::move(result), after, seed, nullptr, left);
   }
   return measure(problem, result);
 }
@@ -111,6 +112,15 @@ bool parse(int argc, char** argv, Options& options) {
   if (!moshape::benchmarks::parse_command_line(argc, argv, description)) return false;
   options.seeds = positive_count("seeds", seeds);
   options.evaluations = positive_count("evaluations", evaluations);
+  // The run before refinement gets what the refinement leaves; it needs some.
+  const moshape::RefinementSettings after = moshape::parse_refinement_spec(options.after);
+  moshape::parse_refinement_spec(options.inside);
+  if (options.evaluations <= after.members * after.budget) {
+    throw std::invalid_argument(
+        "--evaluations " + std::to_string(options.evaluations) + " is invalid with --after '" +
+        options.after +
+        "'; expected more than members x budget = " + std::to_string(after.members * after.budget));
+  }
   return true;
 }
 
@@ -145,7 +155,7 @@ int main(int argc, char** argv) {
   for (const Case& c : cases) {
     for (const auto& [variant, label] : variants) {
       std::vector<double> igds, hvs, evals;
-      for (unsigned seed = 1; seed <= options.seeds; ++seed) {
+      for (std::size_t seed = 1; seed <= options.seeds; ++seed) {
         const Sample s = run_once(c.problem, variant, options, seed);
         igds.push_back(s.igd);
         hvs.push_back(s.hypervolume);

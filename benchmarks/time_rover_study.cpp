@@ -9,8 +9,6 @@
 
 #include <boost/program_options.hpp>
 
-#include "command_line.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -25,6 +23,8 @@
 #include <moshape/algorithms/variation.hpp>
 #include <moshape/problems/rover/rover.hpp>
 #include <moshape/shaping/registry.hpp>
+
+#include "command_line.hpp"
 
 namespace {
 

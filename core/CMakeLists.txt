@@ -8,5 +8,7 @@ target_include_directories(moshape_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
 target_link_libraries(moshape_core PUBLIC Eigen3::Eigen PRIVATE nanoflann::nanoflann)
 install(DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-# No errno from sqrt: the entropy's per-point square roots vectorise (values are unchanged).
-set_source_files_properties(src/entropy.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# No errno from the math functions of entropy.cpp (nothing reads it; values are unchanged), so
+# its per-point square roots vectorise.
+set_source_files_properties(src/entropy.cpp PROPERTIES
+  COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)
