@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/core/text.hpp>
 
 namespace po = boost::program_options;
 
@@ -35,14 +36,20 @@ void print_help(std::ostream& out, const std::string& synopsis, const std::strin
   out << "usage: " << synopsis << "\n\n" << about << "\n\n" << options;
 }
 
+std::string invalid_option(const std::string& option, const std::string& text,
+                           const std::string& rule) {
+  return invalid_text("", "--" + option, text, rule);
+}
+
 std::uint64_t unsigned_value(const po::variables_map& values, const std::string& name) {
   const std::string text = values[name].as<std::string>();
   std::uint64_t value = 0;
   const char* end = text.data() + text.size();
   const auto [stop, error] = std::from_chars(text.data(), end, value);
   if (text.empty() || error != std::errc() || stop != end) {
-    throw Error("--" + name + " '" + text + "' is invalid; expected an integer in [0, " +
-                std::to_string(std::numeric_limits<std::uint64_t>::max()) + "]");
+    throw InvalidArgument(invalid_option(
+        name, text,
+        "an integer in [0, " + std::to_string(std::numeric_limits<std::uint64_t>::max()) + "]"));
   }
   return value;
 }

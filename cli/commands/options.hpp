@@ -26,6 +26,11 @@ ParsedOptions parse_options(const std::vector<std::string>& args,
 void print_help(std::ostream& out, const std::string& synopsis, const std::string& about,
                 const boost::program_options::options_description& options);
 
+// The one form of every option error: "--<option> = '<text>' is invalid; expected <rule>",
+// `text` as the user typed it (e.g. invalid_option("seed", "-3", "an integer in [0, 2^64)")).
+std::string invalid_option(const std::string& option, const std::string& text,
+                           const std::string& rule);
+
 // Option `name`, declared as po::value<std::string>(), as a non-negative integer. Counts and seeds
 // are read as text and parsed here because Boost reads "-3" into an unsigned variable as
 // 2^64 - 3. Throws an Error naming the option, the value and what was expected.

@@ -30,7 +30,7 @@ TEST(CliGenerate, BadArgumentsAreErrors) {
               ::testing::HasSubstr("--points = 0 is invalid; expected >= 1"));
   EXPECT_THAT(run({"generate", "--seed", "-1"}).err,
               ::testing::HasSubstr(
-                  "--seed '-1' is invalid; expected an integer in [0, 18446744073709551615]"));
+                  "--seed = '-1' is invalid; expected an integer in [0, 18446744073709551615]"));
   EXPECT_THAT(run({"generate", "--kind", "torus"}).err,
               ::testing::HasSubstr("'torus' is not one of: sphere, gaussian, uniform"));
 }
