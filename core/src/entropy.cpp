@@ -1,6 +1,7 @@
 #include <moshape/core/entropy.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -14,6 +15,7 @@
 #include <nanoflann.hpp>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/core/text.hpp>
 
 namespace moshape {
 
@@ -288,16 +290,30 @@ bool network_applies(const SampleMatrix& samples, int k) {
   return k <= network_max_k && samples.cols() >= 1 && samples.cols() <= network_max_d;
 }
 
+using detail::EntropyKernel;
+
+EntropyKernel best_network_kernel() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  static const EntropyKernel best =
+      __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl")
+          ? EntropyKernel::network_avx512
+          : (__builtin_cpu_supports("avx2") ? EntropyKernel::network_avx2
+                                            : EntropyKernel::network_sse2);
+  return best;
+#else
+  return EntropyKernel::network_sse2;
+#endif
+}
+
+std::atomic<EntropyKernel> forced_kernel{EntropyKernel::automatic};
+
 // `columns`: d x stride, the samples transposed and padded to a multiple of
 // network_row_multiple rows with copies of row 0 (their results are dropped).
-void network_kth(const double* columns, Eigen::Index n, Eigen::Index d, Eigen::Index stride, int k,
-                 double* kth) {
+void network_kth(EntropyKernel kernel, const double* columns, Eigen::Index n, Eigen::Index d,
+                 Eigen::Index stride, int k, double* kth) {
 #if defined(__x86_64__) && defined(__GNUC__)
-  static const bool avx512 =
-      __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx512) return network_avx512(columns, n, d, stride, k, kth);
-  if (avx2) return network_avx2(columns, n, d, stride, k, kth);
+  if (kernel == EntropyKernel::network_avx512) return network_avx512(columns, n, d, stride, k, kth);
+  if (kernel == EntropyKernel::network_avx2) return network_avx2(columns, n, d, stride, k, kth);
 #endif
   network_dispatch<Double2, 2>(columns, n, d, stride, k, kth);
 }
@@ -494,6 +510,29 @@ std::string EntropySettings::validation_error() const {
   return {};
 }
 
+namespace detail {
+
+void force_entropy_kernel(EntropyKernel kernel) {
+  // The enumerators are ordered by the instructions they need.
+  const EntropyKernel best = best_network_kernel();
+  if (kernel > best) {
+    const char* names[] = {"automatic", "sorted-lists", "network-sse2", "network-avx2",
+                           "network-avx512"};
+    const auto index = static_cast<std::size_t>(kernel);
+    throw InvalidArgument(invalid_field(
+        "force_entropy_kernel", "kernel", index < std::size(names) ? names[index] : "?",
+        std::string("a kernel this processor runs (up to ") + names[static_cast<int>(best)] + ")"));
+  }
+  forced_kernel.store(kernel, std::memory_order_relaxed);
+}
+
+EntropyKernel entropy_kernel() {
+  const EntropyKernel forced = forced_kernel.load(std::memory_order_relaxed);
+  return forced == EntropyKernel::automatic ? best_network_kernel() : forced;
+}
+
+}  // namespace detail
+
 void EntropySettings::validate() const {
   std::string error = validation_error();
   if (!error.empty()) throw InvalidArgument(error);
@@ -505,11 +544,19 @@ double EntropyWorkspace::estimate(const SampleMatrix& samples, const EntropySett
   const Eigen::Index n = samples.rows();
   const Eigen::Index d = samples.cols();
   if (n <= settings.k) return 0.0;
+  if (d == 0) {
+    // No coordinate to measure a distance with (the kernels would read scratch memory).
+    throw InvalidArgument(invalid_field(
+        "entropy", "samples", std::to_string(n) + " rows x 0 columns",
+        "at least one column when there are more rows than k = " + std::to_string(settings.k)));
+  }
   const Eigen::Index k = settings.k;
 
   double* kth = nullptr;
   const bool brute_force = use_brute_force(samples, settings.search);
-  if (brute_force && network_applies(samples, settings.k)) {
+  const EntropyKernel kernel = detail::entropy_kernel();
+  if (brute_force && kernel != EntropyKernel::sorted_lists &&
+      network_applies(samples, settings.k)) {
     const Eigen::Index stride =
         (n + network_row_multiple - 1) / network_row_multiple * network_row_multiple;
     scratch_.resize(static_cast<std::size_t>(stride * d + n));
@@ -519,7 +566,7 @@ double EntropyWorkspace::estimate(const SampleMatrix& samples, const EntropySett
         columns[c * stride + i] = samples(i < n ? i : 0, c);
     }
     kth = scratch_.data() + stride * d;
-    network_kth(columns, n, d, stride, settings.k, kth);
+    network_kth(kernel, columns, n, d, stride, settings.k, kth);
   } else if (brute_force) {
     scratch_.resize(static_cast<std::size_t>(n * (d + 2 + k)));
     BruteForceScratch scratch{scratch_.data(), scratch_.data() + d * n,

@@ -242,4 +242,120 @@ TEST(Entropy, EstimatorNamesRoundTripAndUnknownNamesListTheChoices) {
   }
 }
 
+namespace kernels {
+
+using moshape::detail::EntropyKernel;
+
+// Restores automatic choice however the test ends.
+struct ForcedKernel {
+  explicit ForcedKernel(EntropyKernel kernel) { moshape::detail::force_entropy_kernel(kernel); }
+  ~ForcedKernel() { moshape::detail::force_entropy_kernel(EntropyKernel::automatic); }
+  ForcedKernel(const ForcedKernel&) = delete;
+  ForcedKernel& operator=(const ForcedKernel&) = delete;
+};
+
+// Sets whose coordinates round differently when a multiply and an add are fused: unit-scale
+// uniform ones, Gaussians far from the origin, and integer grids (ties and duplicates).
+std::vector<SampleMatrix> kernel_inputs(Eigen::Index n, Eigen::Index d, std::uint64_t seed) {
+  std::vector<SampleMatrix> sets;
+  sets.push_back(uniform_samples(n, d, seed));
+  SampleMatrix far = normal_samples(n, d, 3.7, seed + 1);
+  far.array() += 1234.5678;
+  sets.push_back(far);
+  SampleMatrix grid = uniform_samples(n, d, seed + 2);
+  grid = (grid.array() * 4.0).floor();
+  add_duplicates(grid, seed);
+  sets.push_back(grid);
+  return sets;
+}
+
+// Every network kernel the processor runs gives the sorted-list kernel's bits, for every k <= 8
+// and d <= 4 they serve (and the sorted lists alone beyond), proxy and KL.
+TEST(EntropyKernels, EveryKernelGivesTheSortedListsBitsExactly) {
+  std::vector<EntropyKernel> kernels;
+  for (const auto kernel :
+       {EntropyKernel::network_sse2, EntropyKernel::network_avx2, EntropyKernel::network_avx512}) {
+    try {
+      ForcedKernel forced(kernel);
+      kernels.push_back(kernel);
+    } catch (const moshape::InvalidArgument&) {
+      // this processor cannot run it
+    }
+  }
+  ASSERT_FALSE(kernels.empty());
+  std::size_t compared = 0;
+  std::uint64_t seed = 100;
+  for (const Eigen::Index d : {1, 2, 3, 4, 5, 6}) {
+    for (const int k : {1, 2, 3, 4, 5, 6, 7, 8, 9, 12}) {
+      for (const Eigen::Index n : {Eigen::Index{k} + 1, Eigen::Index{9}, Eigen::Index{17},
+                                   Eigen::Index{40}, Eigen::Index{119}}) {
+        for (const SampleMatrix& samples : kernel_inputs(n, d, ++seed)) {
+          for (const auto estimator : {EntropyEstimator::proxy, EntropyEstimator::kl}) {
+            EntropySettings settings;
+            settings.k = k;
+            settings.estimator = estimator;
+            settings.search = NeighbourSearch::brute_force;
+            double expected = 0.0;
+            {
+              ForcedKernel forced(EntropyKernel::sorted_lists);
+              expected = moshape::knn_entropy(samples, settings);
+            }
+            for (const auto kernel : kernels) {
+              ForcedKernel forced(kernel);
+              EXPECT_EQ(moshape::knn_entropy(samples, settings), expected)
+                  << "kernel " << static_cast<int>(kernel) << " d " << d << " k " << k << " n " << n
+                  << " seed " << seed;
+              ++compared;
+            }
+          }
+        }
+      }
+    }
+  }
+  RecordProperty("kernels_compared", static_cast<int>(kernels.size()));
+  EXPECT_GT(compared, 0u);
+}
+
+TEST(EntropyKernels, AutomaticRunsTheWidestAndForcingIsReported) {
+  const EntropyKernel best = moshape::detail::entropy_kernel();
+  EXPECT_NE(best, EntropyKernel::automatic);
+  {
+    ForcedKernel forced(EntropyKernel::sorted_lists);
+    EXPECT_EQ(moshape::detail::entropy_kernel(), EntropyKernel::sorted_lists);
+  }
+  EXPECT_EQ(moshape::detail::entropy_kernel(), best);
+  if (best != EntropyKernel::network_avx512) {
+    try {
+      moshape::detail::force_entropy_kernel(EntropyKernel::network_avx512);
+      FAIL() << "expected InvalidArgument";
+    } catch (const moshape::InvalidArgument& error) {
+      EXPECT_THAT(error.what(),
+                  HasSubstr("force_entropy_kernel: kernel = network-avx512 is invalid; expected a "
+                            "kernel this processor runs (up to "));
+    }
+  }
+}
+
+}  // namespace kernels
+
+// No column: no distance to measure; refused rather than read from scratch memory.
+TEST(Entropy, ZeroColumnSamplesAreRefusedNamingTheShape) {
+  moshape::EntropyWorkspace workspace;
+  EntropySettings settings;
+  workspace.estimate(uniform_samples(300, 6, 1), settings);  // leaves scratch memory behind
+  for (const auto search :
+       {NeighbourSearch::automatic, NeighbourSearch::brute_force, NeighbourSearch::kd_tree}) {
+    settings.search = search;
+    try {
+      workspace.estimate(SampleMatrix(10, 0), settings);
+      FAIL() << "expected InvalidArgument";
+    } catch (const moshape::InvalidArgument& error) {
+      EXPECT_STREQ(error.what(),
+                   "entropy: samples = 10 rows x 0 columns is invalid; expected at least one "
+                   "column when there are more rows than k = 5");
+    }
+  }
+  EXPECT_EQ(workspace.estimate(SampleMatrix(5, 0), settings), 0.0);  // N <= k: 0 as for any d
+}
+
 }  // namespace

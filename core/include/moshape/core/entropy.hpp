@@ -36,7 +36,8 @@ struct EntropySettings {
   void validate() const;  // throws InvalidArgument with validation_error()
 };
 
-// Entropy estimate of `samples`. Returns 0 when N <= k (too few samples to estimate).
+// Entropy estimate of `samples`. Returns 0 when N <= k (too few samples to estimate); samples
+// with no column and N > k are refused (InvalidArgument naming the shape).
 double knn_entropy(const SampleMatrix& samples, const EntropySettings& settings = {});
 
 // Reusable scratch memory so that repeated small estimates (one per individual per
@@ -48,5 +49,17 @@ class EntropyWorkspace {
  private:
   std::vector<double> scratch_;
 };
+
+namespace detail {
+
+// The brute-force kernels, forced by tests that compare them bit for bit (every one computes
+// each squared distance in the same order, without fused multiply-add, and selects the same
+// k-th value). The network kernels run only for k <= 8 and 1 <= d <= 4; elsewhere the sorted
+// lists do. Process-wide; `automatic` (the default) picks the widest the processor runs.
+enum class EntropyKernel { automatic, sorted_lists, network_sse2, network_avx2, network_avx512 };
+void force_entropy_kernel(EntropyKernel kernel);  // InvalidArgument if the processor lacks it
+EntropyKernel entropy_kernel();                   // the kernel that runs when the network applies
+
+}  // namespace detail
 
 }  // namespace moshape
