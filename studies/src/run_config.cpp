@@ -2,183 +2,322 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <boost/uuid/name_generator_sha1.hpp>
+#include <boost/uuid/uuid_io.hpp>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
-#include <functional>
+#include <limits>
 #include <map>
 #include <ostream>
+#include <set>
+#include <sstream>
 
 #include <moshape/algorithms/nsga2.hpp>
 #include <moshape/algorithms/refinement.hpp>
 #include <moshape/algorithms/spea2.hpp>
 #include <moshape/core/errors.hpp>
+#include <moshape/core/text.hpp>
+#include <moshape/core/version.hpp>
 #include <moshape/problems/rover/rover.hpp>
 #include <moshape/problems/synthetic.hpp>
+
+#include "run_domain.hpp"
+#include "yaml_settings.hpp"
 
 namespace moshape {
 namespace {
 
+namespace fs = std::filesystem;
+
 bool one_of(const std::string& value, const std::vector<std::string>& allowed) {
   return std::find(allowed.begin(), allowed.end(), value) != allowed.end();
-}
-
-std::string join(const std::vector<std::string>& items) {
-  std::string text;
-  for (const std::string& item : items)
-    text += (text.empty() ? "" : ", ") + item;
-  return text;
 }
 
 const std::vector<std::string> algorithms = {"nsga2", "spea2"};
 const std::vector<std::string> crossovers = {"sbx", "none", "sbx-per-agent"};
 const std::vector<std::string> mutations = {"polynomial", "policy"};
 
-VariationSettings variation_of(const RunConfig& config, const Problem& problem) {
-  VariationSettings variation;
-  if (config.crossover == "none") {
-    variation.crossover = nullptr;
-  } else if (config.crossover == "sbx-per-agent") {
-    const auto* rover = problem.extract<rover::RoverProblem>();
-    if (rover == nullptr) {
-      throw InvalidArgument("crossover = 'sbx-per-agent' needs a rover scenario (--scenario)");
-    }
-    std::vector<IndexRange> blocks;
-    for (const auto& [begin, end] : rover->agent_blocks())
-      blocks.push_back({begin, end});
-    variation.crossover = std::make_shared<BlockSbxCrossover>(
-        blocks, SbxSettings{config.crossover_probability, config.crossover_eta});
-  } else {
-    variation.crossover = std::make_shared<SbxCrossover>(
-        SbxSettings{config.crossover_probability, config.crossover_eta});
+// --- Text conversions of the table: each names the setting as its caller calls it. ---
+
+std::uint64_t unsigned_from(const std::string& text, const std::string& name,
+                            std::uint64_t maximum) {
+  std::uint64_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (text.empty() || error != std::errc() || stop != end || value > maximum) {
+    throw InvalidArgument(
+        invalid_text("", name, text, "an integer in [0, " + std::to_string(maximum) + "]"));
   }
-  if (config.mutation == "policy") {
-    variation.mutation = std::make_shared<PolicyMutation>(
-        PolicyMutationSettings{config.mutation_rate, config.mutation_scale});
-  } else {
-    PolynomialMutationSettings settings;
-    if (config.mutation_probability > 0) settings.probability = config.mutation_probability;
-    settings.eta = config.mutation_eta;
-    variation.mutation = std::make_shared<PolynomialMutation>(settings);
-  }
-  return variation;
+  return value;
 }
 
-// --- YAML reading: one setter per key, each converting and naming what it expected. ---
-
-struct YamlSource {
-  std::string path;
-  std::string where(const YAML::Node& node, const std::string& key) const {
-    return path + ":" + std::to_string(node.Mark().line + 1) + ": key '" + key + "': ";
+double real_from(const std::string& text, const std::string& name) {
+  double value = 0.0;
+  const char* first = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(first, end, value);
+  if (text.empty() || error != std::errc() || stop != end || !std::isfinite(value)) {
+    throw InvalidArgument(invalid_text("", name, text, "a finite number"));
   }
-};
-
-template <class T>
-T scalar_as(const YAML::Node& node, const std::string& key, const YamlSource& source,
-            const char* expected) {
-  if (!node.IsScalar()) throw Error(source.where(node, key) + "expected " + expected);
-  try {
-    return node.as<T>();
-  } catch (const YAML::Exception&) {
-    throw Error(source.where(node, key) + "expected " + expected + ", got '" + node.Scalar() + "'");
-  }
+  return value;
 }
 
-std::size_t count_of(const YAML::Node& node, const std::string& key, const YamlSource& source) {
-  const std::string text = node.IsScalar() ? node.Scalar() : "";
-  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) {
-    throw Error(source.where(node, key) + "expected a non-negative integer, got '" + text + "'");
+const std::string& single(const std::vector<std::string>& items, const std::string& name) {
+  if (items.size() != 1) {
+    throw InvalidArgument(name + " has " + std::to_string(items.size()) + " values; expected one");
   }
-  return scalar_as<std::size_t>(node, key, source, "a non-negative integer");
+  return items[0];
 }
-
-using Setter =
-    std::function<void(RunConfig&, const YAML::Node&, const std::string&, const YamlSource&)>;
 
 template <class Field>
-Setter count_field(Field RunConfig::*field) {
-  return [field](RunConfig& c, const YAML::Node& n, const std::string& k, const YamlSource& s) {
-    c.*field = count_of(n, k, s);
+RunField count_field(std::string key, std::string help, Field RunConfig::*field,
+                     bool identity = true) {
+  RunField f;
+  f.key = key;
+  f.help = std::move(help);
+  f.identity = identity;
+  f.get = [field](const RunConfig& c) {
+    return std::vector<std::string>{std::to_string(c.*field)};
   };
-}
-Setter real_field(double RunConfig::*field) {
-  return [field](RunConfig& c, const YAML::Node& n, const std::string& k, const YamlSource& s) {
-    c.*field = scalar_as<double>(n, k, s, "a number");
+  f.set = [field](RunConfig& c, const std::vector<std::string>& items, const std::string& name) {
+    c.*field = static_cast<Field>(
+        unsigned_from(single(items, name), name, std::numeric_limits<Field>::max()));
   };
-}
-Setter text_field(std::string RunConfig::*field) {
-  return [field](RunConfig& c, const YAML::Node& n, const std::string& k, const YamlSource& s) {
-    c.*field = scalar_as<std::string>(n, k, s, "a string");
-  };
+  return f;
 }
 
-const std::map<std::string, Setter>& setters() {
-  static const std::map<std::string, Setter> table = {
-      {"scenario", text_field(&RunConfig::scenario)},
-      {"problem", text_field(&RunConfig::problem)},
-      {"refine", text_field(&RunConfig::refine)},
-      {"objectives", count_field(&RunConfig::objectives)},
-      {"variables", count_field(&RunConfig::variables)},
-      {"algorithm", text_field(&RunConfig::algorithm)},
-      {"population", count_field(&RunConfig::population)},
-      {"archive", count_field(&RunConfig::archive)},
-      {"survival",
-       [](RunConfig& c, const YAML::Node& n, const std::string& k, const YamlSource& s) {
-         const std::string name = scalar_as<std::string>(n, k, s, "a string");
-         const std::optional<Nsga2Survival> survival = nsga2_survival_from_name(name);
-         if (!survival) {
-           throw Error(s.where(n, k) + "'" + name +
-                       "' is unknown; expected one of: " + join(nsga2_survival_names()));
-         }
-         c.survival = *survival;
-       }},
-      {"generations", count_field(&RunConfig::generations)},
-      {"evaluations", count_field(&RunConfig::evaluations)},
-      {"crossover", text_field(&RunConfig::crossover)},
-      {"crossover_probability", real_field(&RunConfig::crossover_probability)},
-      {"crossover_eta", real_field(&RunConfig::crossover_eta)},
-      {"mutation", text_field(&RunConfig::mutation)},
-      {"mutation_probability", real_field(&RunConfig::mutation_probability)},
-      {"mutation_eta", real_field(&RunConfig::mutation_eta)},
-      {"mutation_rate", real_field(&RunConfig::mutation_rate)},
-      {"mutation_scale", real_field(&RunConfig::mutation_scale)},
-      {"shaping", text_field(&RunConfig::shaping)},
-      {"seed", count_field(&RunConfig::seed)},
-      {"threads", count_field(&RunConfig::threads)},
-      {"plugins",
-       [](RunConfig& c, const YAML::Node& n, const std::string& k, const YamlSource& s) {
-         if (!n.IsSequence()) throw Error(s.where(n, k) + "expected a list of plug-in paths");
-         c.plugins.clear();
-         for (const YAML::Node& item : n)
-           c.plugins.push_back(scalar_as<std::string>(item, k, s, "a path"));
-       }},
-      {"reference_point",
-       [](RunConfig& c, const YAML::Node& n, const std::string& k, const YamlSource& s) {
-         if (!n.IsSequence()) throw Error(s.where(n, k) + "expected a list of numbers");
-         c.reference_point.clear();
-         for (const YAML::Node& item : n)
-           c.reference_point.push_back(scalar_as<double>(item, k, s, "a number"));
-       }},
+RunField real_field(std::string key, std::string help, double RunConfig::*field) {
+  RunField f;
+  f.key = std::move(key);
+  f.help = std::move(help);
+  f.get = [field](const RunConfig& c) { return std::vector<std::string>{shortest_text(c.*field)}; };
+  f.set = [field](RunConfig& c, const std::vector<std::string>& items, const std::string& name) {
+    c.*field = real_from(single(items, name), name);
   };
-  return table;
+  return f;
 }
 
-// The shortest text that reads back as the same double (0.9, not 0.90000000000000002).
-std::string shortest(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
+RunField text_field(std::string key, std::string help, std::string RunConfig::*field) {
+  RunField f;
+  f.key = std::move(key);
+  f.help = std::move(help);
+  f.get = [field](const RunConfig& c) { return std::vector<std::string>{c.*field}; };
+  f.set = [field](RunConfig& c, const std::vector<std::string>& items, const std::string& name) {
+    c.*field = single(items, name);
+  };
+  return f;
 }
 
-std::vector<std::string> shortest(const std::vector<double>& values) {
-  std::vector<std::string> texts;
-  for (double value : values)
-    texts.push_back(shortest(value));
-  return texts;
+std::vector<RunField> make_fields() {
+  std::vector<RunField> fields;
+  fields.push_back(text_field("scenario",
+                              "rover scenario YAML (moshape's or the paper authors' format); "
+                              "rover runs default to the paper's Table 1: population 75, 10000 "
+                              "generations, policy mutation 0.75/0.5, no crossover, and also "
+                              "write trajectories.csv",
+                              &RunConfig::scenario));
+  fields.push_back(text_field("problem",
+                              "zdt1, zdt2, zdt3, zdt4, zdt6, dtlz1 ... dtlz7 (without --scenario)",
+                              &RunConfig::problem));
+  fields.push_back(
+      count_field("objectives", "objectives of a DTLZ problem (0 = 3)", &RunConfig::objectives));
+  fields.push_back(count_field("variables", "decision variables (0 = the problem's standard count)",
+                               &RunConfig::variables));
+  fields.push_back(text_field("algorithm", "nsga2 or spea2", &RunConfig::algorithm));
+  fields.push_back(count_field("population", "population size (offspring per generation)",
+                               &RunConfig::population));
+  fields.push_back(
+      count_field("archive", "SPEA2 archive size (0 = population)", &RunConfig::archive));
+  {
+    RunField f;
+    f.key = "survival";
+    f.help =
+        "NSGA-II's truncation of the last front: crowding (Deb et al. 2002, at once) or "
+        "pruning-crowding (Kukkonen and Deb 2006: the least crowded one at a time)";
+    f.get = [](const RunConfig& c) {
+      return std::vector<std::string>{nsga2_survival_name(c.survival)};
+    };
+    f.set = [](RunConfig& c, const std::vector<std::string>& items, const std::string& name) {
+      const std::string& text = single(items, name);
+      const std::optional<Nsga2Survival> survival = nsga2_survival_from_name(text);
+      if (!survival) {
+        throw InvalidArgument(
+            invalid_text("", name, text, "one of: " + join(nsga2_survival_names())));
+      }
+      c.survival = *survival;
+    };
+    fields.push_back(std::move(f));
+  }
+  fields.push_back(count_field("generations", "generations after the initial population",
+                               &RunConfig::generations));
+  fields.push_back(count_field("evaluations",
+                               "evaluation budget (0 = none); given alone on the command line it "
+                               "replaces the default generation limit",
+                               &RunConfig::evaluations));
+  fields.push_back(text_field(
+      "crossover", "sbx, none, or sbx-per-agent (rover: SBX on each rover's policy as a block)",
+      &RunConfig::crossover));
+  fields.push_back(real_field("crossover_probability", "SBX: chance a pair is recombined",
+                              &RunConfig::crossover_probability));
+  fields.push_back(
+      real_field("crossover_eta", "SBX distribution index", &RunConfig::crossover_eta));
+  fields.push_back(text_field(
+      "mutation",
+      "polynomial, or policy (the paper's: uniform noise in +-scale with probability rate)",
+      &RunConfig::mutation));
+  fields.push_back(real_field("mutation_probability",
+                              "polynomial: per-variable probability (0 = 1/n)",
+                              &RunConfig::mutation_probability));
+  fields.push_back(
+      real_field("mutation_eta", "polynomial distribution index", &RunConfig::mutation_eta));
+  fields.push_back(
+      real_field("mutation_rate", "policy: per-parameter probability", &RunConfig::mutation_rate));
+  fields.push_back(
+      real_field("mutation_scale", "policy: noise half-width", &RunConfig::mutation_scale));
+  fields.push_back(text_field(
+      "shaping",
+      "fitness-shaping rule spec, e.g. entropy-bonus:beta=0.05,k=5 (see `moshape shapers`)",
+      &RunConfig::shaping));
+  fields.push_back(text_field(
+      "refine",
+      "NLopt refinement of front members: bobyqa:members=10,budget=200 (after the run) or "
+      "bobyqa:every=25,members=5,budget=100 (inside); algorithms bobyqa, sbplx, neldermead, "
+      "cobyla or any NLopt LN_*/LD_* name; parameters every, members, budget, rho, step, "
+      "objectives=raw|shaped; refinement evaluations count in the budget",
+      &RunConfig::refine));
+  {
+    RunField f;
+    f.key = "plugins";
+    f.flag = "plugin";
+    f.help = "shared library adding shaping rules (repeatable)";
+    f.list = true;
+    f.get = [](const RunConfig& c) { return c.plugins; };
+    f.set = [](RunConfig& c, const std::vector<std::string>& items, const std::string&) {
+      c.plugins = items;
+    };
+    fields.push_back(std::move(f));
+  }
+  fields.push_back(count_field("seed", "random seed", &RunConfig::seed));
+  fields.push_back(count_field("threads",
+                               "evaluation threads (0 = all); results do not depend on it",
+                               &RunConfig::threads, false));
+  {
+    RunField f;
+    f.key = "reference_point";
+    f.flag = "reference";
+    f.help = "hypervolume reference point in the problem's sense (default: the problem's)";
+    f.list = true;
+    f.get = [](const RunConfig& c) {
+      std::vector<std::string> texts;
+      for (double value : c.reference_point)
+        texts.push_back(shortest_text(value));
+      return texts;
+    };
+    f.set = [](RunConfig& c, const std::vector<std::string>& items, const std::string& name) {
+      std::vector<double> values;
+      for (const std::string& item : items)
+        values.push_back(real_from(item, name));
+      c.reference_point = std::move(values);
+    };
+    fields.push_back(std::move(f));
+  }
+  for (RunField& field : fields) {
+    if (field.flag.empty()) {
+      field.flag = field.key;
+      std::replace(field.flag.begin(), field.flag.end(), '_', '-');
+    }
+  }
+  return fields;
+}
+
+// run.yaml keys that record the run rather than set it.
+constexpr const char* version_key = "moshape_version";
+constexpr const char* identity_key = "identity";
+constexpr const char* digest_key = "scenario_digest";
+
+std::string scalar_text(const YAML::Node& node, const std::string& source, const std::string& key) {
+  if (!node.IsScalar()) {
+    throw ParseError(source, node.Mark().line + 1, "key '" + key + "': expected a single value");
+  }
+  return node.Scalar();
+}
+
+// A relative path in a file is relative to that file's folder.
+std::string relative_to(const std::string& path, const std::string& file) {
+  if (path.empty() || fs::path(path).is_absolute()) return path;
+  return (fs::path(file).parent_path() / path).lexically_normal().string();
+}
+
+std::string uuid_hex(const std::string& bytes) {
+  // A fixed namespace: the digest is a function of the bytes alone.
+  static const boost::uuids::uuid space =
+      boost::uuids::name_generator_sha1(boost::uuids::uuid{})("moshape");
+  const boost::uuids::uuid id = boost::uuids::name_generator_sha1(space)(bytes);
+  std::string text = boost::uuids::to_string(id);
+  text.erase(std::remove(text.begin(), text.end(), '-'), text.end());
+  return text;
 }
 
 }  // namespace
+
+namespace detail {
+
+std::string yaml_key(const YAML::Node& key, const std::string& source) {
+  if (!key.IsScalar()) {
+    throw ParseError(source, key.Mark().line + 1, "expected a key (a name), got a list or map");
+  }
+  return key.Scalar();
+}
+
+void apply_run_setting(RunConfig& config, const std::string& key, const YAML::Node& value,
+                       const std::string& source) {
+  const RunField* field = find_run_field(key);
+  if (field == nullptr) {
+    throw ParseError(
+        source, value.Mark().line + 1,
+        "key '" + key + "': unknown setting; expected one of: " + join(run_field_keys()));
+  }
+  std::vector<std::string> items;
+  if (field->list) {
+    if (!value.IsSequence() && !value.IsNull()) {
+      throw ParseError(source, value.Mark().line + 1, "key '" + key + "': expected a list");
+    }
+    for (const YAML::Node& item : value)
+      items.push_back(scalar_text(item, source, key));
+  } else {
+    items.push_back(scalar_text(value, source, key));
+  }
+  try {
+    field->set(config, items, key);
+  } catch (const InvalidArgument& error) {
+    throw ParseError(source, value.Mark().line + 1, error.what());
+  }
+}
+
+}  // namespace detail
+
+const std::vector<RunField>& run_fields() {
+  static const std::vector<RunField> fields = make_fields();
+  return fields;
+}
+
+const RunField* find_run_field(const std::string& key) {
+  for (const RunField& field : run_fields()) {
+    if (field.key == key) return &field;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> run_field_keys() {
+  std::vector<std::string> keys;
+  for (const RunField& field : run_fields())
+    keys.push_back(field.key);
+  return keys;
+}
 
 RunConfig RunConfig::rover_defaults(const std::string& scenario) {
   RunConfig config;
@@ -218,8 +357,8 @@ std::string RunConfig::validation_error() const {
     return "mutation = '" + mutation + "' is unknown; expected one of: " + join(mutations);
   }
   if (mutation_probability < 0 || mutation_probability > 1) {
-    return "mutation_probability = " + std::to_string(mutation_probability) +
-           " is invalid; expected a value in [0, 1] (0 = 1/n)";
+    return invalid_field("", "mutation_probability", mutation_probability,
+                         "a value in [0, 1] (0 = 1/n)");
   }
   if (shaping.empty()) return "shaping is empty; expected a rule spec such as 'none'";
   if (!refine.empty()) {
@@ -239,37 +378,25 @@ void RunConfig::validate() const {
   if (const std::string why = validation_error(); !why.empty()) throw InvalidArgument(why);
 }
 
-void write_run_config(std::ostream& out, const RunConfig& config) {
+void write_run_config(std::ostream& out, const RunConfig& config, const RunRecord& record) {
   YAML::Emitter yaml;
   yaml << YAML::Comment("moshape run configuration: `moshape run --config run.yaml` repeats it");
   yaml << YAML::BeginMap;
-  yaml << YAML::Key << "scenario" << YAML::Value << config.scenario;
-  yaml << YAML::Key << "problem" << YAML::Value << config.problem;
-  yaml << YAML::Key << "objectives" << YAML::Value << config.objectives;
-  yaml << YAML::Key << "variables" << YAML::Value << config.variables;
-  yaml << YAML::Key << "algorithm" << YAML::Value << config.algorithm;
-  yaml << YAML::Key << "population" << YAML::Value << config.population;
-  yaml << YAML::Key << "archive" << YAML::Value << config.archive;
-  yaml << YAML::Key << "survival" << YAML::Value << nsga2_survival_name(config.survival);
-  yaml << YAML::Key << "generations" << YAML::Value << config.generations;
-  yaml << YAML::Key << "evaluations" << YAML::Value << config.evaluations;
-  yaml << YAML::Key << "crossover" << YAML::Value << config.crossover;
-  yaml << YAML::Key << "crossover_probability" << YAML::Value
-       << shortest(config.crossover_probability);
-  yaml << YAML::Key << "crossover_eta" << YAML::Value << shortest(config.crossover_eta);
-  yaml << YAML::Key << "mutation" << YAML::Value << config.mutation;
-  yaml << YAML::Key << "mutation_probability" << YAML::Value
-       << shortest(config.mutation_probability);
-  yaml << YAML::Key << "mutation_eta" << YAML::Value << shortest(config.mutation_eta);
-  yaml << YAML::Key << "mutation_rate" << YAML::Value << shortest(config.mutation_rate);
-  yaml << YAML::Key << "mutation_scale" << YAML::Value << shortest(config.mutation_scale);
-  yaml << YAML::Key << "shaping" << YAML::Value << config.shaping;
-  yaml << YAML::Key << "refine" << YAML::Value << config.refine;
-  yaml << YAML::Key << "plugins" << YAML::Value << YAML::Flow << config.plugins;
-  yaml << YAML::Key << "seed" << YAML::Value << config.seed;
-  yaml << YAML::Key << "threads" << YAML::Value << config.threads;
-  yaml << YAML::Key << "reference_point" << YAML::Value << YAML::Flow
-       << shortest(config.reference_point);
+  if (!record.moshape_version.empty()) {
+    yaml << YAML::Key << version_key << YAML::Value << record.moshape_version;
+  }
+  if (!record.identity.empty()) yaml << YAML::Key << identity_key << YAML::Value << record.identity;
+  if (!record.scenario_digest.empty()) {
+    yaml << YAML::Key << digest_key << YAML::Value << record.scenario_digest;
+  }
+  for (const RunField& field : run_fields()) {
+    yaml << YAML::Key << field.key << YAML::Value;
+    if (field.list) {
+      yaml << YAML::Flow << field.get(config);
+    } else {
+      yaml << field.get(config)[0];
+    }
+  }
   yaml << YAML::EndMap;
   out << yaml.c_str() << '\n';
 }
@@ -279,38 +406,134 @@ RunConfig read_run_config(const std::string& path) {
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
-    throw Error(path + ": cannot open file for reading");
+    throw InvalidArgument(path + ": cannot open file for reading");
   } catch (const YAML::Exception& error) {
-    throw Error(path + ":" + std::to_string(error.mark.line + 1) +
-                ": not valid YAML: " + error.msg);
+    throw ParseError(path, error.mark.line + 1, "not valid YAML: " + error.msg);
   }
-  if (!root.IsMap()) throw Error(path + ": expected a map of run settings (key: value)");
-  const YamlSource source{path};
+  if (!root.IsMap()) throw ParseError(path, 1, "expected a map of run settings (key: value)");
   RunConfig config;
+  std::set<std::string> given;
+  bool written_by_moshape = false;
+  std::string digest;
   for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
-    const auto setter = setters().find(key);
-    if (setter == setters().end()) {
-      std::vector<std::string> known;
-      for (const auto& item : setters())
-        known.push_back(item.first);
-      throw Error(source.where(entry.first, key) +
-                  "unknown setting; expected one of: " + join(known));
+    const std::string key = detail::yaml_key(entry.first, path);
+    if (key == version_key) {
+      written_by_moshape = true;
+    } else if (key == identity_key) {
+      // Recomputed from the settings: an edited file gets the identity of what it now says.
+    } else if (key == digest_key) {
+      digest = scalar_text(entry.second, path, key);
+    } else {
+      detail::apply_run_setting(config, key, entry.second, path);
+      if (!given.insert(key).second) {
+        throw ParseError(path, entry.first.Mark().line + 1, "key '" + key + "' is given twice");
+      }
     }
-    setter->second(config, entry.second, key, source);
+  }
+  if (written_by_moshape) {
+    std::vector<std::string> missing;
+    for (const std::string& key : run_field_keys()) {
+      if (!given.count(key)) missing.push_back(key);
+    }
+    if (!missing.empty()) {
+      throw ParseError(path, 1,
+                       "written by moshape (it has moshape_version) but incomplete: missing " +
+                           join(missing) +
+                           "; a cut file cannot be repeated (remove moshape_version to use a "
+                           "partial configuration written by hand)");
+    }
+  }
+  config.scenario = relative_to(config.scenario, path);
+  for (std::string& plugin : config.plugins)
+    plugin = relative_to(plugin, path);
+  if (!digest.empty() && !config.scenario.empty()) {
+    const std::string now = file_digest(config.scenario);
+    if (now != digest) {
+      throw InvalidArgument(path + ": scenario '" + config.scenario +
+                            "' has changed since the run (" + digest_key + " " + digest + ", now " +
+                            now + "); expected the file the run used");
+    }
   }
   if (const std::string why = config.validation_error(); !why.empty()) {
-    throw Error(path + ": " + why);
+    throw InvalidArgument(path + ": " + why);
   }
   return config;
 }
 
-Problem make_run_problem(const RunConfig& config) {
-  if (!config.scenario.empty()) {
-    return rover::RoverProblem(rover::load_rover_scenario(config.scenario));
-  }
-  return make_synthetic_problem(config.problem, {config.objectives, config.variables});
+namespace detail {
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InvalidArgument(path + ": cannot open file for reading");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (in.bad()) throw InvalidArgument(path + ": cannot read file");
+  return bytes.str();
 }
+
+std::string text_digest(const std::string& bytes) {
+  return uuid_hex(bytes);
+}
+
+}  // namespace detail
+
+std::string file_digest(const std::string& path) {
+  return detail::text_digest(detail::read_text_file(path));
+}
+
+std::string run_identity(const RunConfig& config) {
+  std::string canonical;
+  for (const RunField& field : run_fields()) {
+    if (!field.identity) continue;
+    std::vector<std::string> items = field.get(config);
+    // The scenario counts by its content, not by where it lies.
+    if (field.key == "scenario" && !config.scenario.empty()) items = {file_digest(config.scenario)};
+    canonical += field.key + "=";
+    for (const std::string& item : items)
+      canonical += std::to_string(item.size()) + ":" + item + ";";
+    canonical += "\n";
+  }
+  return uuid_hex(canonical).substr(0, 16);
+}
+
+Problem make_run_problem(const RunConfig& config) {
+  const std::string text =
+      config.scenario.empty() ? std::string() : detail::read_text_file(config.scenario);
+  return detail::run_domain_of(config).make_problem(config, text);
+}
+
+namespace {
+
+VariationSettings variation_of(const RunConfig& config, const Problem& problem) {
+  VariationSettings variation;
+  if (config.crossover == "none") {
+    variation.crossover = nullptr;
+  } else if (config.crossover == "sbx-per-agent") {
+    const std::vector<IndexRange> blocks = detail::run_domain_of(config).agent_blocks(problem);
+    if (blocks.empty()) {
+      throw InvalidArgument(
+          "crossover = 'sbx-per-agent' needs a multi-agent problem (a rover "
+          "scenario, --scenario)");
+    }
+    variation.crossover = std::make_shared<BlockSbxCrossover>(
+        blocks, SbxSettings{config.crossover_probability, config.crossover_eta});
+  } else {
+    variation.crossover = std::make_shared<SbxCrossover>(
+        SbxSettings{config.crossover_probability, config.crossover_eta});
+  }
+  if (config.mutation == "policy") {
+    variation.mutation = std::make_shared<PolicyMutation>(
+        PolicyMutationSettings{config.mutation_rate, config.mutation_scale});
+  } else {
+    PolynomialMutationSettings settings;
+    if (config.mutation_probability > 0) settings.probability = config.mutation_probability;
+    settings.eta = config.mutation_eta;
+    variation.mutation = std::make_shared<PolynomialMutation>(settings);
+  }
+  return variation;
+}
+
+}  // namespace
 
 std::unique_ptr<Algorithm> make_run_algorithm(const RunConfig& config, const Problem& problem) {
   config.validate();

@@ -4,19 +4,27 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
+#include <set>
+#include <sstream>
 
-#include <moshape/algorithms/refinement.hpp>
 #include <moshape/core/errors.hpp>
 #include <moshape/core/hypervolume.hpp>
 #include <moshape/core/pareto.hpp>
-#include <moshape/problems/rover/rover.hpp>
-#include <moshape/problems/synthetic.hpp>
+#include <moshape/core/text.hpp>
+#include <moshape/core/version.hpp>
 #include <moshape/shaping/plugin.hpp>
+#include <moshape/studies/output_files.hpp>
+
+#include "run_domain.hpp"
+#include "yaml_settings.hpp"
 
 namespace moshape {
 namespace {
 
 namespace fs = std::filesystem;
+
+constexpr const char* scenario_copy = "scenario.yaml";
 
 // The reference point in the internal (minimised) sense.
 Vector internal_reference(const std::vector<double>& reference, const std::vector<Sense>& senses) {
@@ -28,42 +36,33 @@ Vector internal_reference(const std::vector<double>& reference, const std::vecto
   return internal;
 }
 
-std::ofstream open_for_writing(const fs::path& path) {
-  std::ofstream out(path);
-  if (!out) throw Error(path.string() + ": cannot open file for writing");
-  out << std::setprecision(17);
-  return out;
+std::string number(double value) {
+  std::ostringstream out;
+  out << std::setprecision(17) << value;
+  return out.str();
 }
 
-void close_checked(std::ofstream& out, const fs::path& path) {
-  out.close();
-  if (!out) throw Error(path.string() + ": write failed");
-}
-
-void write_front(const fs::path& dir, const SingleRunOutcome& outcome) {
-  const std::vector<std::size_t> front = non_dominated_indices(outcome.result.objectives);
-  const std::vector<Sense>& senses = outcome.senses;
-  {
-    const fs::path path = dir / "front.csv";
-    std::ofstream out = open_for_writing(path);
-    out << "member";
-    for (const std::string& name : outcome.objective_names)
-      out << ',' << name;
-    out << '\n';
-    for (std::size_t member : front) {
-      out << member;
-      for (std::size_t j = 0; j < senses.size(); ++j) {
-        const double internal = outcome.result.objectives(static_cast<Eigen::Index>(member),
-                                                          static_cast<Eigen::Index>(j));
-        out << ',' << (senses[j] == Sense::maximise ? -internal : internal);
-      }
-      out << '\n';
+std::string front_csv(const SingleRunOutcome& outcome, const std::vector<std::size_t>& front) {
+  std::ostringstream out;
+  out << std::setprecision(17) << "member";
+  for (const std::string& name : outcome.objective_names)
+    out << ',' << csv_field(name);
+  out << '\n';
+  for (std::size_t member : front) {
+    out << member;
+    for (std::size_t j = 0; j < outcome.senses.size(); ++j) {
+      const double internal = outcome.result.objectives(static_cast<Eigen::Index>(member),
+                                                        static_cast<Eigen::Index>(j));
+      out << ',' << (outcome.senses[j] == Sense::maximise ? -internal : internal);
     }
-    close_checked(out, path);
+    out << '\n';
   }
-  const fs::path path = dir / "genomes.csv";
-  std::ofstream out = open_for_writing(path);
-  out << "member";
+  return out.str();
+}
+
+std::string genomes_csv(const SingleRunOutcome& outcome, const std::vector<std::size_t>& front) {
+  std::ostringstream out;
+  out << std::setprecision(17) << "member";
   const Eigen::Index dimension = front.empty() ? 0 : outcome.result.genomes[front[0]].size();
   for (Eigen::Index i = 0; i < dimension; ++i)
     out << ",x" << i;
@@ -75,35 +74,18 @@ void write_front(const fs::path& dir, const SingleRunOutcome& outcome) {
       out << ',' << genome[i];
     out << '\n';
   }
-  close_checked(out, path);
+  return out.str();
 }
 
-void write_generations(const fs::path& dir, const std::vector<GenerationStats>& generations) {
-  const fs::path path = dir / "generations.csv";
-  std::ofstream out = open_for_writing(path);
-  out << "generation,evaluations,hypervolume,front_size,seconds,refinement_evaluations,"
-         "refinement_nonfinite\n";
-  for (const GenerationStats& g : generations) {
-    out << g.generation << ',' << g.evaluations << ',' << g.hypervolume << ',' << g.front_size
-        << ',' << g.seconds << ',' << g.refinement_evaluations << ',' << g.refinement_nonfinite
-        << '\n';
-  }
-  close_checked(out, path);
-}
+constexpr const char* generations_header =
+    "generation,evaluations,hypervolume,front_size,seconds,refinement_evaluations,"
+    "refinement_nonfinite";
 
-void write_trajectories(const fs::path& dir, const SingleRunOutcome& outcome) {
-  const fs::path path = dir / "trajectories.csv";
-  std::ofstream out = open_for_writing(path);
-  out << "member,step,rover,x,y\n";
-  for (const auto& [member, positions] : outcome.trajectories) {
-    for (Eigen::Index step = 0; step < positions.rows(); ++step) {
-      for (Eigen::Index rover = 0; rover < positions.cols() / 2; ++rover) {
-        out << member << ',' << step << ',' << rover << ',' << positions(step, 2 * rover) << ','
-            << positions(step, 2 * rover + 1) << '\n';
-      }
-    }
-  }
-  close_checked(out, path);
+std::string generation_row(const GenerationStats& g) {
+  return std::to_string(g.generation) + ',' + std::to_string(g.evaluations) + ',' +
+         number(g.hypervolume) + ',' + std::to_string(g.front_size) + ',' + number(g.seconds) +
+         ',' + std::to_string(g.refinement_evaluations) + ',' +
+         std::to_string(g.refinement_nonfinite) + '\n';
 }
 
 // The statistics of the final population after an after-run refinement, as one more row.
@@ -126,118 +108,194 @@ GenerationStats refined_row(const GenerationStats& last, const RunResult& result
   return row;
 }
 
-bool holds_anything(const fs::path& dir) {
-  return fs::exists(dir) && (!fs::is_directory(dir) || !fs::is_empty(dir));
+// run.yaml of the outcome: the scenario is the copy beside it.
+std::string run_yaml(const SingleRunOutcome& outcome) {
+  RunConfig recorded = outcome.resolved;
+  if (!recorded.scenario.empty()) recorded.scenario = scenario_copy;
+  std::ostringstream out;
+  write_run_config(out, recorded,
+                   RunRecord{version_string, outcome.identity, outcome.scenario_digest});
+  return out.str();
+}
+
+// Every file but generations.csv.
+void write_result_files(const fs::path& dir, const SingleRunOutcome& outcome) {
+  const std::vector<std::size_t> front = non_dominated_indices(outcome.result.objectives);
+  write_whole_file(dir / "front.csv", front_csv(outcome, front));
+  write_whole_file(dir / "genomes.csv", genomes_csv(outcome, front));
+  for (const RunFile& file : outcome.extra_files)
+    write_whole_file(dir / file.name, file.content);
+  if (!outcome.resolved.scenario.empty()) {
+    write_whole_file(dir / scenario_copy, outcome.scenario_text);
+  }
+  write_whole_file(dir / "run.yaml", run_yaml(outcome));
+}
+
+std::size_t checked_product(std::size_t a, std::size_t b, const std::string& what) {
+  if (a != 0 && b > std::numeric_limits<std::size_t>::max() / a) {
+    throw InvalidArgument(what + " = " + std::to_string(a) + " x " + std::to_string(b) +
+                          " overflows; expected a product below 2^64");
+  }
+  return a * b;
 }
 
 }  // namespace
 
-SingleRunOutcome execute_run(const RunConfig& config, ShaperRegistry& registry,
-                             const Observer& progress) {
-  config.validate();
+void load_run_plugins(const RunConfig& config, ShaperRegistry& registry) {
   for (const std::string& plugin : config.plugins)
     load_shaping_plugin(plugin, registry);
-  std::unique_ptr<Shaper> shaper = registry.make(config.shaping);
-  const Problem problem = make_run_problem(config);
-  const auto start = std::chrono::steady_clock::now();
+}
 
-  SingleRunOutcome outcome;
-  outcome.resolved = config;
-  outcome.resolved.shaping = shaper->spec();
-  outcome.objective_names = problem.objective_names();
-  outcome.senses = problem.senses();
-  if (outcome.resolved.reference_point.empty()) {
-    if (is_synthetic(problem)) {
-      const Vector reference = synthetic_reference_point(problem);
-      outcome.resolved.reference_point.assign(reference.data(),
-                                              reference.data() + reference.size());
-    } else {
-      // Rover rewards are non-negative: the hypervolume of the rewards above zero.
-      outcome.resolved.reference_point.assign(problem.objective_count(), 0.0);
-    }
+ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& registry) {
+  config.validate();
+  ResolvedRun run;
+  run.config = config;
+  if (!config.scenario.empty()) {
+    run.scenario_text = detail::read_text_file(config.scenario);
+    run.scenario_digest = detail::text_digest(run.scenario_text);
+  }
+  const detail::RunDomain& domain = detail::run_domain_of(config);
+  run.problem = std::make_shared<const Problem>(domain.make_problem(config, run.scenario_text));
+  const Problem& problem = *run.problem;
+  run.objective_names = problem.objective_names();
+  run.senses = problem.senses();
+  const std::shared_ptr<const Shaper> shaper = registry.make(config.shaping);
+  run.shaper = shaper;
+  run.config.shaping = shaper->spec();
+  if (run.config.reference_point.empty()) {
+    run.config.reference_point = domain.default_reference_point(problem);
+  }
+  if (run.config.reference_point.size() != problem.objective_count()) {
+    throw InvalidArgument("reference_point has " +
+                          std::to_string(run.config.reference_point.size()) + " values; problem '" +
+                          problem.name() + "' has " + std::to_string(problem.objective_count()) +
+                          " objectives");
   }
   std::optional<RefinementSettings> refinement;
   if (!config.refine.empty()) {
     refinement = parse_refinement_spec(config.refine);
-    outcome.resolved.refine = refinement->to_spec();
+    run.config.refine = refinement->to_spec();
   }
-  if (outcome.resolved.reference_point.size() != problem.objective_count()) {
-    throw InvalidArgument("reference_point has " +
-                          std::to_string(outcome.resolved.reference_point.size()) +
-                          " values; problem '" + problem.name() + "' has " +
-                          std::to_string(problem.objective_count()) + " objectives");
-  }
+  run.algorithm = make_run_algorithm(run.config, problem);
 
-  RunLimits limits;
-  limits.generations = config.generations;
-  limits.evaluations = config.evaluations;
+  run.limits.generations = config.generations;
+  run.limits.evaluations = config.evaluations;
   // An after-run refinement spends its evaluations inside the run's budget: the run keeps
   // members x budget of it back for the refinement.
-  const bool refine_after = refinement && refinement->every == 0;
-  if (refine_after && config.evaluations > 0) {
-    const std::size_t reserve = refinement->members * refinement->budget;
-    if (config.evaluations <= reserve) {
-      throw InvalidArgument("evaluations = " + std::to_string(config.evaluations) +
-                            " leaves nothing for the run after the refinement's reserve of " +
-                            std::to_string(reserve) + " (members x budget); expected more");
+  if (refinement && refinement->every == 0) {
+    run.after_run_refinement = refinement;
+    if (config.evaluations > 0) {
+      const std::size_t reserve =
+          checked_product(refinement->members, refinement->budget, "refine members x budget");
+      if (config.evaluations <= reserve) {
+        throw InvalidArgument("evaluations = " + std::to_string(config.evaluations) +
+                              " leaves nothing for the run after the refinement's reserve of " +
+                              std::to_string(reserve) + " (members x budget); expected more");
+      }
+      run.limits.evaluations = config.evaluations - reserve;
     }
-    limits.evaluations = config.evaluations - reserve;
   }
-  limits.reference_point = internal_reference(outcome.resolved.reference_point, problem.senses());
-  const std::unique_ptr<Algorithm> algorithm = make_run_algorithm(config, problem);
-  outcome.result =
-      algorithm->run(problem, *shaper, limits, config.seed, [&](const GenerationStats& stats) {
-        outcome.generations.push_back(stats);
-        if (progress) progress(stats);
-      });
-  if (refine_after) {
+  run.limits.reference_point = internal_reference(run.config.reference_point, run.senses);
+  run.limits.validate();
+  if (run.limits.evaluations != 0 && run.limits.evaluations < config.population) {
+    throw InvalidArgument(invalid_field(
+        "", "evaluations", run.limits.evaluations,
+        "at least the initial population (" + std::to_string(config.population) + ")"));
+  }
+  run.identity = run_identity(run.config);
+  return run;
+}
+
+SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  SingleRunOutcome outcome;
+  outcome.resolved = run.config;
+  outcome.identity = run.identity;
+  outcome.scenario_text = run.scenario_text;
+  outcome.scenario_digest = run.scenario_digest;
+  outcome.objective_names = run.objective_names;
+  outcome.senses = run.senses;
+  // Each execution shapes with its own copy: a stateful rule (a novelty archive) starts afresh.
+  const std::unique_ptr<Shaper> shaper = run.shaper->clone();
+  outcome.result = run.algorithm->run(*run.problem, *shaper, run.limits, run.config.seed,
+                                      [&](const GenerationStats& stats) {
+                                        outcome.generations.push_back(stats);
+                                        if (progress) progress(stats);
+                                      });
+  if (run.after_run_refinement) {
+    const std::size_t evaluations = run.config.evaluations;
     const std::optional<std::size_t> budget =
-        config.evaluations > 0
-            ? std::optional<std::size_t>(config.evaluations - outcome.result.evaluations)
-            : std::nullopt;
-    outcome.result = refine_result(problem, std::move(outcome.result), *refinement, config.seed,
-                                   shaper.get(), budget);
+        evaluations > 0 ? std::optional<std::size_t>(evaluations - outcome.result.evaluations)
+                        : std::nullopt;
+    outcome.result =
+        refine_result(*run.problem, std::move(outcome.result), *run.after_run_refinement,
+                      run.config.seed, shaper.get(), budget);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    outcome.generations.push_back(
-        refined_row(outcome.generations.back(), outcome.result, limits.reference_point, seconds));
+    outcome.generations.push_back(refined_row(outcome.generations.back(), outcome.result,
+                                              run.limits.reference_point, seconds));
+    if (progress) progress(outcome.generations.back());
   }
-  if (const auto* rover = problem.extract<rover::RoverProblem>()) {
-    for (std::size_t member : non_dominated_indices(outcome.result.objectives)) {
-      outcome.trajectories.emplace_back(
-          member, rover->trajectory(outcome.result.genomes[member]).positions);
-    }
-  }
+  outcome.extra_files = detail::run_domain_of(run.config)
+                            .extra_outputs(*run.problem, outcome.result,
+                                           non_dominated_indices(outcome.result.objectives));
   return outcome;
 }
 
+SingleRunOutcome execute_run(const RunConfig& config, ShaperRegistry& registry,
+                             const Observer& progress) {
+  load_run_plugins(config, registry);
+  return execute_run(resolve_run(config, registry), progress);
+}
+
 void write_run_outputs(const std::string& directory, const SingleRunOutcome& outcome) {
-  const fs::path target(directory);
-  if (holds_anything(target)) {
-    throw Error("output directory '" + directory +
-                "' already exists and is not empty; choose another one (runs are never "
-                "overwritten)");
+  StagedDirectory staged(directory);
+  std::string log = std::string(generations_header) + '\n';
+  for (const GenerationStats& g : outcome.generations)
+    log += generation_row(g);
+  write_whole_file(staged.path() / "generations.csv", log);
+  write_result_files(staged.path(), outcome);
+  staged.commit();
+}
+
+SingleRunOutcome run_into_directory(const ResolvedRun& run, const std::string& directory,
+                                    const Observer& progress) {
+  StagedDirectory staged(directory);
+  OutputFile log(staged.path() / "generations.csv");
+  log.write(std::string(generations_header) + '\n');
+  SingleRunOutcome outcome = execute_run(run, [&](const GenerationStats& stats) {
+    log.write(generation_row(stats));
+    if (progress) progress(stats);
+  });
+  log.close();
+  write_result_files(staged.path(), outcome);
+  staged.commit();
+  return outcome;
+}
+
+std::vector<GenerationStats> read_generations(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InvalidArgument(path + ": cannot open file for reading");
+  std::string line;
+  std::size_t number = 1;
+  if (!std::getline(in, line) || line != generations_header) {
+    throw ParseError(path, 1, "expected the header '" + std::string(generations_header) + "'");
   }
-  // Everything goes to a sibling staging directory first, renamed into place when complete.
-  fs::path staging = target;
-  staging += ".partial";
-  fs::remove_all(staging);
-  fs::create_directories(staging);
-  try {
-    write_front(staging, outcome);
-    write_generations(staging, outcome.generations);
-    if (!outcome.trajectories.empty()) write_trajectories(staging, outcome);
-    const fs::path yaml = staging / "run.yaml";
-    std::ofstream out = open_for_writing(yaml);
-    write_run_config(out, outcome.resolved);
-    close_checked(out, yaml);
-    if (fs::exists(target)) fs::remove(target);  // empty directory
-    fs::rename(staging, target);
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove_all(staging, ignored);
-    throw;
+  std::vector<GenerationStats> rows;
+  while (std::getline(in, line)) {
+    ++number;
+    std::istringstream fields(line);
+    GenerationStats g;
+    char c1 = 0, c2 = 0, c3 = 0, c4 = 0, c5 = 0, c6 = 0;
+    fields >> g.generation >> c1 >> g.evaluations >> c2 >> g.hypervolume >> c3 >> g.front_size >>
+        c4 >> g.seconds >> c5 >> g.refinement_evaluations >> c6 >> g.refinement_nonfinite;
+    const bool commas = c1 == ',' && c2 == ',' && c3 == ',' && c4 == ',' && c5 == ',' && c6 == ',';
+    if (!fields || !commas || (fields >> std::ws, !fields.eof())) {
+      throw ParseError(path, number, "expected 7 comma-separated numbers, got '" + line + "'");
+    }
+    rows.push_back(g);
   }
+  return rows;
 }
 
 }  // namespace moshape

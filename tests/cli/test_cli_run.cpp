@@ -90,7 +90,7 @@ TEST_F(CliRun, BadSurvivalNamesTheOptionAndTheAllowedValues) {
   const std::string out = (dir_ / "a").string();
   const auto unknown = run({"run", "--survival", "pcd", "--out", out});
   EXPECT_EQ(unknown.status, 1);
-  EXPECT_THAT(unknown.err, HasSubstr("moshape run: --survival 'pcd' is unknown; expected one of: "
+  EXPECT_THAT(unknown.err, HasSubstr("moshape run: --survival = 'pcd' is invalid; expected one of: "
                                      "crowding, pruning-crowding"));
   const auto spea2 =
       run({"run", "--algorithm", "spea2", "--survival", "pruning-crowding", "--out", out});
@@ -130,7 +130,33 @@ TEST_F(CliRun, BadInputLeavesNothingBehind) {
   EXPECT_THAT(reference.err, HasSubstr("reference_point has 3 values"));
   EXPECT_THAT(run({"run"}).err, HasSubstr("missing --out DIR"));
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_FALSE(fs::exists(out + ".partial"));
+  EXPECT_TRUE(fs::is_empty(dir_));  // no staging directory either
+}
+
+TEST_F(CliRun, ABadOutFailsBeforeTheRunWithOneMessage) {
+  std::ofstream(dir_ / "afile") << "x";
+  const auto file = run({"run", "--generations", "100000", "--out", (dir_ / "afile").string()});
+  EXPECT_EQ(file.status, 1);
+  EXPECT_EQ(file.err, "moshape run: output directory '" + (dir_ / "afile").string() +
+                          "' is an existing file; expected a directory that does not exist yet\n");
+  const auto sub = run({"run", "--generations", "100000", "--out", (dir_ / "afile/sub").string()});
+  EXPECT_EQ(sub.err, "moshape run: output directory '" + (dir_ / "afile/sub").string() +
+                         "' cannot be created: '" + (dir_ / "afile").string() +
+                         "' is a file, not a directory\n");
+  const auto proc = run({"run", "--generations", "100000", "--out", "/proc/moshape-x"});
+  EXPECT_EQ(proc.status, 1);
+  EXPECT_THAT(proc.err, ::testing::StartsWith("moshape run: output directory '/proc/moshape-x' "
+                                              "cannot be created: "));
+  EXPECT_THAT(proc.err, ::testing::Not(HasSubstr("partial")));
+}
+
+TEST_F(CliRun, AnEvaluationBudgetKeepsTheGenerationLimitOfAConfigFile) {
+  const std::string first = (dir_ / "a").string();
+  ASSERT_EQ(run({"run", "--population", "8", "--generations", "3", "--out", first}).status, 0);
+  const auto again = run({"run", "--config", first + "/run.yaml", "--evaluations", "1000", "--out",
+                          (dir_ / "b").string()});
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_THAT(again.out, HasSubstr("generations 3\n"));  // the file's limit still holds
 }
 
 // Counts and seeds are unsigned: "-3" must not wrap around to 2^64 - 3 (a run that never ends).
@@ -139,15 +165,15 @@ TEST_F(CliRun, NegativeOrMalformedCountsAreRefusedByName) {
   const std::string range = "expected an integer in [0, 18446744073709551615]";
   const auto population = run({"run", "--population", "-3", "--out", out});
   EXPECT_EQ(population.status, 1);
-  EXPECT_THAT(population.err, HasSubstr("--population '-3' is invalid; " + range));
+  EXPECT_THAT(population.err, HasSubstr("--population = '-3' is invalid; " + range));
   EXPECT_THAT(run({"run", "--generations", "-1", "--out", out}).err,
-              HasSubstr("--generations '-1' is invalid; " + range));
+              HasSubstr("--generations = '-1' is invalid; " + range));
   EXPECT_THAT(run({"run", "--threads", "2x", "--out", out}).err,
-              HasSubstr("--threads '2x' is invalid; " + range));
+              HasSubstr("--threads = '2x' is invalid; " + range));
   EXPECT_THAT(run({"run", "--seed", "-1", "--out", out}).err,
-              HasSubstr("--seed '-1' is invalid; " + range));
+              HasSubstr("--seed = '-1' is invalid; " + range));
   EXPECT_THAT(run({"run", "--evaluations", "99999999999999999999", "--out", out}).err,
-              HasSubstr("--evaluations '99999999999999999999' is invalid; " + range));
+              HasSubstr("--evaluations = '99999999999999999999' is invalid; " + range));
   EXPECT_FALSE(fs::exists(out));
   // The largest seed is a seed.
   EXPECT_EQ(run({"run", "--population", "8", "--generations", "1", "--seed", "18446744073709551615",
@@ -161,8 +187,8 @@ TEST_F(CliRun, BadConfigFileNamesFileLineAndKey) {
   const auto result =
       run({"run", "--config", (dir_ / "bad.yaml").string(), "--out", (dir_ / "a").string()});
   EXPECT_EQ(result.status, 1);
-  EXPECT_THAT(result.err, HasSubstr("bad.yaml:2: key 'population': expected a non-negative "
-                                    "integer, got 'many'"));
+  EXPECT_THAT(result.err, HasSubstr("bad.yaml:2: population = 'many' is invalid; expected an "
+                                    "integer in [0, 18446744073709551615]"));
   std::ofstream(dir_ / "unknown.yaml") << "populaton: 10\n";
   EXPECT_THAT(
       run({"run", "--config", (dir_ / "unknown.yaml").string(), "--out", (dir_ / "a").string()})

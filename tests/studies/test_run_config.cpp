@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <moshape/core/errors.hpp>
@@ -98,7 +99,7 @@ TEST(RunConfig, SurvivalErrorsNameKeyValueAndWhatIsAllowed) {
       write_file("bad_survival.yaml", "seed: 2\nsurvival: fastest\n").string();
   EXPECT_THAT([&] { read_run_config(unknown); },
               testing::ThrowsMessage<Error>(HasSubstr(
-                  unknown + ":2: key 'survival': 'fastest' is unknown; expected one of: crowding, "
+                  unknown + ":2: survival = 'fastest' is invalid; expected one of: crowding, "
                             "pruning-crowding")));
   const std::string spea2 =
       write_file("spea2_survival.yaml", "algorithm: spea2\nsurvival: pruning-crowding\n").string();
@@ -122,10 +123,12 @@ TEST(RunConfig, ReadErrorsNameFileLineKeyAndExpectation) {
   const std::string negative = write_file("negative.yaml", "seed: 1\nthreads: -2\n").string();
   EXPECT_THAT([&] { read_run_config(negative); },
               testing::ThrowsMessage<Error>(HasSubstr(
-                  negative + ":2: key 'threads': expected a non-negative integer, got '-2'")));
+                  negative + ":2: threads = '-2' is invalid; expected an integer in [0, " +
+                  std::to_string(std::numeric_limits<std::size_t>::max()) + "]")));
   const std::string list = write_file("list.yaml", "reference_point: 1.1\n").string();
   EXPECT_THAT([&] { read_run_config(list); },
-              testing::ThrowsMessage<Error>(HasSubstr("key 'reference_point': expected a list")));
+              testing::ThrowsMessage<Error>(
+                  HasSubstr(list + ":1: key 'reference_point': expected a list")));
   const std::string broken = write_file("broken.yaml", "problem: [zdt1\n").string();
   EXPECT_THAT([&] { read_run_config(broken); },
               testing::ThrowsMessage<Error>(HasSubstr("not valid YAML")));
@@ -134,6 +137,96 @@ TEST(RunConfig, ReadErrorsNameFileLineKeyAndExpectation) {
               testing::ThrowsMessage<Error>(HasSubstr(invalid + ": algorithm = 'moead'")));
   EXPECT_THAT([] { read_run_config("/nonexistent/run.yaml"); },
               testing::ThrowsMessage<Error>(HasSubstr("/nonexistent/run.yaml: cannot open")));
+}
+
+TEST(RunConfig, EveryFieldOfTheTableRoundTripsThroughText) {
+  RunConfig config = RunConfig::rover_defaults("/x/scenario.yaml");
+  config.reference_point = {-1.0, 0.25};
+  config.plugins = {"/a.so", "/b.so"};
+  for (const RunField& field : run_fields()) {
+    RunConfig copy;
+    field.set(copy, field.get(config), field.key);
+    EXPECT_EQ(field.get(copy), field.get(config)) << field.key;
+  }
+  EXPECT_EQ(find_run_field("populaton"), nullptr);
+  ASSERT_NE(find_run_field("reference_point"), nullptr);
+  EXPECT_EQ(find_run_field("reference_point")->flag, "reference");
+  EXPECT_EQ(find_run_field("crossover_probability")->flag, "crossover-probability");
+  EXPECT_FALSE(find_run_field("threads")->identity);
+}
+
+TEST(RunConfig, FieldSettersNameTheSettingAsTheCallerCallsIt) {
+  RunConfig config;
+  EXPECT_THAT([&] { find_run_field("crossover_eta")->set(config, {"fast"}, "--crossover-eta"); },
+              testing::ThrowsMessage<InvalidArgument>(
+                  "--crossover-eta = 'fast' is invalid; expected a finite number"));
+  EXPECT_THAT([&] { find_run_field("mutation_rate")->set(config, {"inf"}, "mutation_rate"); },
+              testing::ThrowsMessage<InvalidArgument>(
+                  "mutation_rate = 'inf' is invalid; expected a finite number"));
+  EXPECT_THAT(
+      [&] {
+        find_run_field("seed")->set(config, {"1", "2"}, "seed");
+      },
+      testing::ThrowsMessage<InvalidArgument>("seed has 2 values; expected one"));
+}
+
+TEST(RunConfig, AFileMoshapeWroteMustBeComplete) {
+  RunConfig config;
+  config.shaping = "novelty-bonus:k=3";
+  std::ostringstream yaml;
+  write_run_config(yaml, config, RunRecord{"0.1.0", run_identity(config), ""});
+  const std::string text = yaml.str();
+  EXPECT_EQ(read_run_config(write_file("complete.yaml", text).string()).shaping, config.shaping);
+  // Cut at a line boundary before `shaping:`: refused, naming what is missing.
+  const std::string cut = text.substr(0, text.find("shaping:"));
+  const std::string path = write_file("cut.yaml", cut).string();
+  EXPECT_THAT([&] { read_run_config(path); },
+              testing::ThrowsMessage<ParseError>(HasSubstr(
+                  path + ":1: written by moshape (it has moshape_version) but incomplete: "
+                         "missing shaping, refine, plugins, seed, threads, reference_point")));
+}
+
+TEST(RunConfig, NonScalarKeysAndRepeatedKeysAreParseErrors) {
+  const std::string list_key = write_file("list_key.yaml", "seed: 1\n? [a, b]\n: 3\n").string();
+  EXPECT_THAT([&] { read_run_config(list_key); },
+              testing::ThrowsMessage<ParseError>(
+                  HasSubstr(list_key + ":2: expected a key (a name), got a list or map")));
+}
+
+TEST(RunConfig, RelativePathsAreRelativeToTheFile) {
+  const fs::path dir = fs::temp_directory_path() / "moshape_run_config_relative";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "sub");
+  fs::copy_file(fs::path(MOSHAPE_ROVER_SCENARIOS) / "exp1-wall.yaml", dir / "sub/scenario.yaml");
+  std::ofstream(dir / "sub/run.yaml") << "scenario: scenario.yaml\nplugins: [../lib.so]\n";
+  const RunConfig config = read_run_config((dir / "sub/run.yaml").string());
+  EXPECT_EQ(config.scenario, (dir / "sub/scenario.yaml").string());
+  EXPECT_EQ(config.plugins, std::vector<std::string>{(dir / "lib.so").string()});
+  fs::remove_all(dir);
+}
+
+TEST(RunConfig, IdentityIgnoresThreadsAndWhereTheScenarioLies) {
+  RunConfig config;
+  const std::string id = run_identity(config);
+  EXPECT_EQ(id.size(), 16u);
+  EXPECT_EQ(id.find_first_not_of("0123456789abcdef"), std::string::npos);
+  config.threads = 2;
+  EXPECT_EQ(run_identity(config), id);
+  config.seed = 2;
+  EXPECT_NE(run_identity(config), id);
+
+  const fs::path dir = fs::temp_directory_path() / "moshape_run_config_identity";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path original = fs::path(MOSHAPE_ROVER_SCENARIOS) / "exp1-wall.yaml";
+  fs::copy_file(original, dir / "copy.yaml");
+  const RunConfig here = RunConfig::rover_defaults(original.string());
+  const RunConfig there = RunConfig::rover_defaults((dir / "copy.yaml").string());
+  EXPECT_EQ(run_identity(here), run_identity(there));
+  std::ofstream(dir / "copy.yaml", std::ios::app) << "\n# edited\n";
+  EXPECT_NE(run_identity(here), run_identity(there));
+  EXPECT_EQ(file_digest(original.string()).size(), 32u);
+  fs::remove_all(dir);
 }
 
 }  // namespace

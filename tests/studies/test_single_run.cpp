@@ -8,11 +8,13 @@
 #include <sstream>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/studies/output_files.hpp>
 
 namespace moshape {
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::HasSubstr;
 
 RunConfig small_run(const std::string& problem, const std::string& shaping) {
   RunConfig config;
@@ -51,25 +53,142 @@ TEST(SingleRun, ResolvesTheShapingSpecAndReferencePoint) {
   EXPECT_EQ(outcome.generations.back().evaluations, 16u * 16u);
 }
 
+std::vector<fs::path> entries(const fs::path& dir) {
+  std::vector<fs::path> found;
+  for (const auto& entry : fs::directory_iterator(dir))
+    found.push_back(entry.path().filename());
+  return found;
+}
+
 TEST(SingleRun, OutputsAreStagedAndAFailedWriteLeavesNothing) {
   ShaperRegistry registry = builtin_shaper_registry();
   const SingleRunOutcome outcome = execute_run(small_run("zdt1", "none"), registry);
-  const fs::path dir = fs::temp_directory_path() / "moshape_single_run_outputs";
-  fs::remove_all(dir);
+  const fs::path parent = fs::temp_directory_path() / "moshape_single_run_outputs";
+  fs::remove_all(parent);
+  const fs::path dir = parent / "run";
   write_run_outputs(dir.string(), outcome);
   for (const char* file : {"front.csv", "genomes.csv", "generations.csv", "run.yaml"}) {
     EXPECT_TRUE(fs::exists(dir / file)) << file;
   }
-  EXPECT_FALSE(fs::exists(dir.string() + ".partial"));
+  EXPECT_EQ(entries(parent), std::vector<fs::path>{"run"});  // no staging directory left
   EXPECT_THAT([&] { write_run_outputs(dir.string(), outcome); },
-              testing::ThrowsMessage<Error>(testing::HasSubstr("already exists and is not empty")));
-  fs::remove_all(dir);
-  // A parent that is a file: the staging directory cannot be made, nothing is left behind.
-  const fs::path file = fs::temp_directory_path() / "moshape_single_run_file";
+              testing::ThrowsMessage<Error>("output directory '" + dir.string() +
+                                            "' already exists and is not empty; choose another "
+                                            "one (runs are never overwritten)"));
+  // A parent that is a file: nothing can be made, nothing is left behind.
+  const fs::path file = parent / "afile";
   std::ofstream(file) << "x";
-  EXPECT_ANY_THROW(write_run_outputs((file / "run").string(), outcome));
-  EXPECT_FALSE(fs::exists(file.string() + "/run.partial"));
+  EXPECT_THAT([&] { write_run_outputs((file / "sub").string(), outcome); },
+              testing::ThrowsMessage<Error>("output directory '" + (file / "sub").string() +
+                                            "' cannot be created: '" + file.string() +
+                                            "' is a file, not a directory"));
+  EXPECT_THAT([&] { write_run_outputs(file.string(), outcome); },
+              testing::ThrowsMessage<Error>("output directory '" + file.string() +
+                                            "' is an existing file; expected a directory that "
+                                            "does not exist yet"));
   fs::remove(file);
+  EXPECT_EQ(entries(parent), std::vector<fs::path>{"run"});
+  fs::remove_all(parent);
+}
+
+TEST(SingleRun, AResolvedRunExecutesAgainWithIdenticalResults) {
+  ShaperRegistry registry = builtin_shaper_registry();
+  const ResolvedRun run = resolve_run(small_run("zdt2", "novelty-bonus:k=4"), registry);
+  const SingleRunOutcome one = execute_run(run);
+  const SingleRunOutcome two = execute_run(run);  // the novelty archive starts afresh
+  EXPECT_EQ(hypervolumes(one), hypervolumes(two));
+  EXPECT_EQ(one.result.objectives, two.result.objectives);
+  EXPECT_EQ(one.identity, run_identity(run.config));
+  EXPECT_THAT(run.config.shaping, ::testing::StartsWith("novelty-bonus:k=4,weight=0.1,"));
+}
+
+TEST(SingleRun, ResolveChecksEveryComponentBeforeAnythingRuns) {
+  const ShaperRegistry registry = builtin_shaper_registry();
+  RunConfig config = small_run("zdt1", "entropy-bonus:beta=-1");
+  EXPECT_THAT([&] { resolve_run(config, registry); },
+              testing::ThrowsMessage<InvalidArgument>(HasSubstr("beta = '-1'")));
+  config = small_run("zdt1", "none");
+  config.population = 3;
+  EXPECT_THAT([&] { resolve_run(config, registry); },
+              testing::ThrowsMessage<InvalidArgument>(HasSubstr("population = 3 is invalid")));
+  config = small_run("zdt1", "none");
+  config.mutation_rate = 7;
+  config.mutation = "policy";
+  EXPECT_THAT([&] { resolve_run(config, registry); },
+              testing::ThrowsMessage<InvalidArgument>(HasSubstr("rate = 7")));
+  config = small_run("zdt1", "none");
+  config.evaluations = 1000;
+  config.refine = "bobyqa:members=4294967296,budget=4294967296";
+  EXPECT_THAT([&] { resolve_run(config, registry); },
+              testing::ThrowsMessage<InvalidArgument>(
+                  "refine members x budget = 4294967296 x 4294967296 overflows; expected a "
+                  "product below 2^64"));
+  config = small_run("zdt1", "none");
+  config.scenario = "/nonexistent/scenario.yaml";
+  EXPECT_THAT([&] { resolve_run(config, registry); },
+              testing::ThrowsMessage<InvalidArgument>(
+                  "/nonexistent/scenario.yaml: cannot open file for reading"));
+}
+
+TEST(SingleRun, TheLogIsStreamedAndReadsBack) {
+  const ShaperRegistry registry = builtin_shaper_registry();
+  const ResolvedRun run = resolve_run(small_run("zdt1", "none"), registry);
+  const fs::path dir = fs::temp_directory_path() / "moshape_single_run_streamed";
+  fs::remove_all(dir);
+  std::size_t seen = 0;
+  const SingleRunOutcome outcome =
+      run_into_directory(run, dir.string(), [&](const GenerationStats&) {
+        // While the run goes, the target does not exist yet: only the staging directory does.
+        EXPECT_FALSE(fs::exists(dir));
+        ++seen;
+      });
+  EXPECT_EQ(seen, outcome.generations.size());
+  const std::vector<GenerationStats> back = read_generations((dir / "generations.csv").string());
+  ASSERT_EQ(back.size(), outcome.generations.size());
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    EXPECT_EQ(back[i].generation, outcome.generations[i].generation);
+    EXPECT_EQ(back[i].evaluations, outcome.generations[i].evaluations);
+    EXPECT_EQ(back[i].hypervolume, outcome.generations[i].hypervolume);
+    EXPECT_EQ(back[i].front_size, outcome.generations[i].front_size);
+  }
+  std::ofstream(dir / "bad.csv") << "generation,evaluations,hypervolume,front_size,seconds,"
+                                    "refinement_evaluations,refinement_nonfinite\n0,1,2,x\n";
+  EXPECT_THAT([&] { read_generations((dir / "bad.csv").string()); },
+              testing::ThrowsMessage<ParseError>(HasSubstr(
+                  (dir / "bad.csv").string() + ":2: expected 7 comma-separated numbers")));
+  fs::remove_all(dir);
+}
+
+TEST(SingleRun, ARoverRunDirectoryRepeatsFromAnywhere) {
+  ShaperRegistry registry = builtin_shaper_registry();
+  RunConfig config =
+      RunConfig::rover_defaults(std::string(MOSHAPE_ROVER_SCENARIOS) + "/exp1-wall.yaml");
+  config.generations = 3;
+  config.population = 8;
+  const fs::path root = fs::temp_directory_path() / "moshape_single_run_anywhere";
+  fs::remove_all(root);
+  const SingleRunOutcome first =
+      run_into_directory(resolve_run(config, registry), (root / "a").string());
+  EXPECT_TRUE(fs::exists(root / "a/scenario.yaml"));
+  EXPECT_TRUE(fs::exists(root / "a/trajectories.csv"));
+  fs::rename(root / "a", root / "moved");
+  const RunConfig again = read_run_config((root / "moved/run.yaml").string());
+  EXPECT_EQ(again.scenario, (root / "moved/scenario.yaml").string());
+  const SingleRunOutcome second = execute_run(again, registry);
+  EXPECT_EQ(second.identity, first.identity);
+  EXPECT_EQ(second.result.objectives, first.result.objectives);
+  // The copy records its digest: an edited copy is refused, not silently rerun.
+  std::ofstream(root / "moved/scenario.yaml", std::ios::app) << "\n# edited\n";
+  EXPECT_THAT([&] { read_run_config((root / "moved/run.yaml").string()); },
+              testing::ThrowsMessage<InvalidArgument>(HasSubstr("has changed since the run")));
+  fs::remove_all(root);
+}
+
+TEST(SingleRun, ObjectiveNamesAreQuotedInCsvHeaders) {
+  EXPECT_EQ(csv_field("plain"), "plain");
+  EXPECT_EQ(csv_field("a,b"), "\"a,b\"");
+  EXPECT_EQ(csv_field("say \"hi\""), "\"say \"\"hi\"\"\"");
+  EXPECT_EQ(csv_field("two\nlines"), "\"two\nlines\"");
 }
 
 }  // namespace

@@ -1,9 +1,13 @@
 #pragma once
 // The full configuration of one optimisation run, as `moshape run` and study specs give it.
-// It is a plain validated struct; run.yaml stores it resolved (every default written out), and
-// reading that file back gives the same configuration, so any run can be repeated exactly.
+// It is a plain struct; its settings are described once, in the table run_fields(), which
+// drives reading and writing run.yaml, the command line's flags and a study's overrides, so a
+// new setting is added in one place. run.yaml stores a configuration resolved (every default
+// written out), and reading that file back gives the same configuration, so any run can be
+// repeated exactly.
 
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -54,7 +58,7 @@ struct RunConfig {
   std::string refine;
 
   std::uint64_t seed = 1;
-  std::size_t threads = 1;
+  std::size_t threads = 1;  // evaluation threads, 0 = all; results do not depend on it
 
   // Hypervolume reference point in the problem's own sense; empty = the problem's default.
   std::vector<double> reference_point;
@@ -63,16 +67,66 @@ struct RunConfig {
   // mutation 0.75 / 0.5, no crossover.
   static RunConfig rover_defaults(const std::string& scenario);
 
-  std::string validation_error() const;  // empty when valid; names the field, value and rule
-  void validate() const;                 // throws InvalidArgument(validation_error())
+  // The checks that need no file and no registry (names, ranges, limits); empty when they
+  // pass, else names the field, the value and the rule. resolve_run() (single_run.hpp) checks
+  // everything else by building every component.
+  std::string validation_error() const;
+  void validate() const;  // throws InvalidArgument(validation_error())
 };
 
-// Writes `config` as YAML (every field). `shaping` should already be canonical.
-void write_run_config(std::ostream& out, const RunConfig& config);
+// One setting of RunConfig: how it is named in run.yaml and on the command line, and how it is
+// read from and written as text. Every reader and writer of configurations goes through this
+// table, so they cannot disagree.
+struct RunField {
+  std::string key;   // run.yaml key, e.g. "crossover_probability"
+  std::string flag;  // command-line option without "--", e.g. "crossover-probability"
+  std::string help;  // one line (or a few) for --help
+  // A list: a YAML sequence; on the command line either repeated (plugins) or one text of
+  // numbers separated by blanks or commas (reference point).
+  bool list = false;
+  // Whether the setting changes results. `threads` does not, so it is outside a run's identity.
+  bool identity = true;
+  // The value as text, one item for a scalar: the exact text that `set` reads back.
+  std::function<std::vector<std::string>(const RunConfig&)> get;
+  // Reads `items` (one for a scalar) into the configuration. Throws InvalidArgument worded
+  // "<name> = '<text>' is invalid; expected <rule>", `name` as the caller calls the setting.
+  std::function<void(RunConfig&, const std::vector<std::string>& items, const std::string& name)>
+      set;
+};
 
-// Reads a run.yaml (or any subset of its keys; missing keys keep their defaults). Throws
-// Error naming the file, the key (and line) and what was expected.
+// Every setting, in run.yaml order.
+const std::vector<RunField>& run_fields();
+// The field with run.yaml key `key`, or nullptr.
+const RunField* find_run_field(const std::string& key);
+std::vector<std::string> run_field_keys();
+
+// What run.yaml records besides the settings: who wrote it, and what makes the run itself.
+struct RunRecord {
+  std::string moshape_version;  // empty: a configuration written by hand
+  std::string identity;         // run_identity() of the settings
+  std::string scenario_digest;  // scenario_digest() of the scenario file, when there is one
+};
+
+// Writes `config` as YAML: a header comment, the record's keys (when set) and every setting.
+void write_run_config(std::ostream& out, const RunConfig& config, const RunRecord& record = {});
+
+// Reads a run.yaml. A file that moshape wrote (it has `moshape_version`) must hold every
+// setting, so a truncated file is refused naming the missing keys; a file written by hand
+// (no `moshape_version`) may give any subset, the rest keeping their defaults. Relative
+// `scenario` and `plugins` paths are taken relative to the file's own folder. When the file
+// records a `scenario_digest`, the scenario must still have that content. Throws ParseError
+// ("path:line: ...") naming the key and what was expected, InvalidArgument when the file
+// cannot be opened.
 RunConfig read_run_config(const std::string& path);
+
+// A short stable identity of the settings that change results (every field but `threads`),
+// with the scenario file stood in for by its content: equal for equal runs wherever their files
+// live, different when anything that matters differs. 16 hexadecimal digits.
+std::string run_identity(const RunConfig& config);
+
+// A digest of the content of a file (SHA-1 based, 32 hexadecimal digits). Throws
+// InvalidArgument naming the path when it cannot be read.
+std::string file_digest(const std::string& path);
 
 // The pieces a configuration resolves to.
 Problem make_run_problem(const RunConfig& config);

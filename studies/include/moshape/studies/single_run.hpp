@@ -1,40 +1,102 @@
 #pragma once
-// One run from a RunConfig to its output directory:
+// One run, from a RunConfig to its output directory, in two steps a study runner can call
+// thousands of times:
+//   resolve_run  checks everything by building every component (problem, shaping rule,
+//                algorithm, refinement, limits) and fixes the run's identity; it only reads the
+//                registry, so plug-ins are loaded once, before (load_run_plugins);
+//   execute_run  runs a resolved run; it does not change it, so one ResolvedRun may be executed
+//                again, or from several threads at once, with identical results.
+//
+// A run directory holds:
 //   front.csv        final non-dominated set, raw objectives in the problem's own sense
+//                    (header: member and the objective names, quoted per RFC 4180)
 //   genomes.csv      the decision vectors of the front members
-//   generations.csv  one row per generation: generation,evaluations,hypervolume,front_size,seconds,
-//                    refinement_evaluations,refinement_nonfinite (after-run refinement adds one
-//                    last row, generation = last + 1, with the refined front's statistics)
+//   generations.csv  one row per generation, written as the run goes (a killed run keeps its
+//                    log in the staging directory): generation,evaluations,hypervolume,
+//                    front_size,seconds,refinement_evaluations,refinement_nonfinite (after-run
+//                    refinement adds one last row, generation = last + 1, with the refined
+//                    front's statistics); read_generations() reads it back
 //   trajectories.csv rover runs: every front member's path, member,step,rover,x,y
-//   run.yaml         the resolved configuration, enough to rerun the run
-// Files are written into a staging directory that is renamed into place only when complete,
-// so an interrupted or failed run leaves no half-written output, and an existing run is never
-// overwritten.
+//   scenario.yaml    rover runs: a copy of the scenario file, which run.yaml refers to, so the
+//                    directory repeats from anywhere
+//   run.yaml         the resolved configuration (enough to rerun the run), the moshape version,
+//                    the run's identity and the scenario's digest
+// The files are written into a staging directory (StagedDirectory) that is renamed into place
+// only when complete, so an interrupted or failed run leaves no half-written output, and an
+// existing run is never overwritten.
 
-#include <functional>
+#include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <moshape/algorithms/algorithm.hpp>
+#include <moshape/algorithms/refinement.hpp>
 #include <moshape/studies/run_config.hpp>
 
 namespace moshape {
 
+// A run checked and built: everything execute_run needs, nothing it changes.
+struct ResolvedRun {
+  RunConfig config;             // canonical shaping and refine specs, reference point filled in
+  std::string identity;         // run_identity(config)
+  std::string scenario_text;    // the scenario file's content as read (rover runs)
+  std::string scenario_digest;  // file_digest of it
+  std::shared_ptr<const Problem> problem;  // shared by every execution (evaluation is const)
+  std::vector<std::string> objective_names;
+  std::vector<Sense> senses;
+  std::shared_ptr<const Shaper> shaper;  // the prototype every execution clones
+  std::shared_ptr<const Algorithm> algorithm;
+  std::optional<RefinementSettings> after_run_refinement;  // every = 0: the final front
+  RunLimits limits;  // the algorithm's share of the budget; reference point minimised
+};
+
+// Loads the plug-ins of `config` into `registry` (a path loaded before is harmless), so that
+// resolve_run can find their rules. Call it once per process and configuration set, before any
+// run starts: afterwards the registry is only read.
+void load_run_plugins(const RunConfig& config, ShaperRegistry& registry);
+
+// Checks and builds the run. Throws InvalidArgument (or the scenario reader's ParseError) naming
+// the field, the bad value and the rule; nothing is written.
+ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& registry);
+
+// One extra file of a run directory: its name there and its whole content.
+struct RunFile {
+  std::string name;
+  std::string content;
+};
+
 struct SingleRunOutcome {
   RunConfig resolved;  // canonical shaping spec, reference point filled in
+  std::string identity;
+  std::string scenario_text;  // rover runs: copied into the run directory
+  std::string scenario_digest;
   std::vector<std::string> objective_names;
   std::vector<Sense> senses;
   RunResult result;
   std::vector<GenerationStats> generations;
-  // Rover runs: each front member's positions, (steps + 1) x 2R, keyed by member index.
-  std::vector<std::pair<std::size_t, SampleMatrix>> trajectories;
+  std::vector<RunFile> extra_files;  // written beside the standard ones (trajectories.csv)
 };
 
-// Runs `config`; `progress` (may be empty) sees every generation's statistics as they come.
-// `registry` resolves the shaping spec; config.plugins are loaded into it first.
+// Runs a resolved run; `progress` (may be empty) sees every generation's statistics as they
+// come, on the calling thread.
+SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress = {});
+
+// load_run_plugins + resolve_run + execute_run, for one-off runs.
 SingleRunOutcome execute_run(const RunConfig& config, ShaperRegistry& registry,
                              const Observer& progress = {});
 
-// Writes the outcome into `directory` (which must not exist or be empty).
+// Writes the outcome into `directory` (which must not exist or be empty), all at once.
 void write_run_outputs(const std::string& directory, const SingleRunOutcome& outcome);
+
+// Claims `directory` first (so a bad --out fails before the run), executes the run streaming
+// generations.csv into the staging directory, writes the other files and puts the directory in
+// place. Returns the outcome.
+SingleRunOutcome run_into_directory(const ResolvedRun& run, const std::string& directory,
+                                    const Observer& progress = {});
+
+// Reads a generations.csv back (as run_into_directory and write_run_outputs write it). Throws
+// ParseError naming the file and line of anything else.
+std::vector<GenerationStats> read_generations(const std::string& path);
 
 }  // namespace moshape

@@ -1,0 +1,70 @@
+#pragma once
+// Writing results so that several processes can share a folder and a crash loses nothing
+// finished: a result directory appears complete or not at all, and nothing that exists is ever
+// replaced.
+//
+// StagedDirectory writes into a staging directory of its own (a unique name beside the target,
+// made with mkdtemp, so two writers never touch each other's files), syncs every file and the
+// directory to disk, and renames it into place with renameat2(RENAME_NOREPLACE): exactly one of
+// two writers of the same target wins, and the loser's error says so. OutputFile is the file
+// writer: unbuffered appends (so a killed process keeps every line it wrote), errors naming the
+// file and the system's reason (e.g. "No space left on device"), fsync on close.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace moshape {
+
+class OutputFile {
+ public:
+  // Creates `path` (it must not exist). Throws Error naming the path and the reason.
+  explicit OutputFile(std::filesystem::path path);
+  ~OutputFile();  // closes without syncing when close() was not called (an error path)
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+
+  void write(std::string_view text);  // all of it, or throws Error naming the file
+  void close();                       // fsync + close, or throws Error naming the file
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+};
+
+// Writes `content` as the whole of the new file `path` (synced), or throws naming the file.
+void write_whole_file(const std::filesystem::path& path, std::string_view content);
+
+class StagedDirectory {
+ public:
+  // Claims the staging directory for `target`, which must not exist or be an empty directory;
+  // missing parent directories are created. Throws Error naming `target` as given and what is
+  // wrong with it (a file, not empty, a parent that is a file, no permission, ...).
+  explicit StagedDirectory(std::string target);
+  ~StagedDirectory();  // removes the staging directory unless it was committed
+  StagedDirectory(const StagedDirectory&) = delete;
+  StagedDirectory& operator=(const StagedDirectory&) = delete;
+
+  // Where the files go until commit().
+  const std::filesystem::path& path() const { return staging_; }
+  const std::string& target() const { return target_; }
+
+  // Syncs the staging directory and renames it to the target; throws Error when the target
+  // appeared meanwhile (nothing is replaced) or the rename fails.
+  void commit();
+
+ private:
+  std::string target_;
+  std::filesystem::path staging_;
+  bool committed_ = false;
+};
+
+// Whether `path` exists and holds something (a file, or a directory that is not empty).
+bool holds_anything(const std::filesystem::path& path);
+
+// One CSV field per RFC 4180: quoted (with quotes doubled) when it holds a comma, a quote or a
+// line break, else as it is.
+std::string csv_field(const std::string& text);
+
+}  // namespace moshape

@@ -1,0 +1,169 @@
+#include <moshape/studies/output_files.hpp>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <system_error>
+#include <vector>
+
+#include <moshape/core/errors.hpp>
+
+namespace moshape {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string reason(int error) {
+  return std::strerror(error);
+}
+
+void sync_directory(const fs::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) throw Error(dir.string() + ": cannot open directory to sync: " + reason(errno));
+  const int synced = ::fsync(fd);
+  const int error = errno;
+  ::close(fd);
+  if (synced != 0) throw Error(dir.string() + ": cannot sync directory: " + reason(error));
+}
+
+// The nearest ancestor of `path` that exists (or "" when none does, for a relative path).
+fs::path existing_ancestor(const fs::path& path) {
+  fs::path ancestor = path;
+  std::error_code ignored;
+  while (!ancestor.empty() && !fs::exists(ancestor, ignored))
+    ancestor = ancestor.parent_path();
+  return ancestor;
+}
+
+}  // namespace
+
+OutputFile::OutputFile(fs::path path) : path_(std::move(path)) {
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw Error(path_.string() + ": cannot create file: " + reason(errno));
+}
+
+OutputFile::~OutputFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void OutputFile::write(std::string_view text) {
+  while (!text.empty()) {
+    const ssize_t written = ::write(fd_, text.data(), text.size());
+    if (written < 0) {
+      if (errno == EINTR) continue;
+      throw Error(path_.string() + ": write failed: " + reason(errno));
+    }
+    text.remove_prefix(static_cast<std::size_t>(written));
+  }
+}
+
+void OutputFile::close() {
+  if (fd_ < 0) return;
+  const int fd = fd_;
+  fd_ = -1;
+  if (::fsync(fd) != 0) {
+    const int error = errno;
+    ::close(fd);
+    throw Error(path_.string() + ": write failed: " + reason(error));
+  }
+  if (::close(fd) != 0) throw Error(path_.string() + ": write failed: " + reason(errno));
+}
+
+void write_whole_file(const fs::path& path, std::string_view content) {
+  OutputFile file(path);
+  file.write(content);
+  file.close();
+}
+
+bool holds_anything(const fs::path& path) {
+  std::error_code error;
+  const fs::file_status status = fs::symlink_status(path, error);
+  if (!fs::exists(status)) return false;
+  return !fs::is_directory(status) || !fs::is_empty(path, error);
+}
+
+StagedDirectory::StagedDirectory(std::string target) : target_(std::move(target)) {
+  const std::string who = "output directory '" + target_ + "'";
+  if (target_.empty()) throw Error("output directory '' is empty; expected a path");
+  const fs::path path = fs::path(target_).lexically_normal();
+  std::error_code error;
+  const fs::file_status status = fs::symlink_status(path, error);
+  if (fs::exists(status) && !fs::is_directory(status)) {
+    throw Error(who + " is an existing file; expected a directory that does not exist yet");
+  }
+  if (holds_anything(path)) {
+    throw Error(who +
+                " already exists and is not empty; choose another one (runs are never "
+                "overwritten)");
+  }
+  fs::path parent = path.has_filename() ? path.parent_path() : path.parent_path().parent_path();
+  if (parent.empty()) parent = ".";
+  const fs::path ancestor = existing_ancestor(parent);
+  if (!ancestor.empty() && !fs::is_directory(ancestor, error)) {
+    throw Error(who + " cannot be created: '" + ancestor.string() + "' is a file, not a directory");
+  }
+  fs::create_directories(parent, error);
+  if (error) throw Error(who + " cannot be created: " + error.message());
+  std::string name = (path.has_filename() ? path : path.parent_path()).filename().string();
+  std::string pattern = (parent / ("." + name + ".partial-XXXXXX")).string();
+  std::vector<char> buffer(pattern.begin(), pattern.end());
+  buffer.push_back('\0');
+  if (::mkdtemp(buffer.data()) == nullptr) {
+    throw Error(who + " cannot be created: " + reason(errno));
+  }
+  staging_ = fs::path(buffer.data());
+}
+
+StagedDirectory::~StagedDirectory() {
+  if (committed_) return;
+  std::error_code ignored;
+  fs::remove_all(staging_, ignored);
+}
+
+void StagedDirectory::commit() {
+  const std::string who = "output directory '" + target_ + "'";
+  sync_directory(staging_);
+  const fs::path target = fs::path(target_).lexically_normal();
+  // An empty directory may stand in the way (the caller allowed it): remove it, then rename
+  // without replacing, so whatever appeared in between is kept and reported.
+  std::error_code error;
+  if (fs::is_directory(target, error) && fs::is_empty(target, error)) ::rmdir(target.c_str());
+  int renamed = ::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target.c_str(), RENAME_NOREPLACE);
+  if (renamed != 0 && (errno == EINVAL || errno == ENOSYS)) {
+    // A file system without RENAME_NOREPLACE (some network ones): a plain rename still never
+    // replaces a directory that holds anything.
+    if (fs::exists(target, error)) {
+      errno = EEXIST;
+    } else {
+      renamed = std::rename(staging_.c_str(), target.c_str());
+    }
+  }
+  if (renamed != 0) {
+    const int why = errno;
+    if (why == EEXIST || why == ENOTEMPTY) {
+      throw Error(who +
+                  " was created by someone else while this one was written; nothing "
+                  "was replaced (choose another one)");
+    }
+    throw Error(who + " cannot be put in place: " + reason(why));
+  }
+  committed_ = true;
+  fs::path parent = target.parent_path();
+  sync_directory(parent.empty() ? fs::path(".") : parent);
+}
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
+}  // namespace moshape
