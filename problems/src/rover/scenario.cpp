@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/core/text.hpp>
 #include <moshape/problems/rover/policy.hpp>
 
 namespace moshape::rover {
@@ -22,8 +23,15 @@ bool finite_positive(double v) {
 }
 
 std::string invalid(const std::string& field, const std::string& value, const std::string& rule) {
-  return "scenario: " + field + " = " + value + " is invalid; expected " + rule;
+  return invalid_field("scenario", field, value, rule);
 }
+
+std::string whole_in(std::size_t low, std::size_t high) {
+  return "a whole number in [" + std::to_string(low) + ", " + std::to_string(high) + "]";
+}
+
+static_assert(max_cones <= max_layer_width && max_cones * (max_poi_groups + 1) + 2 + max_cones <
+                                                  std::numeric_limits<std::size_t>::max());
 
 std::string json_string(const std::string& text) {
   std::string out = "\"";
@@ -67,6 +75,9 @@ ObservationMode observation_mode_from_string(const std::string& text) {
 
 std::size_t RoverScenario::input_size(std::size_t rover) const {
   const std::size_t cones = rovers.at(rover).cones;
+  // Counts beyond their bounds (an unvalidated scenario) saturate instead of wrapping.
+  if (cones > max_cones || poi_groups > max_poi_groups)
+    return std::numeric_limits<std::size_t>::max();
   return cones * (poi_groups + 1) + (sensors.own_position ? 2 : 0) +
          (sensors.wall_channels ? cones : 0);
 }
@@ -82,8 +93,10 @@ std::string RoverScenario::validation_error() const {
   if (!finite_positive(width)) return invalid("world.width", number(width), "a finite number > 0");
   if (!finite_positive(height))
     return invalid("world.height", number(height), "a finite number > 0");
-  if (steps < 1) return invalid("episode.steps", std::to_string(steps), "at least 1");
-  if (poi_groups < 1) return invalid("poi_groups", std::to_string(poi_groups), "at least 1");
+  if (steps < 1 || steps > max_episode_steps)
+    return invalid("episode.steps", std::to_string(steps), whole_in(1, max_episode_steps));
+  if (poi_groups < 1 || poi_groups > max_poi_groups)
+    return invalid("poi_groups", std::to_string(poi_groups), whole_in(1, max_poi_groups));
   if (!(wall_settings.backoff > 0.0) || !std::isfinite(wall_settings.backoff)) {
     return invalid("walls.backoff", number(wall_settings.backoff), "a finite number > 0");
   }
@@ -156,8 +169,8 @@ std::string RoverScenario::validation_error() const {
       return invalid(field + ".observation_radius", number(rover.observation_radius),
                      "a finite number > 0");
     }
-    if (rover.cones < 1)
-      return invalid(field + ".cones", std::to_string(rover.cones), "at least 1");
+    if (rover.cones < 1 || rover.cones > max_cones)
+      return invalid(field + ".cones", std::to_string(rover.cones), whole_in(1, max_cones));
     if (input_size(r) > max_layer_width) {
       return invalid(
           field + ".cones", std::to_string(rover.cones),

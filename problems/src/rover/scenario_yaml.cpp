@@ -1,5 +1,6 @@
 // Reading scenarios from YAML: moshape's own format and the paper authors' format.
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <set>
@@ -8,10 +9,15 @@
 #include <yaml-cpp/yaml.h>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/core/text.hpp>
 #include <moshape/problems/rover/scenario.hpp>
 
 namespace moshape::rover {
 namespace {
+
+std::string join_names(std::initializer_list<const char*> names) {
+  return join(std::vector<std::string>(names.begin(), names.end()));
+}
 
 // Error context: which file is read; every message names the key path and the line.
 class Reader {
@@ -41,14 +47,16 @@ class Reader {
                  std::initializer_list<const char*> allowed) const {
     if (!map.IsMap()) fail(map, path, "a mapping");
     for (const auto& entry : map) {
-      const std::string key = entry.first.as<std::string>();
+      if (!entry.first.IsScalar()) {
+        throw ParseError(source_, static_cast<std::size_t>(entry.first.Mark().line + 1),
+                         "a key of '" + (path.empty() ? std::string("(top level)") : path) +
+                             "' is not a plain name; expected one of: " + join_names(allowed));
+      }
+      const std::string key = entry.first.Scalar();
       if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
-        std::string list;
-        for (const char* a : allowed)
-          list += (list.empty() ? "" : ", ") + std::string(a);
         const std::string full = path.empty() ? key : path + "." + key;
         throw ParseError(source_, static_cast<std::size_t>(entry.first.Mark().line + 1),
-                         "key '" + full + "' is unknown; expected one of: " + list);
+                         "key '" + full + "' is unknown; expected one of: " + join_names(allowed));
       }
     }
   }
@@ -66,18 +74,32 @@ class Reader {
     if (!(v > 0.0) || !std::isfinite(v)) fail(node, key, "a finite number > 0");
     return v;
   }
-  std::size_t count(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(node, key, "a whole number >= 0");
+  // A whole number in [low, high]: every count is bounded here, so none can make a run allocate
+  // or loop without end, nor a product of counts wrap.
+  std::size_t count(const YAML::Node& node, const std::string& key, std::size_t low,
+                    std::size_t high) const {
+    const std::string expected =
+        "a whole number in [" + std::to_string(low) + ", " + std::to_string(high) + "]";
+    if (!node.IsScalar()) fail(node, key, expected);
+    std::size_t value = 0;
     try {
       const long long v = node.as<long long>();
-      if (v < 0) fail(node, key, "a whole number >= 0");
-      return static_cast<std::size_t>(v);
+      if (v < 0) fail(node, key, expected);
+      value = static_cast<std::size_t>(v);
     } catch (const YAML::Exception&) {
       // Python writes whole numbers as 100.0 at times: accept integral reals.
-      const double v = real(node, key);
-      if (v < 0.0 || v != std::floor(v) || v > 1e15) fail(node, key, "a whole number >= 0");
-      return static_cast<std::size_t>(v);
+      double v = 0.0;
+      try {
+        v = node.as<double>();
+      } catch (const YAML::Exception&) {
+        fail(node, key, expected);
+      }
+      if (!(v >= 0.0) || v != std::floor(v) || v > static_cast<double>(high))
+        fail(node, key, expected);
+      value = static_cast<std::size_t>(v);
     }
+    if (value < low || value > high) fail(node, key, expected);
+    return value;
   }
   bool boolean(const YAML::Node& node, const std::string& key) const {
     if (!node.IsScalar()) fail(node, key, "true or false");
@@ -95,17 +117,18 @@ class Reader {
     if (!node.IsSequence() || node.size() != 2) fail(node, key, "a point [x, y]");
     return {real(node[0], key + "[0]"), real(node[1], key + "[1]")};
   }
-  std::vector<std::size_t> counts(const YAML::Node& node, const std::string& key) const {
+  std::vector<std::size_t> counts(const YAML::Node& node, const std::string& key,
+                                  std::size_t high) const {
     if (!node.IsSequence()) fail(node, key, "a list of whole numbers");
     std::vector<std::size_t> values;
     for (std::size_t i = 0; i < node.size(); ++i)
-      values.push_back(count(node[i], key + "[" + std::to_string(i) + "]"));
+      values.push_back(count(node[i], key + "[" + std::to_string(i) + "]", 0, high));
     return values;
   }
   std::pair<std::size_t, std::size_t> window(const YAML::Node& node, const std::string& key) const {
     if (!node.IsSequence() || node.size() != 2) fail(node, key, "a window [first, last] of steps");
-    const std::size_t first = count(node[0], key + "[0]");
-    const std::size_t last = count(node[1], key + "[1]");
+    const std::size_t first = count(node[0], key + "[0]", 0, max_whole_number);
+    const std::size_t last = count(node[1], key + "[1]", 0, max_whole_number);
     if (first > last) fail(node, key, "a window [first, last] with first <= last");
     return {first, last};
   }
@@ -169,8 +192,7 @@ void read_sensors(const Reader& in, const YAML::Node& node, RoverScenario& s, bo
   if (node["wall_channels"])
     sensors.wall_channels = in.boolean(node["wall_channels"], "sensors.wall_channels");
   if (node["groups"]) {
-    s.poi_groups = in.count(node["groups"], "sensors.groups");
-    if (s.poi_groups < 1) in.fail(node["groups"], "sensors.groups", "at least 1");
+    s.poi_groups = in.count(node["groups"], "sensors.groups", 1, max_poi_groups);
     groups_given = true;
   }
 }
@@ -205,13 +227,12 @@ void read_pois(const Reader& in, const YAML::Node& node, RoverScenario& s) {
                  {"name", "group", "location", "radius", "coupling", "window", "reward", "repeat"});
     Poi poi;
     poi.name = item["name"] ? in.text(item["name"], key + ".name") : "poi" + std::to_string(p);
-    if (item["group"]) poi.group = in.count(item["group"], key + ".group");
+    if (item["group"]) poi.group = in.count(item["group"], key + ".group", 0, max_poi_groups - 1);
     poi.location = in.point(in.required(item, "location", key + ".location", "a point [x, y]"),
                             key + ".location");
     if (item["radius"]) poi.radius = in.positive(item["radius"], key + ".radius");
     if (item["coupling"]) {
-      poi.coupling = in.count(item["coupling"], key + ".coupling");
-      if (poi.coupling < 1) in.fail(item["coupling"], key + ".coupling", "at least 1");
+      poi.coupling = in.count(item["coupling"], key + ".coupling", 1, max_whole_number);
     }
     if (item["window"])
       std::tie(poi.window_begin, poi.window_end) = in.window(item["window"], key + ".window");
@@ -236,8 +257,7 @@ void read_rovers(const Reader& in, const YAML::Node& node, RoverScenario& s) {
           in.positive(item["observation_radius"], key + ".observation_radius");
     }
     if (item["cones"]) {
-      rover.cones = in.count(item["cones"], key + ".cones");
-      if (rover.cones < 1) in.fail(item["cones"], key + ".cones", "at least 1");
+      rover.cones = in.count(item["cones"], key + ".cones", 1, max_cones);
     }
     s.rovers.push_back(rover);
   }
@@ -265,7 +285,8 @@ void read_objectives(const Reader& in, const YAML::Node& node, RoverScenario& s)
     ObjectiveSpec objective;
     objective.name =
         item["name"] ? in.text(item["name"], key + ".name") : "objective" + std::to_string(o);
-    if (item["groups"]) objective.groups = in.counts(item["groups"], key + ".groups");
+    if (item["groups"])
+      objective.groups = in.counts(item["groups"], key + ".groups", max_poi_groups - 1);
     if (item["pois"]) {
       const YAML::Node pois = item["pois"];
       if (!pois.IsSequence()) in.fail(pois, key + ".pois", "a list of POI names or indices");
@@ -276,7 +297,8 @@ void read_objectives(const Reader& in, const YAML::Node& node, RoverScenario& s)
         if (found != s.pois.end()) {
           objective.pois.push_back(static_cast<std::size_t>(found - s.pois.begin()));
         } else {
-          const std::size_t index = in.count(pois[i], indexed(key + ".pois", i));
+          const std::size_t index =
+              in.count(pois[i], indexed(key + ".pois", i), 0, max_whole_number);
           if (index >= s.pois.size())
             in.fail(pois[i], indexed(key + ".pois", i), "a POI name or index");
           objective.pois.push_back(index);
@@ -304,8 +326,7 @@ RoverScenario read_moshape(const Reader& in, const YAML::Node& root) {
   if (const YAML::Node episode = root["episode"]) {
     in.only_keys(episode, "episode", {"steps"});
     s.steps = in.count(in.required(episode, "steps", "episode.steps", "a whole number >= 1"),
-                       "episode.steps");
-    if (s.steps < 1) in.fail(episode["steps"], "episode.steps", "a whole number >= 1");
+                       "episode.steps", 1, max_episode_steps);
   }
   bool groups_given = false;
   if (root["sensors"]) read_sensors(in, root["sensors"], s, groups_given);
@@ -333,9 +354,9 @@ RoverScenario read_authors(const Reader& in, const YAML::Node& root) {
   const YAML::Node meta = in.required(root, "Meta", "Meta", "a mapping with num_objs");
   const YAML::Node env = in.required(root, "Environment", "Environment", "a mapping");
   const YAML::Node agents = in.required(root, "Agents", "Agents", "a mapping");
-  const std::size_t objectives = in.count(
-      in.required(meta, "num_objs", "Meta.num_objs", "a whole number >= 1"), "Meta.num_objs");
-  if (objectives < 1) in.fail(meta["num_objs"], "Meta.num_objs", "a whole number >= 1");
+  const std::size_t objectives =
+      in.count(in.required(meta, "num_objs", "Meta.num_objs", "a whole number >= 1"),
+               "Meta.num_objs", 1, max_poi_groups);
   s.poi_groups = objectives;
 
   const YAML::Node dims =
@@ -344,7 +365,7 @@ RoverScenario read_authors(const Reader& in, const YAML::Node& root) {
   s.width = wh.x;
   s.height = wh.y;
   s.steps = in.count(in.required(env, "ep_length", "Environment.ep_length", "a whole number >= 1"),
-                     "Environment.ep_length");
+                     "Environment.ep_length", 1, max_episode_steps);
   bool final_only = false;
   if (env["global_reward_mode"]) {
     const std::string mode = in.text(env["global_reward_mode"], "Environment.global_reward_mode");
@@ -373,8 +394,8 @@ RoverScenario read_authors(const Reader& in, const YAML::Node& root) {
     if (!item.IsMap()) in.fail(item, key, "a mapping");
     Poi poi;
     poi.name = "poi" + std::to_string(p);
-    poi.group =
-        in.count(in.required(item, "obj", key + ".obj", "an objective index"), key + ".obj");
+    poi.group = in.count(in.required(item, "obj", key + ".obj", "an objective index"), key + ".obj",
+                         0, max_poi_groups - 1);
     if (poi.group >= objectives)
       in.fail(item["obj"], key + ".obj", "an objective index below Meta.num_objs");
     poi.location = in.point(in.required(item, "location", key + ".location", "a point [x, y]"),
@@ -382,7 +403,7 @@ RoverScenario read_authors(const Reader& in, const YAML::Node& root) {
     poi.radius =
         in.positive(in.required(item, "radius", key + ".radius", "a number > 0"), key + ".radius");
     poi.coupling = in.count(in.required(item, "coupling", key + ".coupling", "a whole number >= 1"),
-                            key + ".coupling");
+                            key + ".coupling", 1, max_whole_number);
     if (item["obs_window"])
       std::tie(poi.window_begin, poi.window_end) =
           in.window(item["obs_window"], key + ".obs_window");
@@ -411,8 +432,10 @@ RoverScenario read_authors(const Reader& in, const YAML::Node& root) {
   const auto positive = [&](const YAML::Node& n, const std::string& k) {
     return in.positive(n, k);
   };
-  const auto whole = [&](const YAML::Node& n, const std::string& k) { return in.count(n, k); };
-  const auto cones = per_rover("num_sensors", whole);
+  const auto cones_of = [&](const YAML::Node& n, const std::string& k) {
+    return in.count(n, k, 1, max_cones);
+  };
+  const auto cones = per_rover("num_sensors", cones_of);
   const auto radii = per_rover("observation_radii", positive);
   const auto steps = per_rover("max_step_sizes", positive);
   for (std::size_t r = 0; r < rovers; ++r) {
@@ -447,7 +470,12 @@ RoverScenario parse_rover_scenario(const std::string& text, const std::string& s
         source, 1, "expected a mapping: a moshape scenario or the Meta/Environment/Agents format");
   RoverScenario scenario;
   const bool authors = root["Meta"] || root["Environment"] || root["Agents"];
-  scenario = authors ? read_authors(in, root) : read_moshape(in, root);
+  try {
+    scenario = authors ? read_authors(in, root) : read_moshape(in, root);
+  } catch (const YAML::Exception& error) {
+    // The readers check each node's kind first; this keeps the error taxonomy if one slips by.
+    throw ParseError(source, static_cast<std::size_t>(error.mark.line + 1), error.msg);
+  }
   scenario.source = source;
   if (authors && scenario.name == "rover") {
     const auto slash = source.find_last_of('/');
@@ -460,7 +488,7 @@ RoverScenario parse_rover_scenario(const std::string& text, const std::string& s
 
 RoverScenario load_rover_scenario(const std::string& path) {
   std::ifstream file(path);
-  if (!file) throw InvalidArgument("cannot open scenario file '" + path + "'");
+  if (!file) throw InvalidArgument(path + ": cannot open file for reading");
   std::stringstream text;
   text << file.rdbuf();
   return parse_rover_scenario(text.str(), path);

@@ -57,6 +57,14 @@ struct SensorSettings {
   bool wall_channels = false;  // append per cone 1 - d/radius of the nearest wall on its bisector
 };
 
+// Bounds of a scenario's counts, enforced by the readers and validate(): every product of counts
+// (a policy's input size) is then far from wrapping, and a crafted file cannot make a run
+// allocate or loop without end.
+inline constexpr std::size_t max_episode_steps = 100000;
+inline constexpr std::size_t max_cones = 256;       // one cone and one group: 256 inputs
+inline constexpr std::size_t max_poi_groups = 255;  // cones * (groups + 1) <= 256 inputs
+inline constexpr std::size_t max_whole_number = 1000000000000000;  // 1e15: windows, couplings
+
 // An objective sums the rewards its POIs pay during steps [first_step, last_step].
 struct ObjectiveSpec {
   std::string name;
