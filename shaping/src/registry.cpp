@@ -3,27 +3,17 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <sstream>
+#include <utility>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/core/spec.hpp>
+#include <moshape/core/text.hpp>
 #include <moshape/shaping/builtin.hpp>
 
 namespace moshape {
 namespace {
-
-std::string join(const std::vector<std::string>& items) {
-  std::string text;
-  for (const std::string& item : items)
-    text += (text.empty() ? "" : ", ") + item;
-  return text;
-}
-
-std::string trim(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t");
-  if (first == std::string::npos) return "";
-  const auto last = text.find_last_not_of(" \t");
-  return text.substr(first, last - first + 1);
-}
 
 bool parse_real(const std::string& text, double& value) {
   const char* first = text.data();
@@ -33,53 +23,69 @@ bool parse_real(const std::string& text, double& value) {
   return error == std::errc() && end == last && std::isfinite(value);
 }
 
-std::string format_bound(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
+// Exactly, digits only (an optional sign): "5", "+5", "-3"; not "5.0", "1e3" or "0x10".
+bool parse_integer(const std::string& text, long long& value) {
+  const char* first = text.data();
+  const char* last = first + text.size();
+  if (first != last && *first == '+') ++first;
+  auto [end, error] = std::from_chars(first, last, value);
+  return first != last && error == std::errc() && end == last;
 }
 
-std::string range_rule(const ParameterSpec& spec, const char* what) {
-  std::string rule = std::string("expected ") + what;
+// An integer parameter's declared range clamped to int's, so every accepted value fits the
+// int that ShaperParameters::integer returns.
+std::pair<long long, long long> integer_range(const ParameterSpec& spec) {
+  constexpr double low = std::numeric_limits<int>::min();
+  constexpr double high = std::numeric_limits<int>::max();
+  const double minimum = std::isnan(spec.minimum) ? low : std::clamp(spec.minimum, low, high);
+  const double maximum = std::isnan(spec.maximum) ? high : std::clamp(spec.maximum, low, high);
+  return {static_cast<long long>(std::ceil(minimum)), static_cast<long long>(std::floor(maximum))};
+}
+
+std::string range_rule(const ParameterSpec& spec) {
+  if (spec.kind == ParameterKind::integer) {
+    const auto [low, high] = integer_range(spec);
+    return "an integer in [" + std::to_string(low) + ", " + std::to_string(high) + "]";
+  }
+  std::string rule = "a number";
   const bool has_min = std::isfinite(spec.minimum);
   const bool has_max = std::isfinite(spec.maximum);
   if (has_min && has_max) {
-    rule += " in [" + format_bound(spec.minimum) + ", " + format_bound(spec.maximum) + "]";
+    rule += " in [" + format_value(spec.minimum) + ", " + format_value(spec.maximum) + "]";
   } else if (has_min) {
-    rule += " >= " + format_bound(spec.minimum);
+    rule += " >= " + format_value(spec.minimum);
   } else if (has_max) {
-    rule += " <= " + format_bound(spec.maximum);
+    rule += " <= " + format_value(spec.maximum);
   }
   return rule;
 }
 
-// Throws unless `value` is acceptable for `spec`; the message names rule, parameter and value.
+std::string rule_who(const std::string& rule) {
+  return "shaping rule '" + rule + "'";
+}
+
+// Throws unless `value` is acceptable for `spec`; the message names rule, parameter, value and
+// the range or choices.
 void check_value(const std::string& rule, const ParameterSpec& spec, const std::string& value) {
-  const std::string where = "shaping rule '" + rule + "': " + spec.name + " = '" + value + "' ";
+  const auto refuse = [&](const std::string& expected) {
+    throw InvalidArgument(invalid_text(rule_who(rule), spec.name, value, expected));
+  };
   switch (spec.kind) {
     case ParameterKind::real: {
       double number = 0.0;
-      if (!parse_real(value, number)) throw InvalidArgument(where + "is not a finite number");
-      if (number < spec.minimum || number > spec.maximum) {
-        throw InvalidArgument(where + "is out of range; " + range_rule(spec, "a number"));
-      }
+      if (!parse_real(value, number) || number < spec.minimum || number > spec.maximum)
+        refuse(range_rule(spec));
       return;
     }
     case ParameterKind::integer: {
-      double number = 0.0;
-      if (!parse_real(value, number) || number != std::floor(number) ||
-          value.find_first_of(".eE") != std::string::npos) {
-        throw InvalidArgument(where + "is not an integer");
-      }
-      if (number < spec.minimum || number > spec.maximum) {
-        throw InvalidArgument(where + "is out of range; " + range_rule(spec, "an integer"));
-      }
+      long long number = 0;
+      const auto [low, high] = integer_range(spec);
+      if (!parse_integer(value, number) || number < low || number > high) refuse(range_rule(spec));
       return;
     }
     case ParameterKind::choice:
-      if (std::find(spec.choices.begin(), spec.choices.end(), value) == spec.choices.end()) {
-        throw InvalidArgument(where + "is not one of: " + join(spec.choices));
-      }
+      if (std::find(spec.choices.begin(), spec.choices.end(), value) == spec.choices.end())
+        refuse("one of: " + join(spec.choices));
       return;
   }
 }
@@ -120,7 +126,7 @@ ShaperParameters::ShaperParameters(std::string rule, std::vector<ParameterSpec> 
 const std::string& ShaperParameters::raw(const std::string& name) const {
   const auto found = values_.find(name);
   if (found == values_.end()) {
-    throw InvalidArgument("shaping rule '" + rule_ + "' has no parameter '" + name + "'");
+    throw InvalidArgument(rule_who(rule_) + " has no parameter '" + name + "'");
   }
   return found->second;
 }
@@ -132,7 +138,17 @@ double ShaperParameters::real(const std::string& name) const {
 }
 
 int ShaperParameters::integer(const std::string& name) const {
-  return static_cast<int>(real(name));
+  const std::string& text = raw(name);
+  long long value = 0;
+  // Checked when parsed; parameters built by hand are checked here.
+  if (!parse_integer(text, value) || value < std::numeric_limits<int>::min() ||
+      value > std::numeric_limits<int>::max()) {
+    throw InvalidArgument(invalid_text(rule_who(rule_), name, text,
+                                       "an integer in [" +
+                                           std::to_string(std::numeric_limits<int>::min()) + ", " +
+                                           std::to_string(std::numeric_limits<int>::max()) + "]"));
+  }
+  return static_cast<int>(value);
 }
 
 const std::string& ShaperParameters::choice(const std::string& name) const {
@@ -178,48 +194,31 @@ const ShapingRule& ShaperRegistry::rule(const std::string& name) const {
 }
 
 ShaperParameters ShaperRegistry::parse(const std::string& spec) const {
-  const auto colon = spec.find(':');
-  const std::string name = trim(spec.substr(0, colon));
-  const ShapingRule& found = rule(name);
+  const ParsedSpec parsed = parse_spec(spec, "shaping spec");
+  const ShapingRule& found = rule(parsed.name);
   std::map<std::string, std::string> values;
   for (const ParameterSpec& parameter : found.parameters)
     values[parameter.name] = parameter.default_value;
-  if (colon != std::string::npos) {
-    std::vector<std::string> given;
-    std::stringstream list(spec.substr(colon + 1));
-    std::string item;
-    while (std::getline(list, item, ',')) {
-      const auto equals = item.find('=');
-      const std::string key = trim(item.substr(0, equals));
-      if (equals == std::string::npos || key.empty()) {
-        throw InvalidArgument("shaping spec '" + spec + "': '" + item +
-                              "' is not of the form key=value");
-      }
-      const auto parameter = std::find_if(found.parameters.begin(), found.parameters.end(),
-                                          [&](const ParameterSpec& p) { return p.name == key; });
-      if (parameter == found.parameters.end()) {
-        std::vector<std::string> known;
-        for (const ParameterSpec& p : found.parameters)
-          known.push_back(p.name);
-        throw InvalidArgument("shaping rule '" + name + "' has no parameter '" + key + "'; " +
-                              (known.empty() ? std::string("it takes no parameters")
-                                             : "its parameters: " + join(known)));
-      }
-      if (std::find(given.begin(), given.end(), key) != given.end()) {
-        throw InvalidArgument("shaping spec '" + spec + "' gives '" + key + "' twice");
-      }
-      given.push_back(key);
-      const std::string value = trim(item.substr(equals + 1));
-      check_value(name, *parameter, value);
-      values[key] = value;
+  for (const auto& [key, value] : parsed.parameters) {
+    const auto parameter = std::find_if(found.parameters.begin(), found.parameters.end(),
+                                        [&](const ParameterSpec& p) { return p.name == key; });
+    if (parameter == found.parameters.end()) {
+      std::vector<std::string> known;
+      for (const ParameterSpec& p : found.parameters)
+        known.push_back(p.name);
+      throw InvalidArgument(rule_who(parsed.name) + " has no parameter '" + key + "'; " +
+                            (known.empty() ? std::string("it takes no parameters")
+                                           : "its parameters: " + join(known)));
     }
+    check_value(parsed.name, *parameter, value);
+    values[key] = value;
   }
-  return ShaperParameters(name, found.parameters, std::move(values));
+  return ShaperParameters(parsed.name, found.parameters, std::move(values));
 }
 
 std::unique_ptr<Shaper> ShaperRegistry::make(const std::string& spec) const {
   const ShaperParameters parameters = parse(spec);
-  return rule(trim(spec.substr(0, spec.find(':')))).make(parameters);
+  return rule(parameters.rule_name()).make(parameters);
 }
 
 std::string ShaperRegistry::describe() const {

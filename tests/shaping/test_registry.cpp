@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <moshape/core/errors.hpp>
 #include <moshape/shaping/conformance.hpp>
 
@@ -48,19 +50,67 @@ TEST(ShaperRegistry, UnknownParameterListsTheRulesParameters) {
 
 TEST(ShaperRegistry, BadValuesNameParameterValueAndRule) {
   const ShaperRegistry registry = builtin_shaper_registry();
-  EXPECT_THAT([&] { registry.make("entropy-bonus:beta=-1"); },
+  const auto message = [&](const std::string& spec) {
+    try {
+      registry.make(spec);
+    } catch (const InvalidArgument& error) {
+      return std::string(error.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("entropy-bonus:beta=-1"),
+            "shaping rule 'entropy-bonus': beta = '-1' is invalid; expected a number >= 0");
+  EXPECT_EQ(message("entropy-bonus:beta=fast"),
+            "shaping rule 'entropy-bonus': beta = 'fast' is invalid; expected a number >= 0");
+  EXPECT_EQ(message("entropy-bonus:k=2.5"),
+            "shaping rule 'entropy-bonus': k = '2.5' is invalid; expected an integer in [1, "
+            "2147483647]");
+  EXPECT_EQ(message("entropy-bonus:k=0"),
+            "shaping rule 'entropy-bonus': k = '0' is invalid; expected an integer in [1, "
+            "2147483647]");
+  EXPECT_EQ(message("entropy-bonus:estimator=fast"),
+            "shaping rule 'entropy-bonus': estimator = 'fast' is invalid; expected one of: "
+            "proxy, kl");
+  EXPECT_EQ(message("entropy-bonus:beta"),
+            "shaping spec 'entropy-bonus:beta': 'beta' is not of the form key=value");
+  EXPECT_EQ(message("entropy-bonus:beta=1,beta=2"),
+            "shaping spec 'entropy-bonus:beta=1,beta=2' gives 'beta' twice");
+  EXPECT_EQ(message("entropy-bonus: beta=1 , beta =2"),
+            "shaping spec 'entropy-bonus: beta=1 , beta =2' gives 'beta' twice");
+}
+
+// Integers are read exactly and must fit an int: archive=3000000000 was converted from a double
+// with static_cast<int>, which is undefined behaviour.
+TEST(ShaperRegistry, IntegerParametersFitAnIntAndAreReadExactly) {
+  const ShaperRegistry registry = builtin_shaper_registry();
+  EXPECT_THAT([&] { registry.make("novelty-bonus:archive=3000000000"); },
               ThrowsMessage<InvalidArgument>(
-                  HasSubstr("beta = '-1' is out of range; expected a number >= 0")));
-  EXPECT_THAT([&] { registry.make("entropy-bonus:k=2.5"); },
-              ThrowsMessage<InvalidArgument>(HasSubstr("k = '2.5' is not an integer")));
-  EXPECT_THAT([&] { registry.make("entropy-bonus:k=0"); },
-              ThrowsMessage<InvalidArgument>(HasSubstr("expected an integer >= 1")));
-  EXPECT_THAT([&] { registry.make("entropy-bonus:estimator=fast"); },
-              ThrowsMessage<InvalidArgument>(HasSubstr("is not one of: proxy, kl")));
-  EXPECT_THAT([&] { registry.make("entropy-bonus:beta"); },
-              ThrowsMessage<InvalidArgument>(HasSubstr("'beta' is not of the form key=value")));
-  EXPECT_THAT([&] { registry.make("entropy-bonus:beta=1,beta=2"); },
-              ThrowsMessage<InvalidArgument>(HasSubstr("gives 'beta' twice")));
+                  "shaping rule 'novelty-bonus': archive = '3000000000' is invalid; expected an "
+                  "integer in [0, 2147483647]"));
+  for (const char* text : {"1e3", "5.0", "0x10", "", "+", "9223372036854775808", " 5x"}) {
+    EXPECT_THROW(registry.make(std::string("novelty-bonus:archive=") + text), InvalidArgument)
+        << text;
+  }
+  EXPECT_EQ(registry.parse("novelty-bonus:archive=2147483647").integer("archive"), 2147483647);
+  EXPECT_EQ(registry.parse("novelty-bonus:archive=+12").integer("archive"), 12);
+  // 2^53 + 1 is not a double: read through one it became 2^53 and passed a range check.
+  ShaperRegistry wide;
+  wide.add({"wide",
+            "an integer without bounds",
+            {integer_parameter("n", "0", "any int")},
+            [](const ShaperParameters&) { return builtin_shaper_registry().make("none"); }});
+  EXPECT_EQ(wide.parse("wide:n=-2147483648").integer("n"), std::numeric_limits<int>::min());
+  EXPECT_THAT([&] { wide.parse("wide:n=9007199254740993"); },
+              ThrowsMessage<InvalidArgument>(
+                  "shaping rule 'wide': n = '9007199254740993' is invalid; expected an integer "
+                  "in [-2147483648, 2147483647]"));
+  // Parameters built by hand are checked when read.
+  const ShaperParameters by_hand("wide", {integer_parameter("n", "0", "any int")},
+                                 {{"n", "3000000000"}});
+  EXPECT_THAT([&] { by_hand.integer("n"); },
+              ThrowsMessage<InvalidArgument>(
+                  "shaping rule 'wide': n = '3000000000' is invalid; expected an integer in "
+                  "[-2147483648, 2147483647]"));
 }
 
 TEST(ShaperRegistry, AddingATakenOrMalformedNameIsRefused) {

@@ -17,6 +17,8 @@ namespace moshape {
 enum class ParameterKind { real, integer, choice };
 
 // One typed parameter of a rule. Ranges are inclusive; `choices` applies to choice parameters.
+// An integer parameter's range is clamped to int's (the type ShaperParameters::integer returns),
+// and its values are read exactly as digits ("5", not "5.0" or "1e3").
 struct ParameterSpec {
   std::string name;
   ParameterKind kind = ParameterKind::real;
@@ -46,6 +48,7 @@ class ShaperParameters {
   double real(const std::string& name) const;
   int integer(const std::string& name) const;
   const std::string& choice(const std::string& name) const;
+  const std::string& rule_name() const { return rule_; }
 
   // "rule:p1=v1,p2=v2" with every parameter in declaration order: parsing it gives the same
   // parameters even if defaults change later, so run records stay exact.
@@ -74,7 +77,8 @@ class ShaperRegistry {
   // Adds a rule. Throws InvalidArgument when the name is taken, empty, or contains ':' ',' '='.
   void add(ShapingRule rule);
 
-  // Parses "name" or "name:key=value,key=value" and builds the shaper. Throws InvalidArgument
+  // Parses "name" or "name:key=value,key=value" (the grammar of core's parse_spec: blanks
+  // trimmed, a key given twice refused) and builds the shaper. Throws InvalidArgument
   // listing the known rules (unknown name) or the rule's parameters (unknown parameter), or
   // naming the parameter, the bad value and the rule it breaks.
   std::unique_ptr<Shaper> make(const std::string& spec) const;
