@@ -1,24 +1,12 @@
 #pragma once
-// Text helpers for validation messages (private to moshape_algorithms).
+// The message helpers live in core (<moshape/core/text.hpp>); these names keep the algorithms'
+// detail:: spelling working.
 
-#include <sstream>
-#include <string>
+#include <moshape/core/text.hpp>
 
 namespace moshape::detail {
 
-// Shortest readable form: 0.9, 20, 1e-05, nan.
-template <class T>
-std::string format_value(const T& value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
-// "<who>: <field> = <value> is invalid; expected <rule>"
-template <class T>
-std::string invalid_field(const std::string& who, const std::string& field, const T& value,
-                          const std::string& rule) {
-  return who + ": " + field + " = " + format_value(value) + " is invalid; expected " + rule;
-}
+using moshape::format_value;
+using moshape::invalid_field;
 
 }  // namespace moshape::detail

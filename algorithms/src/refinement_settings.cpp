@@ -6,13 +6,13 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
-#include <string_view>
 #include <system_error>
 
 #include <moshape/algorithms/refinement.hpp>
 #include <moshape/core/errors.hpp>
+#include <moshape/core/spec.hpp>
+#include <moshape/core/text.hpp>
 
-#include "messages.hpp"
 #include "refinement_detail.hpp"
 
 namespace moshape {
@@ -48,26 +48,11 @@ bool usable_alone(const std::string& nlopt_name) {
   return local && nlopt_name.find("AUGLAG") == std::string::npos;
 }
 
-std::string join(const std::vector<std::string>& names) {
-  std::string text;
-  for (const std::string& name : names)
-    text += (text.empty() ? "" : ", ") + name;
-  return text;
-}
-
-// Shortest text that reads back to the same double.
-std::string format_double(double value) {
-  char buffer[64];
-  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return error == std::errc() ? std::string(buffer, end) : detail::format_value(value);
-}
-
 std::size_t parse_count(const std::string& key, const std::string& text) {
   std::size_t value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
-    throw InvalidArgument(std::string(who) + ": " + key + " = '" + text +
-                          "' is invalid; expected a non-negative integer");
+    throw InvalidArgument(invalid_text(who, key, text, "a non-negative integer"));
   }
   return value;
 }
@@ -76,8 +61,7 @@ double parse_real(const std::string& key, const std::string& text) {
   double value = 0.0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
-    throw InvalidArgument(std::string(who) + ": " + key + " = '" + text +
-                          "' is invalid; expected a number");
+    throw InvalidArgument(invalid_text(who, key, text, "a number"));
   }
   return value;
 }
@@ -114,8 +98,7 @@ std::string to_string(RefinementObjectives objectives) {
 RefinementObjectives refinement_objectives_from_string(const std::string& text) {
   if (text == "raw") return RefinementObjectives::raw;
   if (text == "shaped") return RefinementObjectives::shaped;
-  throw InvalidArgument(std::string(who) + ": objectives = '" + text +
-                        "' is invalid; expected one of: raw, shaped");
+  throw InvalidArgument(invalid_text(who, "objectives", text, "one of: raw, shaped"));
 }
 
 std::vector<std::string> refinement_algorithm_names() {
@@ -138,13 +121,13 @@ std::string RefinementSettings::validation_error() const {
     return std::string(who) + ": algorithm = '" + algorithm +
            "' is unknown; expected one of: " + join(refinement_algorithm_names());
   }
-  if (members < 1) return detail::invalid_field(who, "members", members, "a number >= 1");
-  if (budget < 1) return detail::invalid_field(who, "budget", budget, "a number >= 1");
+  if (members < 1) return invalid_field(who, "members", members, "a number >= 1");
+  if (budget < 1) return invalid_field(who, "budget", budget, "a number >= 1");
   if (!std::isfinite(rho) || rho < 0.0) {
-    return detail::invalid_field(who, "rho", rho, "a finite number >= 0");
+    return invalid_field(who, "rho", rho, "a finite number >= 0");
   }
   if (!(step > 0.0 && step <= 0.5)) {
-    return detail::invalid_field(who, "step", step, "a number in (0, 0.5]");
+    return invalid_field(who, "step", step, "a number in (0, 0.5]");
   }
   return {};
 }
@@ -157,32 +140,18 @@ std::string RefinementSettings::to_spec() const {
   const auto resolved = detail::resolve_refinement_algorithm(algorithm);
   const std::string name = resolved ? detail::canonical_algorithm_name(*resolved) : algorithm;
   return name + ":every=" + std::to_string(every) + ",members=" + std::to_string(members) +
-         ",budget=" + std::to_string(budget) + ",rho=" + format_double(rho) +
-         ",step=" + format_double(step) + ",objectives=" + to_string(objectives);
+         ",budget=" + std::to_string(budget) + ",rho=" + shortest_text(rho) +
+         ",step=" + shortest_text(step) + ",objectives=" + to_string(objectives);
 }
 
 RefinementSettings parse_refinement_spec(const std::string& spec) {
+  const ParsedSpec parsed = parse_spec(spec, "refinement spec");
   RefinementSettings settings;
-  const std::size_t colon = spec.find(':');
-  settings.algorithm = spec.substr(0, colon);
+  settings.algorithm = parsed.name;
   const auto resolved = detail::resolve_refinement_algorithm(settings.algorithm);
   if (!resolved) settings.validate();  // throws, listing the algorithms
   settings.algorithm = detail::canonical_algorithm_name(*resolved);
-  if (colon == std::string::npos) return settings;
-
-  std::string_view rest(spec);
-  rest.remove_prefix(colon + 1);
-  while (!rest.empty()) {
-    const std::size_t comma = rest.find(',');
-    const std::string item(rest.substr(0, comma));
-    rest.remove_prefix(comma == std::string_view::npos ? rest.size() : comma + 1);
-    const std::size_t equals = item.find('=');
-    if (equals == std::string::npos) {
-      throw InvalidArgument(std::string(who) + ": '" + item + "' in '" + spec +
-                            "' is invalid; expected key=value");
-    }
-    const std::string key = item.substr(0, equals);
-    const std::string value = item.substr(equals + 1);
+  for (const auto& [key, value] : parsed.parameters) {
     if (key == "every") {
       settings.every = parse_count(key, value);
     } else if (key == "members") {

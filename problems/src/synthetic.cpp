@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/core/text.hpp>
 #include <moshape/problems/dtlz.hpp>
 #include <moshape/problems/zdt.hpp>
 
@@ -16,14 +17,6 @@ constexpr ZdtFunction zdt_functions[] = {ZdtFunction::zdt1, ZdtFunction::zdt2, Z
 std::string lower_case(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
-std::string joined_names() {
-  std::string text;
-  for (const std::string& name : synthetic_problem_names()) {
-    text += (text.empty() ? "" : ", ") + name;
-  }
   return text;
 }
 
@@ -43,8 +36,8 @@ Problem make_synthetic_problem(const std::string& name, const SyntheticOptions& 
   for (const ZdtFunction function : zdt_functions) {
     if (key != to_string(function)) continue;
     if (options.objectives != 0 && options.objectives != 2) {
-      throw InvalidArgument(key + ": objectives = " + std::to_string(options.objectives) +
-                            " is invalid; ZDT problems have exactly 2 objectives");
+      throw InvalidArgument(invalid_field(key, "objectives", options.objectives,
+                                          "2 (ZDT problems have exactly 2 objectives)"));
     }
     return ZdtProblem(function, options.variables);
   }
@@ -53,7 +46,7 @@ Problem make_synthetic_problem(const std::string& name, const SyntheticOptions& 
     return DtlzProblem(number, options.objectives == 0 ? 3 : options.objectives, options.variables);
   }
   throw InvalidArgument("unknown synthetic problem '" + name +
-                        "'; known problems: " + joined_names());
+                        "'; known problems: " + join(synthetic_problem_names()));
 }
 
 bool is_synthetic(const Problem& problem) {

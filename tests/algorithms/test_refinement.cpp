@@ -25,6 +25,7 @@ using ::testing::HasSubstr;
 using testing_support::identical;
 using testing_support::IdentityShaper;
 using testing_support::ObserverLog;
+using testing_support::PoisonedShaper;
 
 // ZDT1 that counts its evaluations, records whether any left the bounds, and can be told to
 // throw or return NaN at a given (1-based) evaluation. Copies share the record.
@@ -143,6 +144,27 @@ TEST(RefinementSpec, ErrorsListWhatExists) {
   EXPECT_THAT([] { parse_refinement_spec("cobyla:members=x"); },
               ::testing::ThrowsMessage<InvalidArgument>(
                   HasSubstr("members = 'x' is invalid; expected a non-negative integer")));
+}
+
+// The grammar of shaping specs (core's parse_spec): blanks trimmed, a key given twice refused.
+TEST(RefinementSpec, SpecsTrimBlanksAndRefuseRepeatedKeys) {
+  const RefinementSettings trimmed = parse_refinement_spec(" bobyqa : every = 5 , budget=40 ");
+  EXPECT_EQ(trimmed.to_spec(),
+            "bobyqa:every=5,members=10,budget=40,rho=0.001,step=0.005,objectives=raw");
+  EXPECT_EQ(parse_refinement_spec("sbplx:objectives= shaped").objectives,
+            RefinementObjectives::shaped);
+  EXPECT_THAT([] { parse_refinement_spec("bobyqa:budget=10,budget=20"); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  "refinement spec 'bobyqa:budget=10,budget=20' gives 'budget' twice"));
+  EXPECT_THAT([] { parse_refinement_spec("bobyqa:every=5, every=6"); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  "refinement spec 'bobyqa:every=5, every=6' gives 'every' twice"));
+  EXPECT_THAT([] { parse_refinement_spec("bobyqa:every"); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  "refinement spec 'bobyqa:every': 'every' is not of the form key=value"));
+  EXPECT_THAT([] { parse_refinement_spec("bobyqa:members="); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  "refinement: members = '' is invalid; expected a non-negative integer"));
 }
 
 TEST(RefinementSpec, ValidationNamesFieldValueAndRule) {
@@ -369,6 +391,33 @@ TEST(Refinement, ShapedObjectivesAreShapedAsTheMembersReplacement) {
   EXPECT_TRUE(identical(on_shaped, on_raw));
   // One shaping of the population, then one per candidate.
   EXPECT_EQ(*calls, 1 + on_shaped.refinement.evaluations);
+}
+
+TEST(Refinement, NonFiniteShapedObjectivesOfThePopulationAreRefused) {
+  // Refining a final front scalarises the population's shaped objectives (generation 50 of the
+  // run); an infinite one would give NaN crowding distances.
+  const Problem problem = ZdtProblem(ZdtFunction::zdt1, 6);
+  const RunResult before = short_zdt1_run(problem);
+  RefinementSettings shaped = quick();
+  shaped.objectives = RefinementObjectives::shaped;
+  const PoisonedShaper shaper(50, 3, 1, std::numeric_limits<double>::infinity());
+  EXPECT_THAT([&] { refine_result(problem, before, shaped, 3, &shaper); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  "refinement: shaper 'poisoned': generation 50, individual 3, selection "
+                  "objective 1 = inf; expected finite values"));
+  // In a memetic run the round's population is checked the same way.
+  Nsga2Settings memetic{.population = 10};
+  memetic.refinement = shaped;
+  memetic.refinement->every = 2;
+  EXPECT_THAT(
+      [&] {
+        Nsga2(memetic).run(problem,
+                           PoisonedShaper(2, 0, 0, -std::numeric_limits<double>::infinity()),
+                           zdt_limits(3), 1);
+      },
+      ::testing::ThrowsMessage<InvalidArgument>(
+          "refinement: shaper 'poisoned': generation 2, individual 0, selection objective 0 = "
+          "-inf; expected finite values"));
 }
 
 }  // namespace

@@ -59,7 +59,8 @@ TEST(Synthetic, ZdtWithOtherThanTwoObjectivesIsAnError) {
     FAIL();
   } catch (const InvalidArgument& error) {
     EXPECT_STREQ(error.what(),
-                 "zdt2: objectives = 3 is invalid; ZDT problems have exactly 2 objectives");
+                 "zdt2: objectives = 3 is invalid; expected 2 (ZDT problems have "
+                 "exactly 2 objectives)");
   }
 }
 
