@@ -4,9 +4,12 @@ project(moshape VERSION 0.1.0 LANGUAGES CXX)
 option(MOSHAPE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MOSHAPE_BUILD_BENCHMARKS "Build the Google Benchmark binaries (and their smoke tests)" ON)
 option(MOSHAPE_BUILD_DOCS "Build and test the documentation examples and downstream project" ON)
-option(MOSHAPE_WITH_MPI "Build MPI support for studies" OFF)
+set(MOSHAPE_WITH_MPI AUTO CACHE STRING "MPI support for studies: ON, OFF, or AUTO (on when found)")
 option(MOSHAPE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(MOSHAPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Shared libraries, so a run-time shaping plug-in links the very moshape (and Eigen code) the
+# host runs instead of carrying its own copy.
+option(MOSHAPE_SHARED_LIBS "Build the moshape libraries as shared libraries" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,6 +24,11 @@ include(MoshapeTargets)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
+# Libraries whose add_library() names no type follow BUILD_SHARED_LIBS. Installed programs find
+# the installed libraries relative to themselves (the build tree uses CMake's build RPATH).
+set(BUILD_SHARED_LIBS ${MOSHAPE_SHARED_LIBS})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
@@ -33,6 +41,7 @@ endif()
 add_subdirectory(core)
 add_subdirectory(shaping)
 add_subdirectory(problems)
+moshape_library_properties(moshape_rover)  # defined in problems/rover without the helper
 add_subdirectory(algorithms)
 add_subdirectory(studies)
 add_subdirectory(cli)

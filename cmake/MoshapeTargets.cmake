@@ -11,9 +11,27 @@ function(moshape_set_warnings target)
   endif()
 endfunction()
 
-# moshape_add_library(<name> SOURCE_DIR <dir> INCLUDE_DIR <dir>): the static library
-# moshape_<name> from every .cpp in SOURCE_DIR, aliased and exported as moshape::<name>, with the
-# project's warnings, C++20, and its public headers (INCLUDE_DIR) installed.
+# moshape_library_properties(<target>): what every moshape library shares. As a shared library
+# (MOSHAPE_SHARED_LIBS) it gets a SONAME from the project version (major.minor, since every
+# minor version may change the ABI while the major one is 0) and finds its sibling libraries
+# next to itself once installed; GCC is told that its exported functions are not interposed,
+# so calls inside the library are still inlined and bound directly, as in a static build.
+function(moshape_library_properties target)
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "SHARED_LIBRARY")
+    set_target_properties(${target} PROPERTIES
+      VERSION ${PROJECT_VERSION}
+      SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+      INSTALL_RPATH "$ORIGIN")
+    target_compile_options(${target} PRIVATE
+      $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
+  endif()
+endfunction()
+
+# moshape_add_library(<name> SOURCE_DIR <dir> INCLUDE_DIR <dir>): the library moshape_<name>
+# (shared when MOSHAPE_SHARED_LIBS, else static) from every .cpp in SOURCE_DIR, aliased and
+# exported as moshape::<name>, with the project's warnings, C++20, and its public headers
+# (INCLUDE_DIR) installed.
 function(moshape_add_library name)
   cmake_parse_arguments(ARG "" "SOURCE_DIR;INCLUDE_DIR" "" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${ARG_SOURCE_DIR}/*.cpp)
@@ -21,6 +39,7 @@ function(moshape_add_library name)
   add_library(${target} ${sources})
   add_library(moshape::${name} ALIAS ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME ${target})
+  moshape_library_properties(${target})
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${ARG_INCLUDE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -33,15 +33,27 @@ moshape_add_tests(algorithms LIBS moshape::algorithms moshape::problems)
 moshape_add_tests(studies LIBS moshape::studies)
 moshape_add_tests(cli LIBS moshape_cli_lib)
 
-# Plug-ins the plugin test loads: one compatible, one recording a foreign ABI version.
-add_library(test_plugin_rules MODULE shaping/plugins/example_rules.cpp)
-target_link_libraries(test_plugin_rules PRIVATE moshape::shaping)
-add_library(test_plugin_foreign_abi MODULE shaping/plugins/example_rules.cpp)
-target_link_libraries(test_plugin_foreign_abi PRIVATE moshape::shaping)
-target_compile_definitions(test_plugin_foreign_abi PRIVATE MOSHAPE_PLUGIN_BUILT_ABI=999999)
+# Plug-ins the plugin test loads: one compatible; one recording a foreign moshape ABI version;
+# one built with another Eigen alignment (EIGEN_MAX_ALIGN_BYTES=0 is Eigen's EIGEN_DONT_ALIGN);
+# one with the struct layout of moshape 0.1.0; two whose second rule cannot be added.
+function(moshape_add_test_plugin name source)
+  add_library(${name} MODULE shaping/plugins/${source})
+  target_link_libraries(${name} PRIVATE moshape::shaping)
+  target_compile_definitions(${name} PRIVATE ${ARGN})
+  moshape_set_warnings(${name})
+endfunction()
+moshape_add_test_plugin(test_plugin_rules example_rules.cpp)
+moshape_add_test_plugin(test_plugin_foreign_abi example_rules.cpp MOSHAPE_PLUGIN_BUILT_ABI=999999)
+moshape_add_test_plugin(test_plugin_unaligned example_rules.cpp EIGEN_MAX_ALIGN_BYTES=0)
+moshape_add_test_plugin(test_plugin_old_layout old_layout.cpp)
+moshape_add_test_plugin(test_plugin_invalid_second failing_rules.cpp)
+moshape_add_test_plugin(test_plugin_clashing_second failing_rules.cpp MOSHAPE_TEST_CLASHING_RULE)
 if(TARGET test_plugin)
-  add_dependencies(test_plugin test_plugin_rules test_plugin_foreign_abi)
-  target_compile_definitions(test_plugin PRIVATE
-    MOSHAPE_TEST_PLUGIN="$<TARGET_FILE:test_plugin_rules>"
-    MOSHAPE_TEST_FOREIGN_PLUGIN="$<TARGET_FILE:test_plugin_foreign_abi>")
+  set(plugins rules foreign_abi unaligned old_layout invalid_second clashing_second)
+  foreach(plugin ${plugins})
+    add_dependencies(test_plugin test_plugin_${plugin})
+    string(TOUPPER ${plugin} upper)
+    target_compile_definitions(test_plugin PRIVATE
+      MOSHAPE_TEST_PLUGIN_${upper}="$<TARGET_FILE:test_plugin_${plugin}>")
+  endforeach()
 endif()
