@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <iomanip>
+#include <limits>
 #include <ostream>
 
 #include <moshape/core/entropy.hpp>
@@ -16,22 +17,21 @@ namespace moshape::cli {
 namespace {
 
 NeighbourSearch search_from_string(const std::string& text) {
-  if (text == "auto") return NeighbourSearch::automatic;
   if (text == "brute-force") return NeighbourSearch::brute_force;
   if (text == "kd-tree") return NeighbourSearch::kd_tree;
-  throw Error("--search: '" + text + "' is not one of: auto, brute-force, kd-tree");
+  return NeighbourSearch::automatic;
 }
 
 }  // namespace
 
 int run_entropy(const std::vector<std::string>& args, Streams streams) {
   po::options_description options("options");
-  options.add_options()("k,k", po::value<int>()->default_value(5),
+  options.add_options()("k,k", po::value<std::string>()->default_value("5"),
                         "neighbour rank: distance to the k-th nearest "
                         "other sample")(
       "estimator", po::value<std::string>()->default_value("proxy"),
       "proxy: mean log k-th distance (the paper's); kl: Kozachenko-Leonenko")(
-      "floor", po::value<double>()->default_value(1e-12),
+      "floor", po::value<std::string>()->default_value("1e-12"),
       "added to each k-th distance before the log, so duplicates stay finite")(
       "search", po::value<std::string>()->default_value("auto"),
       "neighbour search: auto, brute-force or kd-tree")(
@@ -47,12 +47,20 @@ int run_entropy(const std::vector<std::string>& args, Streams streams) {
     return 0;
   }
   const po::variables_map& values = parsed.values;
+  // Every option is checked here, in the command line's terms (the library's own messages start
+  // "entropy: ", which the command's prefix would double).
   EntropySettings settings;
-  settings.k = values["k"].as<int>();
-  settings.estimator = entropy_estimator_from_string(values["estimator"].as<std::string>());
-  settings.floor = values["floor"].as<double>();
-  settings.search = search_from_string(values["search"].as<std::string>());
-  if (const std::string why = settings.validation_error(); !why.empty()) throw Error(why);
+  settings.k = static_cast<int>(integer_value(values, "k", 1, std::numeric_limits<int>::max()));
+  settings.estimator =
+      entropy_estimator_from_string(choice_value(values, "estimator", {"proxy", "kl"}));
+  settings.floor = number_value(values, "floor");
+  if (settings.floor < 0.0) {
+    throw InvalidArgument(
+        invalid_option("floor", values["floor"].as<std::string>(), "a finite number >= 0"));
+  }
+  settings.search =
+      search_from_string(choice_value(values, "search", {"auto", "brute-force", "kd-tree"}));
+  settings.validate();
 
   const std::vector<InputSets> inputs = read_inputs(input_files(values, "input"), streams);
   std::chrono::duration<double> seconds{0};

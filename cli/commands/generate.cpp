@@ -23,13 +23,11 @@ ObjectiveMatrix sample_set(const std::string& kind, Eigen::Index n, Eigen::Index
       for (Eigen::Index j = 0; j < m; ++j)
         points(i, j) = standard_normal(engine);
     }
-  } else if (kind == "uniform") {
+  } else {
     for (Eigen::Index i = 0; i < n; ++i) {
       for (Eigen::Index j = 0; j < m; ++j)
         points(i, j) = uniform01(engine);
     }
-  } else {
-    throw Error("--kind: '" + kind + "' is not one of: sphere, gaussian, uniform");
   }
   return points;
 }
@@ -42,9 +40,9 @@ int run_generate(const std::vector<std::string>& args, Streams streams) {
       "kind", po::value<std::string>()->default_value("sphere"),
       "sphere: |N(0,1)| vectors x mapped to 1 - x/||x|| (mutually non-dominated, the\n"
       "hypervolume benchmark input); gaussian: N(0,1) samples; uniform: U[0,1) samples")(
-      "points,n", po::value<long>()->default_value(1000), "points per set")(
-      "dimension,m", po::value<long>()->default_value(3), "values per point")(
-      "sets", po::value<long>()->default_value(1), "number of sets")(
+      "points,n", po::value<std::string>()->default_value("1000"), "points per set")(
+      "dimension,m", po::value<std::string>()->default_value("3"), "values per point")(
+      "sets", po::value<std::string>()->default_value("1"), "number of sets")(
       "seed", po::value<std::string>()->default_value("1"), "random seed")(
       "input", po::value<std::vector<std::string>>(), "(no positional arguments)");
   const ParsedOptions parsed = parse_options(args, options, "input");
@@ -57,16 +55,14 @@ int run_generate(const std::vector<std::string>& args, Streams streams) {
   }
   const po::variables_map& values = parsed.values;
   if (values.count("input")) throw Error("generate takes no positional arguments");
-  const long n = values["points"].as<long>();
-  const long m = values["dimension"].as<long>();
-  const long sets = values["sets"].as<long>();
-  if (n < 1) throw Error("--points = " + std::to_string(n) + " is invalid; expected >= 1");
-  if (m < 1) throw Error("--dimension = " + std::to_string(m) + " is invalid; expected >= 1");
-  if (sets < 1) throw Error("--sets = " + std::to_string(sets) + " is invalid; expected >= 1");
+  const std::string& kind = choice_value(values, "kind", {"sphere", "gaussian", "uniform"});
+  const auto n = static_cast<Eigen::Index>(integer_value(values, "points", 1));
+  const auto m = static_cast<Eigen::Index>(integer_value(values, "dimension", 1));
+  const long long sets = integer_value(values, "sets", 1);
   Engine engine = make_engine(unsigned_value(values, "seed"));
   std::vector<ObjectiveMatrix> output;
-  for (long s = 0; s < sets; ++s)
-    output.push_back(sample_set(values["kind"].as<std::string>(), n, m, engine));
+  for (long long s = 0; s < sets; ++s)
+    output.push_back(sample_set(kind, n, m, engine));
   write_point_sets(streams.out, output);
   return 0;
 }

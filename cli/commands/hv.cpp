@@ -7,6 +7,7 @@
 
 #include <moshape/core/errors.hpp>
 #include <moshape/core/hypervolume.hpp>
+#include <moshape/core/text.hpp>
 
 #include "inputs.hpp"
 #include "options.hpp"
@@ -21,18 +22,19 @@ constexpr HypervolumeAlgorithm all_algorithms[] = {
     HypervolumeAlgorithm::sweep_3d,  HypervolumeAlgorithm::hv4d,
     HypervolumeAlgorithm::wfg,       HypervolumeAlgorithm::brute_force};
 
-std::string algorithm_names() {
-  std::string names;
+std::vector<std::string> algorithm_names() {
+  std::vector<std::string> names;
   for (auto algorithm : all_algorithms)
-    names += (names.empty() ? "" : ", ") + to_string(algorithm);
+    names.push_back(to_string(algorithm));
   return names;
 }
 
-HypervolumeAlgorithm algorithm_from_string(const std::string& text) {
+HypervolumeAlgorithm algorithm_option(const po::variables_map& values) {
+  const std::string& text = choice_value(values, "algorithm", algorithm_names());
   for (auto algorithm : all_algorithms) {
     if (to_string(algorithm) == text) return algorithm;
   }
-  throw Error("--algorithm: '" + text + "' is not one of: " + algorithm_names());
+  return HypervolumeAlgorithm::automatic;  // not reached: choice_value checked the name
 }
 
 void check_dimension(const PointSet& set, const std::string& source, const Vector& reference) {
@@ -55,10 +57,11 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
                                                   "print each point's exclusive contribution (one "
                                                   "line per point) instead of one value per set")(
       "algorithm", po::value<std::string>()->default_value("automatic"),
-      ("one of: " + algorithm_names()).c_str())("time", po::bool_switch(),
-                                                "print 'seconds: <s>' to stderr: computation only, "
-                                                "parsing excluded")(
-      "input", po::value<std::vector<std::string>>(), "point-set files ('-' = stdin)");
+      ("one of: " + join(algorithm_names())).c_str())(
+      "time", po::bool_switch(),
+      "print 'seconds: <s>' to stderr: computation only, "
+      "parsing excluded")("input", po::value<std::vector<std::string>>(),
+                          "point-set files ('-' = stdin)");
   const ParsedOptions parsed = parse_options(args, options, "input");
   if (parsed.help) {
     print_help(streams.out, "moshape hv -r \"R1 R2 ...\" [--maximise] [--time] [FILE...]",
@@ -75,8 +78,7 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
   Vector reference = parse_point(values["reference"].as<std::string>(), "--reference");
   const bool maximise = values["maximise"].as<bool>();
   const bool contributions = values["contributions"].as<bool>();
-  const HypervolumeAlgorithm algorithm =
-      algorithm_from_string(values["algorithm"].as<std::string>());
+  const HypervolumeAlgorithm algorithm = algorithm_option(values);
   if (maximise) reference = -reference;
 
   // Parse (and check) everything before computing anything, so a bad file prints nothing.

@@ -14,7 +14,7 @@ std::vector<InputSets> read_inputs(const std::vector<std::string>& files, Stream
       continue;
     }
     std::ifstream in(file);
-    if (!in) throw Error(file + ": cannot open file for reading");
+    if (!in) throw InvalidArgument(file + ": cannot open file for reading");
     inputs.push_back({file, read_point_sets(in, file)});
   }
   return inputs;

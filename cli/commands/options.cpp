@@ -1,6 +1,8 @@
 #include "options.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <limits>
 #include <ostream>
 
@@ -52,6 +54,40 @@ std::uint64_t unsigned_value(const po::variables_map& values, const std::string&
         "an integer in [0, " + std::to_string(std::numeric_limits<std::uint64_t>::max()) + "]"));
   }
   return value;
+}
+
+long long integer_value(const po::variables_map& values, const std::string& name, long long minimum,
+                        long long maximum) {
+  const std::string& text = values[name].as<std::string>();
+  long long value = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (text.empty() || error != std::errc() || stop != end || value < minimum || value > maximum) {
+    const std::string rule =
+        maximum == std::numeric_limits<long long>::max()
+            ? "an integer >= " + std::to_string(minimum)
+            : "an integer in [" + std::to_string(minimum) + ", " + std::to_string(maximum) + "]";
+    throw InvalidArgument(invalid_option(name, text, rule));
+  }
+  return value;
+}
+
+double number_value(const po::variables_map& values, const std::string& name) {
+  const std::string& text = values[name].as<std::string>();
+  double value = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (text.empty() || error != std::errc() || stop != end || !std::isfinite(value))
+    throw InvalidArgument(invalid_option(name, text, "a finite number"));
+  return value;
+}
+
+const std::string& choice_value(const po::variables_map& values, const std::string& name,
+                                const std::vector<std::string>& choices) {
+  const std::string& text = values[name].as<std::string>();
+  if (std::find(choices.begin(), choices.end(), text) == choices.end())
+    throw InvalidArgument(invalid_option(name, text, "one of: " + join(choices)));
+  return text;
 }
 
 std::vector<std::string> input_files(const po::variables_map& values,

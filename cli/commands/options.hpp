@@ -4,6 +4,7 @@
 #include <boost/program_options.hpp>
 #include <cstdint>
 #include <iosfwd>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,19 @@ std::string invalid_option(const std::string& option, const std::string& text,
 // 2^64 - 3. Throws an Error naming the option, the value and what was expected.
 std::uint64_t unsigned_value(const boost::program_options::variables_map& values,
                              const std::string& name);
+
+// Option `name`, declared as po::value<std::string>(), as an integer in [minimum, maximum],
+// read exactly (no "1e3", no "5.0"). Throws InvalidArgument in the form of invalid_option.
+long long integer_value(const boost::program_options::variables_map& values,
+                        const std::string& name, long long minimum,
+                        long long maximum = std::numeric_limits<long long>::max());
+
+// Option `name` (a string option) as a finite number.
+double number_value(const boost::program_options::variables_map& values, const std::string& name);
+
+// Option `name` (a string option) when it is one of `choices`.
+const std::string& choice_value(const boost::program_options::variables_map& values,
+                                const std::string& name, const std::vector<std::string>& choices);
 
 // The input files of a command: the positional list, or "-" (stdin) when it is empty.
 std::vector<std::string> input_files(const boost::program_options::variables_map& values,

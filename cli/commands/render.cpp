@@ -5,8 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <ostream>
 
 #include <moshape/core/errors.hpp>
@@ -45,12 +47,74 @@ int run_process(std::vector<std::string> args) {
     argv.push_back(arg.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
-  if (posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) {
-    throw Error("cannot start " + args[0]);
+  if (const int error = posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ);
+      error != 0) {
+    throw Error("cannot start " + args[0] + ": " + std::strerror(error));
   }
   int status = 0;
-  waitpid(pid, &status, 0);
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw Error("cannot wait for " + args[0] + ": " + std::strerror(errno));
+  }
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+}
+
+// A file of `text` made by mkstemps in the temporary directory (a fresh name no other user can
+// have placed there), removed when this goes out of scope, on every path.
+class TemporaryFile {
+ public:
+  TemporaryFile(const std::string& prefix, const std::string& suffix, const std::string& text) {
+    std::string name = (fs::temp_directory_path() / (prefix + "XXXXXX" + suffix)).string();
+    const int fd = mkstemps(name.data(), static_cast<int>(suffix.size()));
+    if (fd < 0) throw Error(name + ": cannot create temporary file: " + std::strerror(errno));
+    path_ = name;
+    std::size_t written = 0;
+    while (written < text.size()) {
+      const ssize_t n = write(fd, text.data() + written, text.size() - written);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        const std::string reason = std::strerror(errno);
+        close(fd);
+        remove();
+        throw Error(name + ": cannot write temporary file: " + reason);
+      }
+      written += static_cast<std::size_t>(n);
+    }
+    if (close(fd) != 0) {
+      const std::string reason = std::strerror(errno);
+      remove();
+      throw Error(name + ": cannot write temporary file: " + reason);
+    }
+  }
+  ~TemporaryFile() { remove(); }
+  TemporaryFile(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(const TemporaryFile&) = delete;
+
+  const std::string& path() const { return path_; }
+
+ private:
+  void remove() {
+    if (!path_.empty()) ::unlink(path_.c_str());
+    path_.clear();
+  }
+
+  std::string path_;
+};
+
+// "0,3,7": front member indices for --members.
+bool member_list(const std::string& text) {
+  if (text.empty()) return false;
+  bool digit_before = false;
+  for (const char c : text) {
+    if (c == ',') {
+      if (!digit_before) return false;
+      digit_before = false;
+    } else if (c >= '0' && c <= '9') {
+      digit_before = true;
+    } else {
+      return false;
+    }
+  }
+  return digit_before;
 }
 
 }  // namespace
@@ -78,16 +142,24 @@ int run_render(const std::vector<std::string>& args, Streams streams) {
   const rover::RoverScenario scenario =
       rover::load_rover_scenario(values["scenario"].as<std::string>());
   std::vector<std::string> command = {python(), render_script().string()};
-  const fs::path geometry =
-      fs::temp_directory_path() / ("moshape-geometry-" + std::to_string(getpid()) + ".json");
-  std::ofstream(geometry) << rover::scenario_geometry_json(scenario);
-  command.push_back(geometry.string());
+  if (values.count("run")) {
+    const std::string run = values["run"].as<std::string>();
+    const fs::path trajectories = fs::path(run) / "trajectories.csv";
+    if (!fs::exists(trajectories)) {
+      throw InvalidArgument(invalid_option(
+          "run", run,
+          "the directory of a rover run (" + trajectories.string() + " does not exist)"));
+    }
+  }
+  if (values.count("members") && !member_list(values["members"].as<std::string>())) {
+    throw InvalidArgument(invalid_option("members", values["members"].as<std::string>(),
+                                         "comma-separated front member indices, e.g. 0,3,7"));
+  }
+  const TemporaryFile geometry("moshape-geometry-", ".json",
+                               rover::scenario_geometry_json(scenario));
+  command.push_back(geometry.path());
   if (values.count("run")) {
     const fs::path trajectories = fs::path(values["run"].as<std::string>()) / "trajectories.csv";
-    if (!fs::exists(trajectories)) {
-      fs::remove(geometry);
-      throw Error("--run: " + trajectories.string() + " does not exist (is it a rover run?)");
-    }
     command.insert(command.end(), {"--trajectories", trajectories.string()});
   }
   if (values.count("members"))
@@ -96,7 +168,6 @@ int run_render(const std::vector<std::string>& args, Streams streams) {
     command.insert(command.end(), {"--title", values["title"].as<std::string>()});
   command.insert(command.end(), {"--out", values["out"].as<std::string>()});
   const int status = run_process(command);
-  fs::remove(geometry);
   if (status != 0)
     throw Error("render-rover.py failed (exit status " + std::to_string(status) + ")");
   streams.out << "wrote " << values["out"].as<std::string>() << '\n';

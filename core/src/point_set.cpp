@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/core/text.hpp>
 
 namespace moshape {
 namespace {
@@ -100,7 +101,7 @@ std::vector<PointSet> read_point_sets(std::istream& in, const std::string& sourc
 std::vector<PointSet> read_point_sets_file(const std::string& path) {
   if (path == "-") return read_point_sets(std::cin, "<stdin>");
   std::ifstream file(path);
-  if (!file) throw Error(path + ": cannot open file for reading");
+  if (!file) throw InvalidArgument(path + ": cannot open file for reading");
   return read_point_sets(file, path);
 }
 
@@ -119,6 +120,7 @@ void write_point_sets(std::ostream& out, const std::vector<ObjectiveMatrix>& set
 }
 
 Vector parse_point(const std::string& text, const std::string& option) {
+  const std::string point_rule = "numbers separated by blanks or commas";
   std::string spaced = text;
   for (char& c : spaced) {
     if (c == ',') c = ' ';
@@ -129,11 +131,12 @@ Vector parse_point(const std::string& text, const std::string& option) {
   while (in >> token) {
     double value = 0.0;
     if (!parse_number(token, value)) {
-      throw InvalidArgument(option + ": '" + token + "' is not a number (in '" + text + "')");
+      throw InvalidArgument(
+          invalid_text("", option, text, point_rule + " ('" + token + "' is not a number)"));
     }
     values.push_back(value);
   }
-  if (values.empty()) throw InvalidArgument(option + ": expected numbers, got '" + text + "'");
+  if (values.empty()) throw InvalidArgument(invalid_text("", option, text, point_rule));
   return Eigen::Map<Vector>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 

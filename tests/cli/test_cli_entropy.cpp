@@ -35,17 +35,26 @@ TEST(CliEntropy, KlEstimatorDiffersFromProxy) {
   EXPECT_NE(proxy.out, kl.out);
 }
 
+// One form for every option, the text as typed, and the command's prefix once (the library's
+// "entropy: " prefix made "moshape entropy: entropy: k = 0 ...").
 TEST(CliEntropy, BadSettingsAreErrorsNamingTheField) {
   const auto k = run({"entropy", "-k", "0"}, "0\n");
   EXPECT_EQ(k.status, 1);
-  EXPECT_THAT(k.err, HasSubstr("k = 0"));
+  EXPECT_EQ(k.err,
+            "moshape entropy: --k = '0' is invalid; expected an integer in [1, 2147483647]\n");
+  EXPECT_THAT(run({"entropy", "-k", "2.5"}, "0\n").err,
+              HasSubstr("--k = '2.5' is invalid; expected an integer in [1, 2147483647]"));
   const auto estimator = run({"entropy", "--estimator", "fast"}, "0\n");
   EXPECT_EQ(estimator.status, 1);
-  EXPECT_THAT(estimator.err, HasSubstr("fast"));
-  EXPECT_THAT(estimator.err, HasSubstr("proxy"));
-  const auto search = run({"entropy", "--search", "octree"}, "0\n");
-  EXPECT_THAT(search.err,
-              HasSubstr("--search: 'octree' is not one of: auto, brute-force, kd-tree"));
+  EXPECT_EQ(estimator.err,
+            "moshape entropy: --estimator = 'fast' is invalid; expected one of: proxy, kl\n");
+  EXPECT_EQ(run({"entropy", "--search", "octree"}, "0\n").err,
+            "moshape entropy: --search = 'octree' is invalid; expected one of: auto, "
+            "brute-force, kd-tree\n");
+  EXPECT_EQ(run({"entropy", "--floor", "-1"}, "0\n").err,
+            "moshape entropy: --floor = '-1' is invalid; expected a finite number >= 0\n");
+  EXPECT_EQ(run({"entropy", "--floor", "inf"}, "0\n").err,
+            "moshape entropy: --floor = 'inf' is invalid; expected a finite number\n");
 }
 
 TEST(CliEntropy, NonNumberNamesLine) {

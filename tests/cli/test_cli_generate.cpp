@@ -26,13 +26,18 @@ TEST(CliGenerate, SphereSetsAreMutuallyNonDominatedAndReproducible) {
 }
 
 TEST(CliGenerate, BadArgumentsAreErrors) {
-  EXPECT_THAT(run({"generate", "-n", "0"}).err,
-              ::testing::HasSubstr("--points = 0 is invalid; expected >= 1"));
-  EXPECT_THAT(run({"generate", "--seed", "-1"}).err,
-              ::testing::HasSubstr(
-                  "--seed = '-1' is invalid; expected an integer in [0, 18446744073709551615]"));
-  EXPECT_THAT(run({"generate", "--kind", "torus"}).err,
-              ::testing::HasSubstr("'torus' is not one of: sphere, gaussian, uniform"));
+  EXPECT_EQ(run({"generate", "-n", "0"}).err,
+            "moshape generate: --points = '0' is invalid; expected an integer >= 1\n");
+  EXPECT_EQ(run({"generate", "-m", "two"}).err,
+            "moshape generate: --dimension = 'two' is invalid; expected an integer >= 1\n");
+  EXPECT_EQ(run({"generate", "--sets", "-1"}).err,
+            "moshape generate: --sets = '-1' is invalid; expected an integer >= 1\n");
+  EXPECT_EQ(run({"generate", "--seed", "-1"}).err,
+            "moshape generate: --seed = '-1' is invalid; expected an integer in [0, "
+            "18446744073709551615]\n");
+  EXPECT_EQ(run({"generate", "--kind", "torus"}).err,
+            "moshape generate: --kind = 'torus' is invalid; expected one of: sphere, gaussian, "
+            "uniform\n");
 }
 
 }  // namespace

@@ -90,7 +90,9 @@ TEST(CliHv, MissingFileIsAnError) {
 }
 
 TEST(CliHv, BadReferenceAndUnknownOptionAreErrors) {
-  EXPECT_THAT(run({"hv", "-r", "1 x"}, "").err, HasSubstr("--reference: 'x' is not a number"));
+  EXPECT_EQ(run({"hv", "-r", "1 x"}, "").err,
+            "moshape hv: --reference = '1 x' is invalid; expected numbers separated by blanks or "
+            "commas ('x' is not a number)\n");
   const auto unknown = run({"hv", "-r", "1", "--maximize-all"}, "");
   EXPECT_EQ(unknown.status, 1);
   EXPECT_THAT(unknown.err, HasSubstr("--maximize-all"));
@@ -132,8 +134,9 @@ TEST(CliHvAlgorithm, EveryAlgorithmGivesTheSameValueAndUnknownOnesAreListed) {
     ASSERT_EQ(result.status, 0) << result.err;
     EXPECT_NEAR(std::stod(result.out), expected, 1e-15) << algorithm;
   }
-  EXPECT_THAT(testing::run({"hv", "-r", "1 1 1", "--algorithm", "qhv"}, front).err,
-              ::testing::HasSubstr("--algorithm: 'qhv' is not one of: automatic, sweep_2d"));
+  EXPECT_THAT(
+      testing::run({"hv", "-r", "1 1 1", "--algorithm", "qhv"}, front).err,
+      ::testing::HasSubstr("--algorithm = 'qhv' is invalid; expected one of: automatic, sweep_2d"));
 }
 
 }  // namespace

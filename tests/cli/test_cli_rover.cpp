@@ -2,9 +2,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "cli/cli_test_support.hpp"
 
@@ -105,8 +109,43 @@ TEST_F(CliRover, RenderDrawsTheScenarioAndARunsPaths) {
   char magic[4] = {};
   png.read(magic, 4);
   EXPECT_EQ(std::string(magic + 1, 3), "PNG");
-  EXPECT_THAT(run({"render", "--scenario", exp1, "--run", dir_.string(), "--out", "x.png"}).err,
-              HasSubstr("trajectories.csv does not exist"));
+  EXPECT_EQ(run({"render", "--scenario", exp1, "--run", dir_.string(), "--out", "x.png"}).err,
+            "moshape render: --run = '" + dir_.string() +
+                "' is invalid; expected the directory of a rover run (" +
+                (dir_ / "trajectories.csv").string() + " does not exist)\n");
+  EXPECT_EQ(run({"render", "--scenario", exp1, "--members", "1,x", "--out", "x.png"}).err,
+            "moshape render: --members = '1,x' is invalid; expected comma-separated front member "
+            "indices, e.g. 0,3,7\n");
+}
+
+// The geometry file gets a fresh name (mkstemps) and is removed on every path: a link planted at
+// the name it used to have (moshape-geometry-<pid>.json) is neither followed nor removed.
+TEST_F(CliRover, RenderWritesAFreshTemporaryFileAndRemovesIt) {
+  const fs::path tmp = dir_ / "tmp";
+  fs::create_directories(tmp);
+  const fs::path victim = dir_ / "victim.txt";
+  std::ofstream(victim) << "keep";
+  const fs::path planted = tmp / ("moshape-geometry-" + std::to_string(getpid()) + ".json");
+  fs::create_symlink(victim, planted);
+  const char* old_tmpdir = std::getenv("TMPDIR");
+  const std::string saved = old_tmpdir ? old_tmpdir : "";
+  setenv("TMPDIR", tmp.c_str(), 1);
+  const auto drawn = run({"render", "--scenario", exp1, "--out", (dir_ / "map.png").string()});
+  const auto failed =
+      run({"render", "--scenario", exp1, "--out", (dir_ / "no-such-dir" / "map.png").string()});
+  if (old_tmpdir) {
+    setenv("TMPDIR", saved.c_str(), 1);
+  } else {
+    unsetenv("TMPDIR");
+  }
+  EXPECT_EQ(drawn.status, 0) << drawn.err;
+  EXPECT_EQ(failed.status, 1);
+  EXPECT_THAT(failed.err, HasSubstr("render-rover.py failed"));
+  EXPECT_EQ(slurp(victim), "keep");
+  std::vector<fs::path> left;
+  for (const auto& entry : fs::directory_iterator(tmp))
+    left.push_back(entry.path());
+  EXPECT_EQ(left, std::vector<fs::path>{planted});
 }
 
 }  // namespace

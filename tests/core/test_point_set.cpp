@@ -80,16 +80,19 @@ TEST(PointSet, ParsePointAcceptsSpacesAndCommas) {
 }
 
 TEST(PointSet, ParsePointErrorsNameTheOption) {
-  EXPECT_THAT(
-      [] { parse_point("1 a", "--reference"); },
-      testing::ThrowsMessage<InvalidArgument>(HasSubstr("--reference: 'a' is not a number")));
+  EXPECT_THAT([] { parse_point("1 a", "--reference"); },
+              testing::ThrowsMessage<InvalidArgument>(
+                  "--reference = '1 a' is invalid; expected numbers separated by blanks or commas "
+                  "('a' is not a number)"));
   EXPECT_THAT([] { parse_point("  ", "--reference"); },
-              testing::ThrowsMessage<InvalidArgument>(HasSubstr("--reference: expected numbers")));
+              testing::ThrowsMessage<InvalidArgument>(
+                  "--reference = '  ' is invalid; expected numbers separated by blanks or commas"));
 }
 
 TEST(PointSet, MissingFileIsAnErrorNamingIt) {
   EXPECT_THAT([] { read_point_sets_file("/nonexistent/front.txt"); },
-              testing::ThrowsMessage<Error>(HasSubstr("/nonexistent/front.txt: cannot open")));
+              testing::ThrowsMessage<InvalidArgument>(
+                  "/nonexistent/front.txt: cannot open file for reading"));
 }
 
 }  // namespace

@@ -26,7 +26,9 @@ std::vector<PointSet> read_point_sets_file(const std::string& path);
 // Writes sets in the same format with 17 significant digits, sets separated by a blank line.
 void write_point_sets(std::ostream& out, const std::vector<ObjectiveMatrix>& sets);
 
-// Parses a reference point like "1.1 1.1 1.1" (spaces or commas). `option` names the flag.
+// Parses a reference point like "1.1 1.1 1.1" (spaces or commas). `option` names the flag:
+// errors read "--reference = '1 a' is invalid; expected numbers separated by blanks or commas
+// ('a' is not a number)".
 Vector parse_point(const std::string& text, const std::string& option);
 
 }  // namespace moshape
