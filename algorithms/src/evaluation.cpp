@@ -1,24 +1,18 @@
 #include <moshape/algorithms/evaluation.hpp>
 
-#include <tbb/blocked_range.h>
-#include <tbb/info.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 
 namespace moshape {
 
-struct PopulationEvaluator::Arena {
-  explicit Arena(std::size_t threads) : arena(static_cast<int>(threads)) {}
-  tbb::task_arena arena;
-};
-
 PopulationEvaluator::PopulationEvaluator(const Problem& problem, std::size_t threads)
-    : problem_(problem), threads_(threads) {
-  if (threads_ == 0) threads_ = static_cast<std::size_t>(tbb::info::default_concurrency());
-  if (!problem.thread_safe()) threads_ = 1;
-  if (threads_ > 1) arena_ = std::make_unique<Arena>(threads_);
+    : PopulationEvaluator(problem, threads == 1 || !problem.thread_safe()
+                                       ? nullptr
+                                       : std::make_shared<const Executor>(threads)) {}
+
+PopulationEvaluator::PopulationEvaluator(const Problem& problem,
+                                         std::shared_ptr<const Executor> executor)
+    : problem_(problem), executor_(std::move(executor)) {
+  if (!problem.thread_safe() || (executor_ && executor_->threads() == 1)) executor_.reset();
 }
 
 PopulationEvaluator::~PopulationEvaluator() = default;
@@ -35,14 +29,8 @@ EvaluatedPopulation PopulationEvaluator::evaluate(const std::vector<Vector>& gen
     std::vector<Evaluation> part = problem_.evaluate_batch({genomes.data() + begin, count});
     std::move(part.begin(), part.end(), results.begin() + static_cast<std::ptrdiff_t>(begin));
   };
-  if (arena_) {
-    arena_->arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1),
-                        [&](const tbb::blocked_range<std::size_t>& range) {
-                          for (std::size_t b = range.begin(); b != range.end(); ++b)
-                            evaluate_block(b);
-                        });
-    });
+  if (executor_) {
+    executor_->for_each(blocks, evaluate_block);
   } else {
     for (std::size_t b = 0; b < blocks; ++b)
       evaluate_block(b);

@@ -132,11 +132,12 @@ std::vector<std::size_t> nsga2_survivors(const ObjectiveMatrix& points, std::siz
   return survivors;
 }
 
-RunResult Nsga2::run(const Problem& problem, Shaper& shaper, const RunLimits& limits,
+RunResult Nsga2::run(const Problem& problem, const Shaper& prototype, const RunLimits& limits,
                      std::uint64_t seed, const Observer& observer) const {
   const std::size_t size = settings_.population;
   detail::check_run_arguments("nsga2", problem, limits, size);
-  detail::RunContext context(problem, shaper, limits, seed, observer, settings_.threads);
+  detail::RunContext context(problem, prototype, limits, seed, observer, settings_.threads,
+                             settings_.executor);
 
   detail::Population population = context.initial_population(size);
   CrowdedRanking ranking = crowded_ranking(context.shape(population, 0));

@@ -16,6 +16,7 @@
 #include <moshape/core/random.hpp>
 
 #include "refinement_detail.hpp"
+#include "run_support.hpp"
 
 namespace moshape {
 namespace {
@@ -326,6 +327,11 @@ RefinementRound refine_members(const RefinementSettings& settings,
       shaped ? shape_with(*request.shaper, request.raw, request.behaviours,
                           request.problem.senses(), request.generation, request.progress)
              : request.raw;
+  // Crowding distances and sorts of the population's objectives need finite values.
+  if (shaped) {
+    detail::check_finite_selection("refinement: shaper '" + request.shaper->spec() + "'",
+                                   round.objectives, request.generation);
+  }
   if (size == 0) return round;
   const FrontExtent extent = front_extent(round.objectives);
   std::size_t remaining = request.max_evaluations.value_or(std::numeric_limits<std::size_t>::max());

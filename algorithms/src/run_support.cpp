@@ -9,6 +9,7 @@
 #include <moshape/core/errors.hpp>
 #include <moshape/core/hypervolume.hpp>
 #include <moshape/core/pareto.hpp>
+#include <moshape/core/text.hpp>
 
 namespace moshape::detail {
 
@@ -124,13 +125,37 @@ std::string refinement_description(const std::optional<RefinementSettings>& sett
   return settings ? ";refine=" + settings->to_spec() : std::string();
 }
 
-RunContext::RunContext(const Problem& problem, Shaper& shaper, const RunLimits& limits,
-                       std::uint64_t seed, const Observer& observer, std::size_t threads)
+namespace {
+
+PopulationEvaluator make_evaluator(const Problem& problem, std::size_t threads,
+                                   std::shared_ptr<const Executor> executor) {
+  if (executor) return PopulationEvaluator(problem, std::move(executor));
+  return PopulationEvaluator(problem, threads);
+}
+
+}  // namespace
+
+void check_finite_selection(const std::string& who, const ObjectiveMatrix& shaped,
+                            std::size_t generation) {
+  if (shaped.allFinite()) return;
+  for (Eigen::Index i = 0; i < shaped.rows(); ++i) {
+    for (Eigen::Index j = 0; j < shaped.cols(); ++j) {
+      if (std::isfinite(shaped(i, j))) continue;
+      throw InvalidArgument(who + ": generation " + std::to_string(generation) + ", individual " +
+                            std::to_string(i) + ", selection objective " + std::to_string(j) +
+                            " = " + format_value(shaped(i, j)) + "; expected finite values");
+    }
+  }
+}
+
+RunContext::RunContext(const Problem& problem, const Shaper& prototype, const RunLimits& limits,
+                       std::uint64_t seed, const Observer& observer, std::size_t threads,
+                       std::shared_ptr<const Executor> executor)
     : problem_(problem),
-      shaper_(shaper),
+      shaper_(prototype.clone()),
       limits_(limits),
       observer_(observer),
-      evaluator_(problem, threads),
+      evaluator_(make_evaluator(problem, threads, std::move(executor))),
       engine_(make_engine(seed, 0)),
       seed_(seed),
       start_(std::chrono::steady_clock::now()) {}
@@ -171,18 +196,18 @@ double RunContext::progress(std::size_t generation) const {
 ObjectiveMatrix RunContext::shape(const Population& population, std::size_t generation) {
   const PopulationView view{population.raw, population.behaviours, problem_.senses(), generation,
                             progress(generation)};
-  ObjectiveMatrix shaped = shaper_.shape(view);
-  const std::string who = "shaper '" + shaper_.spec() + "': ";
+  ObjectiveMatrix shaped = shaper_->shape(view);
+  const std::string who = "shaper '" + shaper_->spec() + "'";
   if (shaped.rows() != population.raw.rows()) {
-    throw InvalidArgument(who + "returned " + std::to_string(shaped.rows()) + " rows for " +
+    throw InvalidArgument(who + ": returned " + std::to_string(shaped.rows()) + " rows for " +
                           std::to_string(population.raw.rows()) + " individuals");
   }
   if (shaped.cols() < population.raw.cols()) {
-    throw InvalidArgument(who + "returned " + std::to_string(shaped.cols()) +
+    throw InvalidArgument(who + ": returned " + std::to_string(shaped.cols()) +
                           " objectives; expected at least the " +
                           std::to_string(population.raw.cols()) + " raw ones");
   }
-  if (shaped.hasNaN()) throw InvalidArgument(who + "returned NaN selection objectives");
+  check_finite_selection(who, shaped, generation);
   return shaped;
 }
 
@@ -213,8 +238,8 @@ Population RunContext::refine(const RefinementSettings& settings, const Populati
     left = limits_.evaluations - std::min(evaluations_, limits_.evaluations);
   // Stream 1 + generation of the run seed: each round's NLopt seeds differ and repeat.
   const RefinementRequest request{
-      problem_, population.genomes, population.raw,       population.behaviours,
-      &shaper_, generation,         progress(generation), make_engine(seed_, 1 + generation)(),
+      problem_,      population.genomes, population.raw,       population.behaviours,
+      shaper_.get(), generation,         progress(generation), make_engine(seed_, 1 + generation)(),
       left};
   RefinementRound round = refine_members(settings, request);
   evaluations_ += round.report.evaluations;

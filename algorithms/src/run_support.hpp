@@ -6,12 +6,14 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <moshape/algorithms/algorithm.hpp>
 #include <moshape/algorithms/evaluation.hpp>
+#include <moshape/algorithms/executor.hpp>
 #include <moshape/algorithms/refinement.hpp>
 #include <moshape/algorithms/variation.hpp>
 #include <moshape/core/random.hpp>
@@ -46,11 +48,13 @@ std::string in_run_refinement_error(const std::string& who,
 std::string refinement_description(const std::optional<RefinementSettings>& settings);
 
 // One run's state that is not the algorithm's own: the engine every variation and selection
-// draw comes from (serially), the evaluation counter, the shaper and the observer.
+// draw comes from (serially), the evaluation counter, the run's own clone of the shaper and
+// the observer. Evaluation runs on `executor` when given, else on `threads` threads of its own.
 class RunContext {
  public:
-  RunContext(const Problem& problem, Shaper& shaper, const RunLimits& limits, std::uint64_t seed,
-             const Observer& observer, std::size_t threads);
+  RunContext(const Problem& problem, const Shaper& prototype, const RunLimits& limits,
+             std::uint64_t seed, const Observer& observer, std::size_t threads,
+             std::shared_ptr<const Executor> executor);
 
   Engine& engine() { return engine_; }
   const Bounds& bounds() const { return problem_.bounds(); }
@@ -64,7 +68,7 @@ class RunContext {
   // the limits.
   bool may_run(std::size_t generation, std::size_t offspring) const;
 
-  // The shaper's selection objectives of `population`, checked for shape and NaN.
+  // The shaper's selection objectives of `population`, checked for shape and finiteness.
   ObjectiveMatrix shape(const Population& population, std::size_t generation);
 
   // Reports raw statistics of `raw` to the observer (nothing is computed without one).
@@ -83,7 +87,7 @@ class RunContext {
   double progress(std::size_t generation) const;
 
   const Problem& problem_;
-  Shaper& shaper_;
+  std::unique_ptr<Shaper> shaper_;
   const RunLimits& limits_;
   const Observer& observer_;
   PopulationEvaluator evaluator_;
@@ -93,6 +97,12 @@ class RunContext {
   RefinementReport refinement_;
   std::chrono::steady_clock::time_point start_;
 };
+
+// Throws InvalidArgument naming `who` (e.g. "shaper 'none'"), the generation, the first
+// individual (row) and selection objective (column), both 0-based, whose value is not finite.
+// NaN or infinity would reach crowding distances (inf - inf) and the sorts of selection.
+void check_finite_selection(const std::string& who, const ObjectiveMatrix& shaped,
+                            std::size_t generation);
 
 // `count` children: pairs of parents from `pick_parent` (index into `parents`), crossed and
 // each child mutated; the second child of the last pair is dropped when `count` is odd.

@@ -206,7 +206,7 @@ std::vector<std::size_t> spea2_environmental_selection(const ObjectiveMatrix& po
   return selection_with(DistanceMatrix(points), fitness, archive_size);
 }
 
-RunResult Spea2::run(const Problem& problem, Shaper& shaper, const RunLimits& limits,
+RunResult Spea2::run(const Problem& problem, const Shaper& prototype, const RunLimits& limits,
                      std::uint64_t seed, const Observer& observer) const {
   const std::size_t size = settings_.population;
   const std::size_t archive_size = settings_.archive_size();
@@ -214,7 +214,8 @@ RunResult Spea2::run(const Problem& problem, Shaper& shaper, const RunLimits& li
   const auto k =
       static_cast<std::size_t>(std::floor(std::sqrt(static_cast<double>(size + archive_size))));
   detail::check_run_arguments("spea2", problem, limits, size);
-  detail::RunContext context(problem, shaper, limits, seed, observer, settings_.threads);
+  detail::RunContext context(problem, prototype, limits, seed, observer, settings_.threads,
+                             settings_.executor);
 
   // `candidates` is population + archive, the set fitness is assigned on (no archive yet).
   detail::Population candidates = context.initial_population(size);

@@ -119,6 +119,27 @@ TEST(PopulationEvaluator, ProblemThatIsNotThreadSafeIsEvaluatedSerially) {
   EXPECT_EQ(peak.load(), 1);
 }
 
+TEST(PopulationEvaluator, EvaluatorsShareTheCallersExecutor) {
+  const Problem problem = ZdtProblem(ZdtFunction::zdt3, 2);
+  auto executor = std::make_shared<const Executor>(3);
+  const PopulationEvaluator first(problem, executor);
+  const PopulationEvaluator second(problem, executor);
+  EXPECT_EQ(first.threads(), 3u);
+  EXPECT_EQ(executor.use_count(), 3);  // no arena of their own
+  const std::vector<Vector> population = genomes(40);
+  const EvaluatedPopulation alone = PopulationEvaluator(problem, 1).evaluate(population);
+  EXPECT_EQ(first.evaluate(population).raw, alone.raw);
+  EXPECT_EQ(second.evaluate(population).raw, alone.raw);
+  EXPECT_EQ(PopulationEvaluator(problem, nullptr).threads(), 1u);  // no executor: serial
+  // A problem that is not thread-safe stays serial on a shared executor too.
+  std::atomic<int> active{0}, peak{0};
+  const Problem unsafe = Maximising{&active, &peak, false};
+  const PopulationEvaluator serial(unsafe, executor);
+  EXPECT_EQ(serial.threads(), 1u);
+  serial.evaluate(genomes(16));
+  EXPECT_EQ(peak.load(), 1);
+}
+
 TEST(PopulationEvaluator, ZeroThreadsMeansEveryHardwareThread) {
   const Problem problem = ZdtProblem(ZdtFunction::zdt1);
   EXPECT_GE(PopulationEvaluator(problem, 0).threads(), 1u);

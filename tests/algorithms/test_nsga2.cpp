@@ -5,12 +5,16 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <memory>
+#include <thread>
 
 #include <moshape/core/errors.hpp>
 #include <moshape/core/indicators.hpp>
 #include <moshape/core/pareto.hpp>
 #include <moshape/problems/dtlz.hpp>
 #include <moshape/problems/zdt.hpp>
+#include <moshape/shaping/registry.hpp>
 
 #include "algorithms/test_support.hpp"
 
@@ -20,6 +24,8 @@ namespace {
 using testing_support::identical;
 using testing_support::IdentityShaper;
 using testing_support::ObserverLog;
+using testing_support::PoisonedShaper;
+using testing_support::StalledZdt1;
 
 RunLimits zdt_limits(std::size_t generations) {
   RunLimits limits{.generations = generations};
@@ -105,6 +111,83 @@ TEST(Nsga2, OneAndTwoThreadsGiveIdenticalRuns) {
   EXPECT_EQ(one_log.rows, two_log.rows);
 }
 
+TEST(Nsga2, ResultsAreTheSameOnAnySharedExecutor) {
+  const Problem problem = DtlzProblem(2, 3);
+  IdentityShaper shaper;
+  RunLimits limits{.generations = 10};
+  limits.reference_point = Vector::Constant(3, 1.1);
+  ObserverLog own_log;
+  const RunResult own = Nsga2(Nsga2Settings{.population = 40, .threads = 1})
+                            .run(problem, shaper, limits, 5, own_log.observer());
+  for (const std::size_t threads : {1, 2, 3}) {
+    Nsga2Settings settings{.population = 40};
+    settings.executor = std::make_shared<const Executor>(threads);
+    ObserverLog log;
+    EXPECT_TRUE(identical(own, Nsga2(settings).run(problem, shaper, limits, 5, log.observer())))
+        << threads << " threads";
+    EXPECT_EQ(log.rows, own_log.rows);
+  }
+  // Two runs side by side on one 2-thread executor: each as if alone.
+  Nsga2Settings settings{.population = 40};
+  settings.executor = std::make_shared<const Executor>(2);
+  const Nsga2 algorithm(settings);
+  RunResult first, second;
+  std::thread other([&] { first = algorithm.run(problem, shaper, limits, 5); });
+  second = algorithm.run(problem, shaper, limits, 5);
+  other.join();
+  EXPECT_TRUE(identical(own, first));
+  EXPECT_TRUE(identical(own, second));
+}
+
+TEST(Nsga2, OneStatefulShaperServesManyRunsUnchanged) {
+  // A novelty archive grows as a run shapes; the run shapes with its own clone, so the second
+  // run with the same shaper is the first one again, and a fresh shaper's.
+  const Problem problem = ZdtProblem(ZdtFunction::zdt1);
+  const ShaperRegistry registry = builtin_shaper_registry();
+  const std::unique_ptr<Shaper> shaper = registry.make("novelty-bonus:k=3,weight=0.5,archive=20");
+  const Nsga2 algorithm(Nsga2Settings{.population = 12});
+  const RunResult first = algorithm.run(problem, *shaper, zdt_limits(8), 4);
+  const RunResult second = algorithm.run(problem, *shaper, zdt_limits(8), 4);
+  EXPECT_TRUE(identical(first, second));
+  const std::unique_ptr<Shaper> fresh = registry.make("novelty-bonus:k=3,weight=0.5,archive=20");
+  EXPECT_TRUE(identical(first, algorithm.run(problem, *fresh, zdt_limits(8), 4)));
+  // The archive matters: without it (archive=0) the run differs.
+  const std::unique_ptr<Shaper> forgetful = registry.make("novelty-bonus:k=3,weight=0.5,archive=0");
+  EXPECT_FALSE(identical(first, algorithm.run(problem, *forgetful, zdt_limits(8), 4)));
+}
+
+TEST(Nsga2, NonFiniteSelectionObjectivesAreRefusedByPlace) {
+  const Problem problem = ZdtProblem(ZdtFunction::zdt1);
+  const Nsga2 algorithm(Nsga2Settings{.population = 8});
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_THAT([&] { algorithm.run(problem, PoisonedShaper(3, 7, 1, inf), zdt_limits(5), 1); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  "shaper 'poisoned': generation 3, individual 7, selection objective 1 = inf; "
+                  "expected finite values"));
+  EXPECT_THAT([&] { algorithm.run(problem, PoisonedShaper(0, 2, 0, -inf), zdt_limits(5), 1); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  "shaper 'poisoned': generation 0, individual 2, selection objective 0 = -inf; "
+                  "expected finite values"));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THAT([&] { algorithm.run(problem, PoisonedShaper(1, 15, 1, nan), zdt_limits(5), 1); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  "shaper 'poisoned': generation 1, individual 15, selection objective 1 = nan; "
+                  "expected finite values"));
+}
+
+TEST(Nsga2, EntropyObjectiveWithoutFloorOnAStalledBehaviourIsRefused) {
+  // log(0): the entropy objective (column 2, maximised, so +inf when minimised) is infinite.
+  const Problem problem{StalledZdt1{}};
+  const std::unique_ptr<Shaper> shaper =
+      builtin_shaper_registry().make("entropy-objective:floor=0");
+  EXPECT_THAT(
+      [&] { Nsga2(Nsga2Settings{.population = 8}).run(problem, *shaper, zdt_limits(2), 1); },
+      ::testing::ThrowsMessage<InvalidArgument>(
+          "shaper '" + shaper->spec() +
+          "': generation 0, individual 0, selection objective 2 = inf; expected finite "
+          "values"));
+}
+
 TEST(Nsga2, EvaluationBudgetStopsBeforeOverspending) {
   const Problem problem = ZdtProblem(ZdtFunction::zdt1);
   IdentityShaper shaper;
@@ -144,25 +227,29 @@ TEST(Nsga2, RunArgumentErrorsNameTheProblem) {
   EXPECT_THROW(algorithm.run(problem, shaper, {}, 1, {}), InvalidArgument);
 }
 
-// Records what it is shown and returns the raw objectives with a chosen number of rows.
+// Records what it is shown and returns the raw objectives with a chosen number of rows. A run
+// shapes with its own clone, so the clones share one record.
 class RecordingShaper final : public Shaper {
  public:
+  struct Record {
+    std::vector<Eigen::Index> rows;
+    std::vector<std::size_t> behaviours;
+    std::vector<std::size_t> generations;
+    std::vector<double> progress;
+  };
   explicit RecordingShaper(Eigen::Index drop_rows = 0) : drop_rows_(drop_rows) {}
   std::string spec() const override { return "recording"; }
   ObjectiveMatrix shape(const PopulationView& population) override {
-    rows.push_back(population.raw.rows());
-    behaviours.push_back(population.behaviours.size());
-    generations.push_back(population.generation);
-    progress.push_back(population.progress);
+    record->rows.push_back(population.raw.rows());
+    record->behaviours.push_back(population.behaviours.size());
+    record->generations.push_back(population.generation);
+    record->progress.push_back(population.progress);
     return population.raw.topRows(population.raw.rows() - drop_rows_);
   }
   std::unique_ptr<Shaper> clone() const override {
     return std::make_unique<RecordingShaper>(*this);
   }
-  std::vector<Eigen::Index> rows;
-  std::vector<std::size_t> behaviours;
-  std::vector<std::size_t> generations;
-  std::vector<double> progress;
+  std::shared_ptr<Record> record = std::make_shared<Record>();
 
  private:
   Eigen::Index drop_rows_;
@@ -172,10 +259,10 @@ TEST(Nsga2, ShaperSeesTheMergedPopulationEveryGeneration) {
   const Problem problem = ZdtProblem(ZdtFunction::zdt1);
   RecordingShaper shaper;
   Nsga2(Nsga2Settings{.population = 8}).run(problem, shaper, {.generations = 4}, 1, {});
-  EXPECT_THAT(shaper.rows, ::testing::ElementsAre(8, 16, 16, 16, 16));
-  EXPECT_THAT(shaper.behaviours, ::testing::ElementsAre(8, 16, 16, 16, 16));
-  EXPECT_THAT(shaper.generations, ::testing::ElementsAre(0, 1, 2, 3, 4));
-  EXPECT_THAT(shaper.progress, ::testing::ElementsAre(0.0, 0.25, 0.5, 0.75, 1.0));
+  EXPECT_THAT(shaper.record->rows, ::testing::ElementsAre(8, 16, 16, 16, 16));
+  EXPECT_THAT(shaper.record->behaviours, ::testing::ElementsAre(8, 16, 16, 16, 16));
+  EXPECT_THAT(shaper.record->generations, ::testing::ElementsAre(0, 1, 2, 3, 4));
+  EXPECT_THAT(shaper.record->progress, ::testing::ElementsAre(0.0, 0.25, 0.5, 0.75, 1.0));
 }
 
 TEST(Nsga2, MisshapenShaperOutputIsAnErrorNamingTheShaper) {

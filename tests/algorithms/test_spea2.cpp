@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <memory>
 
 #include <moshape/core/errors.hpp>
 #include <moshape/core/pareto.hpp>
 #include <moshape/problems/zdt.hpp>
+#include <moshape/shaping/registry.hpp>
 
 #include "algorithms/test_support.hpp"
 
@@ -18,6 +21,7 @@ using ::testing::ElementsAre;
 using testing_support::identical;
 using testing_support::IdentityShaper;
 using testing_support::ObserverLog;
+using testing_support::PoisonedShaper;
 
 RunLimits zdt_limits(std::size_t generations) {
   RunLimits limits{.generations = generations};
@@ -131,6 +135,44 @@ TEST(Spea2, OneAndTwoThreadsGiveIdenticalRuns) {
                             .run(problem, shaper, zdt_limits(15), 4, two_log.observer());
   EXPECT_TRUE(identical(one, two));
   EXPECT_EQ(one_log.rows, two_log.rows);
+}
+
+TEST(Spea2, ResultsAreTheSameOnAnySharedExecutor) {
+  const Problem problem = ZdtProblem(ZdtFunction::zdt2);
+  IdentityShaper shaper;
+  const RunResult own =
+      Spea2(Spea2Settings{.population = 30}).run(problem, shaper, zdt_limits(10), 4);
+  for (const std::size_t threads : {2, 3}) {
+    Spea2Settings settings{.population = 30};
+    settings.executor = std::make_shared<const Executor>(threads);
+    EXPECT_TRUE(identical(own, Spea2(settings).run(problem, shaper, zdt_limits(10), 4)))
+        << threads << " threads";
+  }
+}
+
+TEST(Spea2, OneStatefulShaperServesManyRunsUnchanged) {
+  const Problem problem = ZdtProblem(ZdtFunction::zdt1);
+  const ShaperRegistry registry = builtin_shaper_registry();
+  const std::unique_ptr<Shaper> shaper = registry.make("novelty-bonus:k=3,weight=0.5,archive=20");
+  const Spea2 algorithm(Spea2Settings{.population = 12});
+  const RunResult first = algorithm.run(problem, *shaper, zdt_limits(8), 4);
+  EXPECT_TRUE(identical(first, algorithm.run(problem, *shaper, zdt_limits(8), 4)));
+  const std::unique_ptr<Shaper> fresh = registry.make("novelty-bonus:k=3,weight=0.5,archive=20");
+  EXPECT_TRUE(identical(first, algorithm.run(problem, *fresh, zdt_limits(8), 4)));
+}
+
+TEST(Spea2, NonFiniteSelectionObjectivesAreRefusedByPlace) {
+  // Generation 2 shapes the 12 offspring and the archive of 12.
+  const Problem problem = ZdtProblem(ZdtFunction::zdt1);
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_THAT(
+      [&] {
+        Spea2(Spea2Settings{.population = 12})
+            .run(problem, PoisonedShaper(2, 20, 1, inf), zdt_limits(4), 1);
+      },
+      ::testing::ThrowsMessage<InvalidArgument>(
+          "shaper 'poisoned': generation 2, individual 20, selection objective 1 = inf; "
+          "expected finite values"));
 }
 
 TEST(Spea2, EvaluationBudgetAndArgumentErrors) {

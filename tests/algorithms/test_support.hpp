@@ -1,11 +1,14 @@
 #pragma once
-// Helpers the algorithm tests share: an identity shaper and an observer that records its calls.
+// Helpers the algorithm tests share: an identity shaper, a shaper that returns one non-finite
+// value, a problem whose behaviour never moves, and an observer that records its calls.
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <moshape/algorithms/algorithm.hpp>
+#include <moshape/problems/zdt.hpp>
 #include <moshape/shaping/shaper.hpp>
 
 namespace moshape::testing_support {
@@ -16,6 +19,39 @@ class IdentityShaper final : public Shaper {
   std::string spec() const override { return "identity"; }
   ObjectiveMatrix shape(const PopulationView& population) override { return population.raw; }
   std::unique_ptr<Shaper> clone() const override { return std::make_unique<IdentityShaper>(); }
+};
+
+// The raw objectives, but for one entry set to `value` in generation `generation`.
+class PoisonedShaper final : public Shaper {
+ public:
+  PoisonedShaper(std::size_t generation, Eigen::Index row, Eigen::Index column, double value)
+      : generation_(generation), row_(row), column_(column), value_(value) {}
+  std::string spec() const override { return "poisoned"; }
+  ObjectiveMatrix shape(const PopulationView& population) override {
+    ObjectiveMatrix shaped = population.raw;
+    if (population.generation == generation_) shaped(row_, column_) = value_;
+    return shaped;
+  }
+  std::unique_ptr<Shaper> clone() const override { return std::make_unique<PoisonedShaper>(*this); }
+
+ private:
+  std::size_t generation_;
+  Eigen::Index row_;
+  Eigen::Index column_;
+  double value_;
+};
+
+// ZDT1 whose behaviour is ten identical samples, like a rover that never moves: every k-th
+// nearest-neighbour distance is 0, so an entropy with floor 0 is -infinity.
+struct StalledZdt1 {
+  ZdtProblem zdt{ZdtFunction::zdt1};
+  Bounds bounds() const { return zdt.bounds(); }
+  std::vector<Sense> senses() const { return zdt.senses(); }
+  Evaluation evaluate(const Vector& x) const {
+    Evaluation evaluation = zdt.evaluate(x);
+    evaluation.behaviour = SampleMatrix::Zero(10, 2);
+    return evaluation;
+  }
 };
 
 // Every observer call but the wall time, so two logs compare with ==.

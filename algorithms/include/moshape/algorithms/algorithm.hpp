@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,9 @@ struct GenerationStats {
   // Refinement so far (its evaluations are included in `evaluations`).
   std::size_t refinement_evaluations = 0;
   std::size_t refinement_nonfinite = 0;  // member refinements ended by NaN / infinity
+  // Mean kNN entropy (the paper's proxy, k = 5) of the population's behaviours, whatever rule
+  // shapes the run, when RunLimits::behaviour_entropy asks for it; NaN otherwise.
+  double entropy = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Called once per generation, generation 0 included, from the thread that called run().
@@ -66,9 +70,12 @@ class Algorithm {
   // Canonical name and settings, e.g. "nsga2:population=100", for logs and run.yaml.
   virtual std::string description() const = 0;
   // One run. Deterministic: the same arguments give the same result and the same observer
-  // calls (but for `seconds`), for any thread count. Selection uses shaper.shape() of each
-  // evaluated population; statistics and the result use raw objectives.
-  virtual RunResult run(const Problem& problem, Shaper& shaper, const RunLimits& limits,
+  // calls (but for `seconds`), for any thread count. Selection uses the shape() of each
+  // evaluated population by a clone of `prototype` made for this run, so a stateful rule (a
+  // novelty archive) starts every run from the prototype's state and the prototype is never
+  // changed: one shaper serves any number of runs, also at the same time. Statistics and the
+  // result use raw objectives. Throws InvalidArgument when a selection objective is not finite.
+  virtual RunResult run(const Problem& problem, const Shaper& prototype, const RunLimits& limits,
                         std::uint64_t seed, const Observer& observer) const = 0;
 };
 

@@ -6,11 +6,13 @@
 // distance (the paper's) or, optionally, by iterative crowding-distance pruning.
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <moshape/algorithms/algorithm.hpp>
+#include <moshape/algorithms/executor.hpp>
 #include <moshape/algorithms/refinement.hpp>
 #include <moshape/algorithms/variation.hpp>
 
@@ -29,8 +31,11 @@ const std::vector<std::string>& nsga2_survival_names();
 std::optional<Nsga2Survival> nsga2_survival_from_name(const std::string& name);  // nullopt: unknown
 
 struct Nsga2Settings {
-  std::size_t population = 100;   // >= 4 (odd sizes allowed)
-  std::size_t threads = 1;        // evaluation threads; 0 = every hardware thread
+  std::size_t population = 100;  // >= 4 (odd sizes allowed)
+  std::size_t threads = 1;       // evaluation threads; 0 = every hardware thread
+  // When set, evaluation runs on this executor, shared with other runs (`threads` is then
+  // ignored); results are the same for any executor. Not part of description().
+  std::shared_ptr<const Executor> executor = nullptr;
   VariationSettings variation{};  // default: SBX (0.9, 20) + polynomial mutation (1/n, 20)
   // Memetic run: every `every` (>= 1) generations, the non-dominated members of parents +
   // offspring are refined and the improved points join them before survival.
@@ -47,8 +52,8 @@ class Nsga2 final : public Algorithm {
   explicit Nsga2(Nsga2Settings settings = {});  // validates
   const Nsga2Settings& settings() const { return settings_; }
   std::string description() const override;
-  RunResult run(const Problem& problem, Shaper& shaper, const RunLimits& limits, std::uint64_t seed,
-                const Observer& observer = {}) const override;
+  RunResult run(const Problem& problem, const Shaper& prototype, const RunLimits& limits,
+                std::uint64_t seed, const Observer& observer = {}) const override;
 
  private:
   Nsga2Settings settings_;

@@ -131,7 +131,10 @@ RefinementRound refine_members(const RefinementSettings& settings,
 // After-run mode: refines `result`'s non-dominated members (settings.every is ignored). Each
 // refined point that no member of `result` dominates (in the refinement's objectives) takes
 // its origin's place. The evaluations are added to result.evaluations and result.refinement.
-// With a budget, at most `max_evaluations` are used. `shaper` is needed for shaped objectives.
+// With a budget, at most `max_evaluations` are used. `shaper` is needed for shaped objectives;
+// it is only cloned, never changed (pass the run's prototype). Shaped objectives of `result`
+// that are not finite are refused (InvalidArgument naming the shaper, generation, individual
+// and objective).
 RunResult refine_result(const Problem& problem, RunResult result,
                         const RefinementSettings& settings, std::uint64_t seed,
                         const Shaper* shaper = nullptr,

@@ -5,20 +5,25 @@
 // objectives.
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <moshape/algorithms/algorithm.hpp>
+#include <moshape/algorithms/executor.hpp>
 #include <moshape/algorithms/refinement.hpp>
 #include <moshape/algorithms/variation.hpp>
 
 namespace moshape {
 
 struct Spea2Settings {
-  std::size_t population = 100;   // offspring per generation, >= 2
-  std::size_t archive = 0;        // archive size; 0 = population
-  std::size_t threads = 1;        // evaluation threads; 0 = every hardware thread
+  std::size_t population = 100;  // offspring per generation, >= 2
+  std::size_t archive = 0;       // archive size; 0 = population
+  std::size_t threads = 1;       // evaluation threads; 0 = every hardware thread
+  // When set, evaluation runs on this executor, shared with other runs (`threads` is then
+  // ignored); results are the same for any executor. Not part of description().
+  std::shared_ptr<const Executor> executor = nullptr;
   VariationSettings variation{};  // default: SBX (0.9, 20) + polynomial mutation (1/n, 20)
   // Memetic run: every `every` (>= 1) generations, the non-dominated members of offspring +
   // archive are refined and the improved points join them before environmental selection.
@@ -34,8 +39,8 @@ class Spea2 final : public Algorithm {
   explicit Spea2(Spea2Settings settings = {});  // validates
   const Spea2Settings& settings() const { return settings_; }
   std::string description() const override;
-  RunResult run(const Problem& problem, Shaper& shaper, const RunLimits& limits, std::uint64_t seed,
-                const Observer& observer = {}) const override;
+  RunResult run(const Problem& problem, const Shaper& prototype, const RunLimits& limits,
+                std::uint64_t seed, const Observer& observer = {}) const override;
 
  private:
   Spea2Settings settings_;
