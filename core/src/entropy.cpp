@@ -17,6 +17,8 @@
 #include <moshape/core/errors.hpp>
 #include <moshape/core/text.hpp>
 
+#include "entropy_detail.hpp"
+
 namespace moshape {
 
 namespace {
@@ -582,9 +584,25 @@ double EntropyWorkspace::estimate(const SampleMatrix& samples, const EntropySett
                                    settings);
 }
 
-double knn_entropy(const SampleMatrix& samples, const EntropySettings& settings) {
+void EntropyWorkspace::release() {
+  std::vector<double>().swap(scratch_);
+}
+
+namespace {
+
+EntropyWorkspace& thread_workspace() {
   thread_local EntropyWorkspace workspace;
-  return workspace.estimate(samples, settings);
+  return workspace;
+}
+
+}  // namespace
+
+void detail::release_entropy_workspace() {
+  thread_workspace().release();
+}
+
+double knn_entropy(const SampleMatrix& samples, const EntropySettings& settings) {
+  return thread_workspace().estimate(samples, settings);
 }
 
 }  // namespace moshape

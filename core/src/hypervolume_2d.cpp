@@ -20,15 +20,27 @@ struct KeyY {
   double y;
 };
 
+// Per-thread buffers: at 10^6 points, fresh pages for the two 16 MB arrays cost as much as
+// the sort itself. They are kept (grow-only) for the thread's next call, until released.
+struct Buffers2d {
+  std::vector<KeyY> items, scratch;
+};
+
+Buffers2d& buffers_2d() {
+  thread_local Buffers2d buffers;
+  return buffers;
+}
+
 }  // namespace
+
+void release_hv_2d_buffers() {
+  buffers_2d() = {};
+}
 
 double hv_2d(PointsView points, const double* reference) {
   const double rx = reference[0];
   const double ry = reference[1];
-  // Per-thread buffers: at 10^6 points, fresh pages for the two 16 MB arrays cost as much as
-  // the sort itself. They are kept (grow-only) for the thread's next call.
-  thread_local std::vector<KeyY> items;
-  thread_local std::vector<KeyY> scratch;
+  auto& [items, scratch] = buffers_2d();
   items.clear();
   items.reserve(points.size);
   for (std::size_t i = 0; i < points.size; ++i) {

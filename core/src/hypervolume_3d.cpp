@@ -139,11 +139,29 @@ double hv_3d_presorted(PointsView points, const double* reference, Sweep3dWorksp
   return volume + area * (reference[2] - z_previous);
 }
 
+namespace {
+
+// Per-thread buffers (grow-only until released): fresh pages cost more than the sweep on large
+// inputs.
+struct Buffers3d {
+  Sweep3dWorkspace work;
+  std::vector<Sweep3dWorkspace::KeyIndex> by_z;
+  std::vector<double> sorted;
+};
+
+Buffers3d& buffers_3d() {
+  thread_local Buffers3d buffers;
+  return buffers;
+}
+
+}  // namespace
+
+void release_hv_3d_buffers() {
+  buffers_3d() = {};
+}
+
 double hv_3d(PointsView points, const double* reference) {
-  // Per-thread buffers (grow-only): fresh pages cost more than the sweep on large inputs.
-  thread_local Sweep3dWorkspace work;
-  thread_local std::vector<Sweep3dWorkspace::KeyIndex> by_z;
-  thread_local std::vector<double> sorted;
+  auto& [work, by_z, sorted] = buffers_3d();
   by_z.clear();
   by_z.reserve(points.size);
   for (std::size_t i = 0; i < points.size; ++i) {

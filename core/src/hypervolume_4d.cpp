@@ -224,14 +224,28 @@ double hv_4d_small_presorted(PointsView points, const double* reference) {
   return volume;
 }
 
+namespace {
+
+// Buffers persist between calls (per thread) until released, as in the 2-D and 3-D sweeps.
+struct Buffers4d {
+  std::vector<Sweep3dWorkspace::KeyIndex> by_w, scratch;
+  std::vector<double> sorted;
+  Hv4dWorkspace work;
+};
+
+Buffers4d& buffers_4d() {
+  thread_local Buffers4d buffers;
+  return buffers;
+}
+
+}  // namespace
+
+void release_hv_4d_buffers() {
+  buffers_4d() = {};
+}
+
 double hv_4d(PointsView points, const double* reference) {
-  // Buffers persist between calls (per thread), as in the 2-D and 3-D sweeps.
-  struct Buffers {
-    std::vector<Sweep3dWorkspace::KeyIndex> by_w, scratch;
-    std::vector<double> sorted;
-    Hv4dWorkspace work;
-  };
-  thread_local Buffers buffers;
+  Buffers4d& buffers = buffers_4d();
   auto& by_w = buffers.by_w;
   by_w.clear();
   for (std::size_t i = 0; i < points.size; ++i) {

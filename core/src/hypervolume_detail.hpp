@@ -102,6 +102,12 @@ double hv_2d(PointsView points, const double* reference);
 double hv_3d(PointsView points, const double* reference);
 double hv_4d(PointsView points, const double* reference);
 double hv_wfg(PointsView points, std::size_t dim, const double* reference);
+
+// Free the calling thread's buffers of the kernels above (see release_thread_caches()).
+void release_hv_2d_buffers();
+void release_hv_3d_buffers();
+void release_hv_4d_buffers();
+void release_wfg_buffers();
 double hv_brute_force(PointsView points, std::size_t dim, const double* reference);
 
 // Largest input hv_brute_force accepts (it enumerates all 2^n subsets).

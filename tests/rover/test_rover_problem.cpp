@@ -11,6 +11,7 @@
 
 #include <moshape/algorithms/nsga2.hpp>
 #include <moshape/core/errors.hpp>
+#include <moshape/core/thread_caches.hpp>
 #include <moshape/problems/rover/rover.hpp>
 #include <moshape/shaping/registry.hpp>
 
@@ -230,6 +231,24 @@ TEST(RoverProblem, BatchEvaluationEqualsSingleEvaluations) {
 
 // Every build of the episode kernel the processor can run gives the same bits (baseline x86-64
 // with the C library's fmaf, AVX2 + FMA, AVX-512 + FMA), on both shipped scenarios.
+// release_thread_caches() frees the episode buffers (the rover library registers them) and a
+// later batch, which allocates them again, gives the same bits.
+TEST(RoverProblem, ReleasingThreadCachesBetweenBatchesChangesNothing) {
+  const RoverProblem problem(load_rover_scenario(testing::scenario_path("exp1-wall.yaml")));
+  Engine engine = make_engine(21);
+  std::vector<Vector> genomes;
+  for (std::size_t i = 0; i < policy_lanes + 5; ++i)
+    genomes.push_back(problem.sample_initial(engine));
+  const std::vector<Evaluation> first = problem.evaluate_batch(genomes);
+  release_thread_caches();
+  const std::vector<Evaluation> again = problem.evaluate_batch(genomes);
+  ASSERT_EQ(again.size(), first.size());
+  for (std::size_t i = 0; i < genomes.size(); ++i) {
+    EXPECT_EQ(again[i].objectives, first[i].objectives) << i;
+    EXPECT_EQ(again[i].behaviour, first[i].behaviour) << i;
+  }
+}
+
 TEST(RoverProblem, EveryKernelBuildComputesIdentically) {
   for (const char* file : {"exp1-wall.yaml", "exp2-temporal.yaml"}) {
     const RoverProblem problem(load_rover_scenario(testing::scenario_path(file)));

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/core/thread_caches.hpp>
 
 #include "lanes.hpp"
 #include "world_lanes.hpp"
@@ -47,6 +48,13 @@ Scratch& thread_scratch() {
   thread_local Scratch scratch;
   return scratch;
 }
+
+// release_thread_caches() frees this thread's episode buffers too.
+void release_thread_scratch() {
+  thread_scratch() = Scratch{};
+}
+[[maybe_unused]] const bool scratch_release_registered =
+    (register_thread_cache_release(&release_thread_scratch), true);
 
 template <class Container>
 void ensure_size(Container& c, std::size_t n) {

@@ -45,6 +45,8 @@ double knn_entropy(const SampleMatrix& samples, const EntropySettings& settings 
 class EntropyWorkspace {
  public:
   double estimate(const SampleMatrix& samples, const EntropySettings& settings);
+  // Frees the scratch memory (the next estimate allocates it again).
+  void release();
 
  private:
   std::vector<double> scratch_;

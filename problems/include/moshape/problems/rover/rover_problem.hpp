@@ -7,7 +7,8 @@
 //   moshape::Problem erased(problem);
 //
 // Copies share the immutable world; evaluation keeps its scratch memory per thread, so it is
-// thread-safe and allocates only the Evaluations it returns.
+// thread-safe and allocates only the Evaluations it returns (moshape::release_thread_caches()
+// of <moshape/core/thread_caches.hpp> frees a thread's scratch memory between runs).
 
 #include <cstddef>
 #include <memory>
