@@ -209,6 +209,11 @@ TEST(RoverScenarioFiles, NonScalarKeysAreParseErrors) {
   std::string authors = authors_example;
   authors.replace(authors.find("  timestep_penalty: 0"), 20, "  ? [a, b] : 0");
   EXPECT_EQ(error_of(authors), "no error");  // the authors' format ignores unknown keys
+  // A section that is not a mapping is a ParseError too (yaml-cpp's BadSubscript escaped).
+  EXPECT_EQ(error_of("Meta: {num_objs: 2}\nEnvironment: 5\nAgents: {}\n"),
+            "bad.yaml:2: key 'Environment': expected a mapping, got '5'");
+  EXPECT_EQ(error_of("Meta: [1, 2]\nEnvironment: {}\nAgents: {}\n"),
+            "bad.yaml:1: key 'Meta': expected a mapping with num_objs");
 }
 
 }  // namespace

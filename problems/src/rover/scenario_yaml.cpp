@@ -354,6 +354,9 @@ RoverScenario read_authors(const Reader& in, const YAML::Node& root) {
   const YAML::Node meta = in.required(root, "Meta", "Meta", "a mapping with num_objs");
   const YAML::Node env = in.required(root, "Environment", "Environment", "a mapping");
   const YAML::Node agents = in.required(root, "Agents", "Agents", "a mapping");
+  if (!meta.IsMap()) in.fail(meta, "Meta", "a mapping with num_objs");
+  if (!env.IsMap()) in.fail(env, "Environment", "a mapping");
+  if (!agents.IsMap()) in.fail(agents, "Agents", "a mapping");
   const std::size_t objectives =
       in.count(in.required(meta, "num_objs", "Meta.num_objs", "a whole number >= 1"),
                "Meta.num_objs", 1, max_poi_groups);
