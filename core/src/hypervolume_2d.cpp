@@ -26,21 +26,16 @@ struct Buffers2d {
   std::vector<KeyY> items, scratch;
 };
 
-Buffers2d& buffers_2d() {
-  thread_local Buffers2d buffers;
-  return buffers;
-}
-
 }  // namespace
 
 void release_hv_2d_buffers() {
-  buffers_2d() = {};
+  thread_buffers<Buffers2d>() = {};
 }
 
 double hv_2d(PointsView points, const double* reference) {
   const double rx = reference[0];
   const double ry = reference[1];
-  auto& [items, scratch] = buffers_2d();
+  auto& [items, scratch] = thread_buffers<Buffers2d>();
   items.clear();
   items.reserve(points.size);
   for (std::size_t i = 0; i < points.size; ++i) {

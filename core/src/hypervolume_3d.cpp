@@ -149,19 +149,14 @@ struct Buffers3d {
   std::vector<double> sorted;
 };
 
-Buffers3d& buffers_3d() {
-  thread_local Buffers3d buffers;
-  return buffers;
-}
-
 }  // namespace
 
 void release_hv_3d_buffers() {
-  buffers_3d() = {};
+  thread_buffers<Buffers3d>() = {};
 }
 
 double hv_3d(PointsView points, const double* reference) {
-  auto& [work, by_z, sorted] = buffers_3d();
+  auto& [work, by_z, sorted] = thread_buffers<Buffers3d>();
   by_z.clear();
   by_z.reserve(points.size);
   for (std::size_t i = 0; i < points.size; ++i) {

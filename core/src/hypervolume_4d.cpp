@@ -233,19 +233,14 @@ struct Buffers4d {
   Hv4dWorkspace work;
 };
 
-Buffers4d& buffers_4d() {
-  thread_local Buffers4d buffers;
-  return buffers;
-}
-
 }  // namespace
 
 void release_hv_4d_buffers() {
-  buffers_4d() = {};
+  thread_buffers<Buffers4d>() = {};
 }
 
 double hv_4d(PointsView points, const double* reference) {
-  Buffers4d& buffers = buffers_4d();
+  Buffers4d& buffers = thread_buffers<Buffers4d>();
   auto& by_w = buffers.by_w;
   by_w.clear();
   for (std::size_t i = 0; i < points.size; ++i) {

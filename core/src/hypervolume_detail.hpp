@@ -103,6 +103,13 @@ double hv_3d(PointsView points, const double* reference);
 double hv_4d(PointsView points, const double* reference);
 double hv_wfg(PointsView points, std::size_t dim, const double* reference);
 
+// The calling thread's `Buffers` of a kernel, kept between its calls until released.
+template <class Buffers>
+Buffers& thread_buffers() {
+  thread_local Buffers buffers;
+  return buffers;
+}
+
 // Free the calling thread's buffers of the kernels above (see release_thread_caches()).
 void release_hv_2d_buffers();
 void release_hv_3d_buffers();

@@ -502,22 +502,13 @@ double WfgSolver::hypervolume_of_any(const double* points, std::size_t n, std::s
   return recurse(input_.data(), kept, dim, reference, 0, true);
 }
 
-namespace {
+void release_wfg_buffers() {
+  thread_buffers<WfgSolver>() = WfgSolver{};
+}
 
 // Buffers persist between calls (per thread) until released, as in the 2-D, 3-D and 4-D sweeps.
-WfgSolver& thread_solver() {
-  thread_local WfgSolver solver;
-  return solver;
-}
-
-}  // namespace
-
-void release_wfg_buffers() {
-  thread_solver() = WfgSolver{};
-}
-
 double hv_wfg(PointsView points, std::size_t dim, const double* reference) {
-  return thread_solver().hypervolume(points, dim, reference);
+  return thread_buffers<WfgSolver>().hypervolume(points, dim, reference);
 }
 
 }  // namespace moshape::hv_detail
