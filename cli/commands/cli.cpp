@@ -23,6 +23,8 @@ const std::map<std::string, Command>& commands() {
       {"run", {run_run, "one optimisation run (problem x algorithm x shaping x seed)"}},
       {"shapers", {run_shapers, "list the fitness-shaping rules and their parameters"}},
       {"render", {run_render, "picture of a rover scenario and a run's trajectories (PNG)"}},
+      {"study", {run_study, "a comparative study: configurations x seeds, resumable, MPI"}},
+      {"report", {run_report, "tables, tests, effect sizes and figures of a study directory"}},
   };
   return table;
 }

@@ -195,6 +195,8 @@ std::vector<RunField> make_fields() {
     f.flag = "plugin";
     f.help = "shared library adding shaping rules (repeatable)";
     f.list = true;
+    // Where a plug-in lies does not change results; the shaping spec names its rule.
+    f.identity = false;
     f.get = [](const RunConfig& c) { return c.plugins; };
     f.set = [](RunConfig& c, const std::vector<std::string>& items, const std::string&) {
       c.plugins = items;
@@ -482,12 +484,16 @@ std::string file_digest(const std::string& path) {
 }
 
 std::string run_identity(const RunConfig& config) {
+  return run_identity(config, config.scenario.empty() ? "" : file_digest(config.scenario));
+}
+
+std::string run_identity(const RunConfig& config, const std::string& scenario_digest) {
   std::string canonical;
   for (const RunField& field : run_fields()) {
     if (!field.identity) continue;
     std::vector<std::string> items = field.get(config);
     // The scenario counts by its content, not by where it lies.
-    if (field.key == "scenario" && !config.scenario.empty()) items = {file_digest(config.scenario)};
+    if (field.key == "scenario" && !config.scenario.empty()) items = {scenario_digest};
     canonical += field.key + "=";
     for (const std::string& item : items)
       canonical += std::to_string(item.size()) + ":" + item + ";";

@@ -1,5 +1,6 @@
 #include <moshape/studies/single_run.hpp>
 
+#include <charconv>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -79,13 +80,49 @@ std::string genomes_csv(const SingleRunOutcome& outcome, const std::vector<std::
 
 constexpr const char* generations_header =
     "generation,evaluations,hypervolume,front_size,seconds,refinement_evaluations,"
+    "refinement_nonfinite,entropy";
+// Logs written before the entropy column existed.
+constexpr const char* generations_header_without_entropy =
+    "generation,evaluations,hypervolume,front_size,seconds,refinement_evaluations,"
     "refinement_nonfinite";
 
 std::string generation_row(const GenerationStats& g) {
   return std::to_string(g.generation) + ',' + std::to_string(g.evaluations) + ',' +
          number(g.hypervolume) + ',' + std::to_string(g.front_size) + ',' + number(g.seconds) +
          ',' + std::to_string(g.refinement_evaluations) + ',' +
-         std::to_string(g.refinement_nonfinite) + '\n';
+         std::to_string(g.refinement_nonfinite) + ',' + number(g.entropy) + '\n';
+}
+
+// Rows of a log thinned to every `every`-th generation: the last one seen is kept back until
+// the next logged one, so that the last generation is always logged (finish()).
+class ThinnedLog {
+ public:
+  ThinnedLog(OutputFile& file, std::size_t every)
+      : file_(file), every_(std::max<std::size_t>(every, 1)) {}
+  void add(const GenerationStats& stats) {
+    if (stats.generation % every_ == 0) {
+      file_.write(generation_row(stats));
+      pending_.reset();
+    } else {
+      pending_ = stats;
+    }
+  }
+  void finish() {
+    if (pending_) file_.write(generation_row(*pending_));
+    pending_.reset();
+  }
+
+ private:
+  OutputFile& file_;
+  std::size_t every_;
+  std::optional<GenerationStats> pending_;
+};
+
+template <class Number>
+bool parse_number(const std::string& text, Number& value) {
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  return !text.empty() && error == std::errc() && stop == end;
 }
 
 // The statistics of the final population after an after-run refinement, as one more row.
@@ -146,6 +183,12 @@ void load_run_plugins(const RunConfig& config, ShaperRegistry& registry) {
     load_shaping_plugin(plugin, registry);
 }
 
+ResolvedRun with_seed(ResolvedRun run, std::uint64_t seed) {
+  run.config.seed = seed;
+  run.identity = run_identity(run.config, run.scenario_digest);
+  return run;
+}
+
 ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& registry) {
   config.validate();
   ResolvedRun run;
@@ -202,7 +245,7 @@ ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& registry)
         "", "evaluations", run.limits.evaluations,
         "at least the initial population (" + std::to_string(config.population) + ")"));
   }
-  run.identity = run_identity(run.config);
+  run.identity = run_identity(run.config, run.scenario_digest);
   return run;
 }
 
@@ -259,14 +302,16 @@ void write_run_outputs(const std::string& directory, const SingleRunOutcome& out
 }
 
 SingleRunOutcome run_into_directory(const ResolvedRun& run, const std::string& directory,
-                                    const Observer& progress) {
+                                    const Observer& progress, std::size_t log_every) {
   StagedDirectory staged(directory);
   OutputFile log(staged.path() / "generations.csv");
   log.write(std::string(generations_header) + '\n');
+  ThinnedLog thinned(log, log_every);
   SingleRunOutcome outcome = execute_run(run, [&](const GenerationStats& stats) {
-    log.write(generation_row(stats));
+    thinned.add(stats);
     if (progress) progress(stats);
   });
+  thinned.finish();
   log.close();
   write_result_files(staged.path(), outcome);
   staged.commit();
@@ -278,20 +323,31 @@ std::vector<GenerationStats> read_generations(const std::string& path) {
   if (!in) throw InvalidArgument(path + ": cannot open file for reading");
   std::string line;
   std::size_t number = 1;
-  if (!std::getline(in, line) || line != generations_header) {
+  const bool has_header = static_cast<bool>(std::getline(in, line));
+  const bool with_entropy = has_header && line == generations_header;
+  if (!with_entropy && !(has_header && line == generations_header_without_entropy)) {
     throw ParseError(path, 1, "expected the header '" + std::string(generations_header) + "'");
   }
+  const std::size_t columns = with_entropy ? 8 : 7;
   std::vector<GenerationStats> rows;
   while (std::getline(in, line)) {
     ++number;
-    std::istringstream fields(line);
+    std::vector<std::string> fields;
+    std::stringstream split(line);
+    std::string field;
+    while (std::getline(split, field, ','))
+      fields.push_back(field);
     GenerationStats g;
-    char c1 = 0, c2 = 0, c3 = 0, c4 = 0, c5 = 0, c6 = 0;
-    fields >> g.generation >> c1 >> g.evaluations >> c2 >> g.hypervolume >> c3 >> g.front_size >>
-        c4 >> g.seconds >> c5 >> g.refinement_evaluations >> c6 >> g.refinement_nonfinite;
-    const bool commas = c1 == ',' && c2 == ',' && c3 == ',' && c4 == ',' && c5 == ',' && c6 == ',';
-    if (!fields || !commas || (fields >> std::ws, !fields.eof())) {
-      throw ParseError(path, number, "expected 7 comma-separated numbers, got '" + line + "'");
+    bool ok = fields.size() == columns && parse_number(fields[0], g.generation) &&
+              parse_number(fields[1], g.evaluations) && parse_number(fields[2], g.hypervolume) &&
+              parse_number(fields[3], g.front_size) && parse_number(fields[4], g.seconds) &&
+              parse_number(fields[5], g.refinement_evaluations) &&
+              parse_number(fields[6], g.refinement_nonfinite);
+    if (ok && with_entropy) ok = parse_number(fields[7], g.entropy);
+    if (!ok) {
+      throw ParseError(
+          path, number,
+          "expected " + std::to_string(columns) + " comma-separated numbers, got '" + line + "'");
     }
     rows.push_back(g);
   }

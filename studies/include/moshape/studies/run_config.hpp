@@ -119,10 +119,13 @@ void write_run_config(std::ostream& out, const RunConfig& config, const RunRecor
 // cannot be opened.
 RunConfig read_run_config(const std::string& path);
 
-// A short stable identity of the settings that change results (every field but `threads`),
+// A short stable identity of the settings that change results (every field but `threads` and
+// `plugins`, whose location does not matter: the shaping spec names the rule),
 // with the scenario file stood in for by its content: equal for equal runs wherever their files
 // live, different when anything that matters differs. 16 hexadecimal digits.
 std::string run_identity(const RunConfig& config);
+// The same with the scenario's digest already known (file_digest of config.scenario).
+std::string run_identity(const RunConfig& config, const std::string& scenario_digest);
 
 // A digest of the content of a file (SHA-1 based, 32 hexadecimal digits). Throws
 // InvalidArgument naming the path when it cannot be read.

@@ -13,9 +13,11 @@
 //   genomes.csv      the decision vectors of the front members
 //   generations.csv  one row per generation, written as the run goes (a killed run keeps its
 //                    log in the staging directory): generation,evaluations,hypervolume,
-//                    front_size,seconds,refinement_evaluations,refinement_nonfinite (after-run
-//                    refinement adds one last row, generation = last + 1, with the refined
-//                    front's statistics); read_generations() reads it back
+//                    front_size,seconds,refinement_evaluations,refinement_nonfinite,entropy
+//                    (entropy: the population's mean kNN entropy, the paper's proxy with
+//                    k = 5, whatever the shaping rule; after-run refinement adds one last row,
+//                    generation = last + 1, with the refined front's statistics);
+//                    read_generations() reads it back
 //   trajectories.csv rover runs: every front member's path, member,step,rover,x,y
 //   scenario.yaml    rover runs: a copy of the scenario file, which run.yaml refers to, so the
 //                    directory repeats from anywhere
@@ -60,6 +62,9 @@ void load_run_plugins(const RunConfig& config, ShaperRegistry& registry);
 // the field, the bad value and the rule; nothing is written.
 ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& registry);
 
+// The same run with another seed (and so another identity); nothing is rebuilt.
+ResolvedRun with_seed(ResolvedRun run, std::uint64_t seed);
+
 // One extra file of a run directory: its name there and its whole content.
 struct RunFile {
   std::string name;
@@ -92,8 +97,10 @@ void write_run_outputs(const std::string& directory, const SingleRunOutcome& out
 // Claims `directory` first (so a bad --out fails before the run), executes the run streaming
 // generations.csv into the staging directory, writes the other files and puts the directory in
 // place. Returns the outcome.
+// `log_every` thins generations.csv to every log_every-th generation (the last one always
+// logged); the outcome keeps every generation.
 SingleRunOutcome run_into_directory(const ResolvedRun& run, const std::string& directory,
-                                    const Observer& progress = {});
+                                    const Observer& progress = {}, std::size_t log_every = 1);
 
 // Reads a generations.csv back (as run_into_directory and write_run_outputs write it). Throws
 // ParseError naming the file and line of anything else.

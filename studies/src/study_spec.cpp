@@ -1,0 +1,504 @@
+// Study specs: reading, grid expansion, resolution, and the resolved study.yaml.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <moshape/core/errors.hpp>
+#include <moshape/core/spec.hpp>
+#include <moshape/core/text.hpp>
+#include <moshape/core/version.hpp>
+#include <moshape/studies/single_run.hpp>
+#include <moshape/studies/study.hpp>
+
+#include "study_detail.hpp"
+#include "yaml_settings.hpp"
+
+namespace moshape {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> spec_keys = {"name",    "problems",  "algorithms", "shaping",
+                                            "refine",  "budget",    "seeds",      "baseline",
+                                            "plugins", "log_every", "settings"};
+const std::vector<std::string> resolved_keys = {
+    "moshape_version", "name", "seeds", "baseline", "log_every", "plugins", "configurations"};
+
+std::size_t line_of(const YAML::Node& node) {
+  return node.Mark().line + 1;
+}
+
+std::string scalar(const YAML::Node& node, const std::string& source, const std::string& key) {
+  if (!node.IsScalar()) {
+    throw ParseError(source, line_of(node), "key '" + key + "': expected a single value");
+  }
+  return node.Scalar();
+}
+
+std::uint64_t unsigned_number(const std::string& text, const YAML::Node& node,
+                              const std::string& source, const std::string& key) {
+  std::uint64_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (text.empty() || error != std::errc() || stop != end) {
+    throw ParseError(source, line_of(node), invalid_text("", key, text, "a non-negative integer"));
+  }
+  return value;
+}
+
+// The keys of a map, each checked against `allowed`.
+void check_keys(const YAML::Node& map, const std::vector<std::string>& allowed,
+                const std::string& source, const std::string& where) {
+  if (!map.IsMap()) throw ParseError(source, line_of(map), where + ": expected a map (key: value)");
+  std::set<std::string> seen;
+  for (const auto& entry : map) {
+    const std::string key = detail::yaml_key(entry.first, source);
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      throw ParseError(source, line_of(entry.first),
+                       where + ": unknown key '" + key + "'; expected one of: " + join(allowed));
+    }
+    if (!seen.insert(key).second) {
+      throw ParseError(source, line_of(entry.first), where + ": key '" + key + "' is given twice");
+    }
+  }
+}
+
+std::vector<std::uint64_t> parse_seeds(const YAML::Node& node, const std::string& source) {
+  std::vector<std::uint64_t> seeds;
+  if (node.IsScalar()) {
+    const std::string text = node.Scalar();
+    const auto dots = text.find("..");
+    if (dots == std::string::npos) {
+      seeds.push_back(unsigned_number(trim(text), node, source, "seeds"));
+    } else {
+      const std::uint64_t first =
+          unsigned_number(trim(text.substr(0, dots)), node, source, "seeds");
+      const std::uint64_t last =
+          unsigned_number(trim(text.substr(dots + 2)), node, source, "seeds");
+      if (last < first || last - first >= 1000000) {
+        throw ParseError(source, line_of(node),
+                         invalid_text("", "seeds", text,
+                                      "a range first..last with first <= last and at most "
+                                      "1000000 seeds"));
+      }
+      for (std::uint64_t seed = first; seed <= last; ++seed)
+        seeds.push_back(seed);
+    }
+  } else if (node.IsSequence()) {
+    for (const YAML::Node& item : node)
+      seeds.push_back(unsigned_number(scalar(item, source, "seeds"), item, source, "seeds"));
+  } else {
+    throw ParseError(source, line_of(node),
+                     "key 'seeds': expected a range such as 1..30 or a list");
+  }
+  std::set<std::uint64_t> distinct(seeds.begin(), seeds.end());
+  if (seeds.empty() || distinct.size() != seeds.size()) {
+    throw ParseError(source, line_of(node), "key 'seeds': expected distinct seeds, at least one");
+  }
+  return seeds;
+}
+
+std::vector<std::string> string_list(const YAML::Node& node, const std::string& source,
+                                     const std::string& key) {
+  std::vector<std::string> items;
+  if (node.IsScalar()) return {node.Scalar()};
+  if (!node.IsSequence())
+    throw ParseError(source, line_of(node), "key '" + key + "': expected a list");
+  for (const YAML::Node& item : node)
+    items.push_back(item.IsNull() ? std::string() : scalar(item, source, key));
+  return items;
+}
+
+std::string relative_to_file(const std::string& path, const std::string& file) {
+  if (path.empty() || fs::path(path).is_absolute()) return path;
+  return (fs::path(file).parent_path() / path).lexically_normal().string();
+}
+
+// One entry of `problems:` or `algorithms:`: its label and its run settings.
+struct Entry {
+  std::string label;
+  YAML::Node settings;  // a map without `name`
+  std::size_t line = 0;
+};
+
+std::vector<Entry> entries(const YAML::Node& list, const std::string& source,
+                           const std::string& key) {
+  if (!list.IsSequence() || list.size() == 0) {
+    throw ParseError(source, line_of(list), "key '" + key + "': expected a non-empty list of maps");
+  }
+  std::vector<Entry> found;
+  for (const YAML::Node& item : list) {
+    if (!item.IsMap())
+      throw ParseError(source, line_of(item), key + ": expected a map of settings");
+    Entry entry;
+    entry.line = line_of(item);
+    entry.settings = YAML::Node(YAML::NodeType::Map);
+    for (const auto& pair : item) {
+      const std::string name = detail::yaml_key(pair.first, source);
+      if (name == "name") {
+        entry.label = scalar(pair.second, source, "name");
+      } else {
+        entry.settings[pair.first] = pair.second;
+      }
+    }
+    found.push_back(std::move(entry));
+  }
+  return found;
+}
+
+void apply_map(RunConfig& config, const YAML::Node& map, const std::string& source) {
+  for (const auto& pair : map)
+    detail::apply_run_setting(config, detail::yaml_key(pair.first, source), pair.second, source);
+}
+
+std::string setting(const YAML::Node& map, const std::string& key) {
+  for (const auto& pair : map) {
+    if (pair.first.IsScalar() && pair.first.Scalar() == key && pair.second.IsScalar()) {
+      return pair.second.Scalar();
+    }
+  }
+  return "";
+}
+
+std::string problem_label(const Entry& entry) {
+  if (!entry.label.empty()) return entry.label;
+  const std::string scenario = setting(entry.settings, "scenario");
+  if (!scenario.empty()) return fs::path(scenario).stem().string();
+  std::string label = setting(entry.settings, "problem");
+  if (label.empty()) label = RunConfig{}.problem;
+  const std::string objectives = setting(entry.settings, "objectives");
+  if (!objectives.empty() && objectives != "0") label += "-m" + objectives;
+  return label;
+}
+
+template <class Label>
+void check_unique(const std::vector<Entry>& list, Label label, const std::string& source,
+                  const std::string& key) {
+  std::set<std::string> seen;
+  for (const Entry& entry : list) {
+    if (!seen.insert(label(entry)).second) {
+      throw ParseError(
+          source, entry.line,
+          key + ": two entries are labelled '" + label(entry) + "'; give each a distinct `name:`");
+    }
+  }
+}
+
+}  // namespace
+
+namespace detail {
+
+std::vector<std::string> expand_grid(const std::string& spec) {
+  const auto open = spec.find('[');
+  if (open == std::string::npos) return {trim(spec)};
+  const auto close = spec.find(']', open);
+  if (close == std::string::npos) {
+    throw InvalidArgument("spec '" + spec +
+                          "': '[' without ']'; expected a grid such as "
+                          "beta=[0,0.05,0.1]");
+  }
+  std::vector<std::string> values;
+  std::stringstream list(spec.substr(open + 1, close - open - 1));
+  std::string value;
+  while (std::getline(list, value, ','))
+    values.push_back(trim(value));
+  if (values.empty() ||
+      std::any_of(values.begin(), values.end(), [](const std::string& v) { return v.empty(); })) {
+    throw InvalidArgument("spec '" + spec +
+                          "': empty value in a grid; expected values "
+                          "separated by commas, e.g. beta=[0,0.05,0.1]");
+  }
+  std::vector<std::string> expanded;
+  for (const std::string& item : values) {
+    for (std::string rest : expand_grid(spec.substr(close + 1)))
+      expanded.push_back(trim(spec.substr(0, open) + item + rest));
+  }
+  return expanded;
+}
+
+void write_study_yaml(const fs::path& path, const Study& study,
+                      const std::map<std::string, std::string>& scenario_copies) {
+  YAML::Emitter yaml;
+  yaml << YAML::Comment(
+      "moshape study, resolved: every configuration with all its settings. `moshape study "
+      "study.yaml --out DIR` reruns it anywhere");
+  yaml << YAML::BeginMap;
+  yaml << YAML::Key << "moshape_version" << YAML::Value << version_string;
+  yaml << YAML::Key << "name" << YAML::Value << study.name;
+  std::vector<std::string> seeds;
+  for (std::uint64_t seed : study.seeds)
+    seeds.push_back(std::to_string(seed));
+  yaml << YAML::Key << "seeds" << YAML::Value << YAML::Flow << seeds;
+  yaml << YAML::Key << "baseline" << YAML::Value << study.baseline;
+  yaml << YAML::Key << "log_every" << YAML::Value << study.log_every;
+  yaml << YAML::Key << "plugins" << YAML::Value << YAML::Flow << study.plugins;
+  yaml << YAML::Key << "configurations" << YAML::Value << YAML::BeginSeq;
+  for (const StudyConfiguration& c : study.configurations) {
+    RunConfig recorded = c.settings;
+    if (!recorded.scenario.empty()) recorded.scenario = scenario_copies.at(recorded.scenario);
+    yaml << YAML::BeginMap;
+    yaml << YAML::Key << "id" << YAML::Value << c.id;
+    yaml << YAML::Key << "problem" << YAML::Value << c.problem;
+    yaml << YAML::Key << "algorithm" << YAML::Value << c.algorithm;
+    yaml << YAML::Key << "variant" << YAML::Value << c.variant;
+    yaml << YAML::Key << "settings" << YAML::Value << YAML::BeginMap;
+    for (const RunField& field : run_fields()) {
+      yaml << YAML::Key << field.key << YAML::Value;
+      if (field.list) {
+        yaml << YAML::Flow << field.get(recorded);
+      } else {
+        yaml << field.get(recorded)[0];
+      }
+    }
+    yaml << YAML::EndMap << YAML::EndMap;
+  }
+  yaml << YAML::EndSeq << YAML::EndMap;
+  std::ofstream out(path);
+  out << yaml.c_str() << '\n';
+  out.close();
+  if (!out) throw Error(path.string() + ": write failed");
+}
+
+}  // namespace detail
+
+std::string config_identity(const RunConfig& settings) {
+  RunConfig without_seed = settings;
+  without_seed.seed = 0;
+  return run_identity(without_seed);
+}
+
+const StudyConfiguration& Study::configuration(const std::string& id) const {
+  for (const StudyConfiguration& c : configurations) {
+    if (c.id == id) return c;
+  }
+  throw InvalidArgument("study '" + name + "' has no configuration '" + id + "'");
+}
+
+namespace {
+
+Study read_loaded_spec(const YAML::Node& root, const std::string& path, ShaperRegistry& registry) {
+  check_keys(root, spec_keys, path, "study spec");
+  Study study;
+  study.name = root["name"] ? scalar(root["name"], path, "name") : fs::path(path).stem().string();
+  if (root["plugins"]) {
+    for (const std::string& plugin : string_list(root["plugins"], path, "plugins"))
+      study.plugins.push_back(relative_to_file(plugin, path));
+  }
+  RunConfig plugin_holder;
+  plugin_holder.plugins = study.plugins;
+  load_run_plugins(plugin_holder, registry);
+
+  if (!root["problems"]) throw ParseError(path, 1, "study spec: missing key 'problems'");
+  const std::vector<Entry> problems = entries(root["problems"], path, "problems");
+  check_unique(problems, problem_label, path, "problems");
+  std::vector<Entry> algorithms;
+  if (root["algorithms"]) {
+    algorithms = entries(root["algorithms"], path, "algorithms");
+  } else {
+    algorithms.push_back(Entry{"", YAML::Node(YAML::NodeType::Map), 1});
+  }
+  auto algorithm_label = [](const Entry& e) {
+    if (!e.label.empty()) return e.label;
+    const std::string name = setting(e.settings, "algorithm");
+    return name.empty() ? RunConfig{}.algorithm : name;
+  };
+  check_unique(algorithms, algorithm_label, path, "algorithms");
+
+  std::vector<std::string> shaping = {"none"};
+  std::size_t shaping_line = 1;
+  if (root["shaping"]) {
+    shaping.clear();
+    shaping_line = line_of(root["shaping"]);
+    for (const std::string& spec : string_list(root["shaping"], path, "shaping")) {
+      try {
+        for (const std::string& variant : detail::expand_grid(spec))
+          shaping.push_back(variant);
+      } catch (const InvalidArgument& error) {
+        throw ParseError(path, shaping_line, error.what());
+      }
+    }
+  }
+  std::vector<std::string> refine = {""};
+  if (root["refine"]) {
+    refine.clear();
+    for (const std::string& spec : string_list(root["refine"], path, "refine")) {
+      for (const std::string& variant : detail::expand_grid(spec))
+        refine.push_back(variant == "none" ? std::string() : variant);
+    }
+  }
+  YAML::Node budget;
+  if (root["budget"]) {
+    budget = root["budget"];
+    check_keys(budget, {"generations", "evaluations"}, path, "budget");
+  }
+  study.seeds = root["seeds"] ? parse_seeds(root["seeds"], path) : std::vector<std::uint64_t>{1};
+  if (root["log_every"]) {
+    study.log_every = unsigned_number(scalar(root["log_every"], path, "log_every"),
+                                      root["log_every"], path, "log_every");
+    if (study.log_every == 0) {
+      throw ParseError(path, line_of(root["log_every"]),
+                       "log_every = 0 is invalid; expected >= 1 (1 = every generation)");
+    }
+  }
+  const YAML::Node settings = root["settings"];
+
+  std::set<std::string> ids;
+  for (const Entry& problem : problems) {
+    for (const Entry& algorithm : algorithms) {
+      for (const std::string& shaping_spec : shaping) {
+        for (const std::string& refine_spec : refine) {
+          const std::string scenario = setting(problem.settings, "scenario");
+          RunConfig config = scenario.empty() ? RunConfig{} : RunConfig::rover_defaults("");
+          if (settings) apply_map(config, settings, path);
+          apply_map(config, problem.settings, path);
+          apply_map(config, algorithm.settings, path);
+          config.scenario = relative_to_file(config.scenario, path);
+          if (budget) {
+            const bool generations = static_cast<bool>(budget["generations"]);
+            if (generations)
+              detail::apply_run_setting(config, "generations", budget["generations"], path);
+            if (budget["evaluations"]) {
+              detail::apply_run_setting(config, "evaluations", budget["evaluations"], path);
+              if (!generations) config.generations = 0;
+            }
+          }
+          config.shaping = shaping_spec;
+          config.refine = refine_spec;
+          config.plugins = study.plugins;
+          config.seed = study.seeds.front();
+          StudyConfiguration c;
+          c.problem = problem_label(problem);
+          c.algorithm = algorithm_label(algorithm);
+          try {
+            const ResolvedRun resolved = resolve_run(config, registry);
+            c.settings = resolved.config;
+          } catch (const Error& error) {
+            throw InvalidArgument(
+                path + ": configuration " + c.problem + " / " + c.algorithm + " / " + shaping_spec +
+                (refine_spec.empty() ? "" : " / " + refine_spec) + ": " + error.what());
+          }
+          c.settings.seed = 0;
+          c.shaping = c.settings.shaping;
+          c.refine = c.settings.refine;
+          c.variant =
+              (algorithms.size() > 1 ? c.algorithm + " " : "") + shaping_spec +
+              (refine.size() > 1 ? " + " + (refine_spec.empty() ? "no refine" : refine_spec) : "");
+          c.id = config_identity(c.settings);
+          if (!ids.insert(c.id).second) {
+            throw InvalidArgument(path + ": configuration " + c.problem + " / " + c.variant +
+                                  " is the same as an earlier one (id " + c.id +
+                                  "); expected distinct variants");
+          }
+          study.configurations.push_back(std::move(c));
+        }
+      }
+    }
+  }
+  std::vector<std::string> variants;
+  for (const StudyConfiguration& c : study.configurations) {
+    if (std::find(variants.begin(), variants.end(), c.variant) == variants.end())
+      variants.push_back(c.variant);
+  }
+  if (root["baseline"]) {
+    study.baseline = trim(scalar(root["baseline"], path, "baseline"));
+    if (std::find(variants.begin(), variants.end(), study.baseline) == variants.end()) {
+      throw ParseError(
+          path, line_of(root["baseline"]),
+          invalid_text("", "baseline", study.baseline, "one of the variants: " + join(variants)));
+    }
+  } else {
+    study.baseline = variants.front();
+  }
+  return study;
+}
+
+Study read_resolved(const YAML::Node& root, const std::string& path) {
+  check_keys(root, resolved_keys, path, "study.yaml");
+  Study study;
+  study.name = scalar(root["name"], path, "name");
+  study.seeds = parse_seeds(root["seeds"], path);
+  study.baseline = root["baseline"] ? scalar(root["baseline"], path, "baseline") : "";
+  study.log_every = unsigned_number(scalar(root["log_every"], path, "log_every"), root["log_every"],
+                                    path, "log_every");
+  if (root["plugins"]) {
+    for (const std::string& plugin : string_list(root["plugins"], path, "plugins"))
+      study.plugins.push_back(relative_to_file(plugin, path));
+  }
+  const YAML::Node list = root["configurations"];
+  if (!list || !list.IsSequence()) {
+    throw ParseError(path, 1, "key 'configurations': expected a list");
+  }
+  for (const YAML::Node& item : list) {
+    check_keys(item, {"id", "problem", "algorithm", "variant", "settings"}, path, "configuration");
+    StudyConfiguration c;
+    c.problem = scalar(item["problem"], path, "problem");
+    c.algorithm = scalar(item["algorithm"], path, "algorithm");
+    c.variant = scalar(item["variant"], path, "variant");
+    const std::string recorded_id = scalar(item["id"], path, "id");
+    check_keys(item["settings"], run_field_keys(), path, "settings");
+    apply_map(c.settings, item["settings"], path);
+    c.settings.scenario = relative_to_file(c.settings.scenario, path);
+    for (std::string& plugin : c.settings.plugins)
+      plugin = relative_to_file(plugin, path);
+    c.shaping = c.settings.shaping;
+    c.refine = c.settings.refine;
+    c.id = config_identity(c.settings);
+    if (c.id != recorded_id) {
+      throw ParseError(path, line_of(item),
+                       "configuration " + c.problem + " / " + c.variant + ": id " + recorded_id +
+                           " does not match its settings (" + c.id +
+                           "); the file or a scenario it names was edited");
+    }
+    study.configurations.push_back(std::move(c));
+  }
+  return study;
+}
+
+YAML::Node load(const std::string& path) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InvalidArgument(path + ": cannot open file for reading");
+  } catch (const YAML::Exception& error) {
+    throw ParseError(path, error.mark.line + 1, "not valid YAML: " + error.msg);
+  }
+}
+
+}  // namespace
+
+Study read_study_spec(const std::string& path, ShaperRegistry& registry) {
+  const YAML::Node root = load(path);
+  if (!root.IsMap()) throw ParseError(path, 1, "expected a study spec (a map of keys)");
+  if (root["configurations"]) {
+    Study study = read_resolved(root, path);
+    RunConfig plugin_holder;
+    plugin_holder.plugins = study.plugins;
+    load_run_plugins(plugin_holder, registry);
+    for (const StudyConfiguration& c : study.configurations) {
+      RunConfig check = c.settings;
+      check.seed = study.seeds.front();
+      resolve_run(check, registry);
+    }
+    return study;
+  }
+  return read_loaded_spec(root, path, registry);
+}
+
+Study read_study(const std::string& directory) {
+  const std::string path = (fs::path(directory) / "study.yaml").string();
+  const YAML::Node root = load(path);
+  if (!root.IsMap()) throw ParseError(path, 1, "expected a resolved study (a map of keys)");
+  return read_resolved(root, path);
+}
+
+std::string trial_path(const std::string& config, std::uint64_t seed) {
+  return "trials/" + config + "/seed-" + std::to_string(seed);
+}
+
+}  // namespace moshape

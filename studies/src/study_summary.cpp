@@ -1,0 +1,208 @@
+// summary.csv: one tidy row per finished trial, always rebuilt from the trial directories.
+#include <boost/accumulators/accumulators.hpp>
+#include <boost/accumulators/statistics/mean.hpp>
+#include <boost/accumulators/statistics/stats.hpp>
+#include <boost/accumulators/statistics/variance.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <unistd.h>
+
+#include <moshape/core/errors.hpp>
+#include <moshape/core/spec.hpp>
+#include <moshape/core/text.hpp>
+#include <moshape/studies/output_files.hpp>
+#include <moshape/studies/single_run.hpp>
+#include <moshape/studies/study.hpp>
+
+namespace moshape {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Settings that have columns of their own or describe the problem rather than the variant.
+const std::set<std::string> fixed_settings = {"scenario", "problem", "algorithm",
+                                              "shaping",  "refine",  "plugins",
+                                              "seed",     "threads", "reference_point"};
+
+// A varying column: its name and each configuration's value.
+struct VaryingColumn {
+  std::string name;
+  std::map<std::string, std::string> values;  // config id -> text
+};
+
+std::map<std::string, std::string> spec_parameters(const std::string& spec) {
+  std::map<std::string, std::string> values;
+  if (spec.empty()) return values;
+  for (const auto& [key, value] : parse_spec(spec, "spec").parameters)
+    values[key] = value;
+  return values;
+}
+
+std::vector<VaryingColumn> varying_columns(const Study& study) {
+  std::vector<VaryingColumn> columns;
+  // A column when the configurations that have the setting give it two values or more (a
+  // parameter of one rule only, e.g. beta, is empty for the others).
+  auto add_if_varying = [&](const std::string& name, const std::map<std::string, std::string>& v) {
+    std::set<std::string> distinct;
+    for (const auto& [id, value] : v)
+      distinct.insert(value);
+    if (distinct.size() > 1) columns.push_back({name, v});
+  };
+  for (const RunField& field : run_fields()) {
+    if (fixed_settings.count(field.key)) continue;
+    std::map<std::string, std::string> values;
+    for (const StudyConfiguration& c : study.configurations)
+      values[c.id] = join(field.get(c.settings), " ");
+    add_if_varying(field.key, values);
+  }
+  // Parameters of the shaping and refinement specs (beta, k, ...), in order of appearance.
+  for (const bool shaping : {true, false}) {
+    std::vector<std::string> names;
+    std::map<std::string, std::map<std::string, std::string>> values;
+    for (const StudyConfiguration& c : study.configurations) {
+      for (const auto& [key, value] : spec_parameters(shaping ? c.shaping : c.refine)) {
+        if (!values.count(key)) names.push_back(key);
+        values[key][c.id] = value;
+      }
+    }
+    for (const std::string& name : names) {
+      const bool taken = find_run_field(name) != nullptr || !shaping;
+      add_if_varying(taken ? (shaping ? "shaping_" : "refine_") + name : name, values[name]);
+    }
+  }
+  return columns;
+}
+
+std::size_t distinct_front_points(const fs::path& front) {
+  std::ifstream in(front);
+  if (!in) throw InvalidArgument(front.string() + ": cannot open file for reading");
+  std::string line;
+  std::getline(in, line);  // header
+  std::set<std::string> points;
+  while (std::getline(in, line)) {
+    const auto comma = line.find(',');
+    if (comma != std::string::npos) points.insert(line.substr(comma + 1));
+  }
+  return points.size();
+}
+
+std::string number(double value) {
+  std::ostringstream out;
+  out << std::setprecision(17) << value;
+  return out.str();
+}
+
+}  // namespace
+
+std::vector<std::string> summary_columns(const Study& study) {
+  std::vector<std::string> columns = {"config",  "problem", "algorithm",
+                                      "variant", "shaping", "refine"};
+  for (const VaryingColumn& column : varying_columns(study))
+    columns.push_back(column.name);
+  for (const char* name :
+       {"seed", "hypervolume", "evaluations", "generations", "seconds", "front_size", "entropy"})
+    columns.push_back(name);
+  return columns;
+}
+
+TrialSummary summarise_trial(const std::string& trial_directory, const std::string& config,
+                             std::uint64_t seed) {
+  const fs::path dir(trial_directory);
+  const std::vector<GenerationStats> log = read_generations((dir / "generations.csv").string());
+  if (log.empty()) {
+    throw ParseError((dir / "generations.csv").string(), 1, "expected at least one generation");
+  }
+  const GenerationStats& last = log.back();
+  TrialSummary summary;
+  summary.config = config;
+  summary.seed = seed;
+  summary.hypervolume = last.hypervolume;
+  summary.evaluations = last.evaluations;
+  summary.generations = last.generation;
+  summary.seconds = last.seconds;
+  summary.front_size = distinct_front_points(dir / "front.csv");
+  summary.entropy = last.entropy;
+  return summary;
+}
+
+std::vector<TrialSummary> read_trial_summaries(const std::string& directory, const Study& study) {
+  std::vector<TrialSummary> rows;
+  for (const StudyConfiguration& c : study.configurations) {
+    for (std::uint64_t seed : study.seeds) {
+      const fs::path trial = fs::path(directory) / trial_path(c.id, seed);
+      if (fs::exists(trial)) rows.push_back(summarise_trial(trial.string(), c.id, seed));
+    }
+  }
+  return rows;
+}
+
+std::vector<TrialSummary> rebuild_summary(const std::string& directory, const Study& study) {
+  const std::vector<TrialSummary> rows = read_trial_summaries(directory, study);
+  const std::vector<VaryingColumn> varying = varying_columns(study);
+  std::ostringstream out;
+  out << join(summary_columns(study), ",") << '\n';
+  for (const TrialSummary& row : rows) {
+    const StudyConfiguration& c = study.configuration(row.config);
+    out << c.id << ',' << csv_field(c.problem) << ',' << csv_field(c.algorithm) << ','
+        << csv_field(c.variant) << ',' << csv_field(c.shaping) << ',' << csv_field(c.refine);
+    for (const VaryingColumn& column : varying) {
+      const auto found = column.values.find(c.id);
+      out << ',' << csv_field(found == column.values.end() ? "" : found->second);
+    }
+    out << ',' << row.seed << ',' << number(row.hypervolume) << ',' << row.evaluations << ','
+        << row.generations << ',' << number(row.seconds) << ',' << row.front_size << ','
+        << number(row.entropy) << '\n';
+  }
+  const fs::path path = fs::path(directory) / "summary.csv";
+  const fs::path temporary = path.string() + ".tmp-" + std::to_string(::getpid());
+  std::error_code ignored;
+  fs::remove(temporary, ignored);
+  write_whole_file(temporary, out.str());
+  fs::rename(temporary, path);
+  return rows;
+}
+
+std::string study_overview(const Study& study, const std::vector<TrialSummary>& summary) {
+  namespace acc = boost::accumulators;
+  using Statistics = acc::accumulator_set<double, acc::stats<acc::tag::mean, acc::tag::variance>>;
+  std::ostringstream out;
+  std::vector<std::string> problems;
+  for (const StudyConfiguration& c : study.configurations) {
+    if (std::find(problems.begin(), problems.end(), c.problem) == problems.end())
+      problems.push_back(c.problem);
+  }
+  for (const std::string& problem : problems) {
+    out << problem << ": final hypervolume, mean +- standard error\n";
+    for (const StudyConfiguration& c : study.configurations) {
+      if (c.problem != problem) continue;
+      Statistics statistics;
+      std::size_t n = 0;
+      for (const TrialSummary& row : summary) {
+        if (row.config != c.id) continue;
+        statistics(row.hypervolume);
+        ++n;
+      }
+      out << "  " << c.variant << (c.variant == study.baseline ? " (baseline)" : "") << "  n " << n;
+      if (n > 0) {
+        // Sample variance (n - 1), from the accumulator's population variance.
+        const double variance =
+            n > 1 ? acc::variance(statistics) * static_cast<double>(n) / static_cast<double>(n - 1)
+                  : 0.0;
+        out << "  " << std::setprecision(6) << acc::mean(statistics) << " +- "
+            << std::sqrt(variance / static_cast<double>(n));
+      }
+      out << '\n';
+    }
+  }
+  return out.str();
+}
+
+}  // namespace moshape

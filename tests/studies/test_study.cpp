@@ -1,0 +1,297 @@
+#include <moshape/studies/study.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include <moshape/core/errors.hpp>
+#include <moshape/core/text.hpp>
+
+namespace moshape {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+class StudyRunner : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("moshape_study_" +
+             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  std::string spec(const std::string& name, const std::string& text) {
+    const fs::path path = root_ / name;
+    std::ofstream(path) << text;
+    return path.string();
+  }
+
+  StudyOutcome run(const std::string& spec_path, const std::string& dir,
+                   StudyOptions options = {}) {
+    if (options.jobs == 0) options.jobs = 1;
+    std::ostringstream out;
+    return run_study(spec_path, (root_ / dir).string(), options, out);
+  }
+
+  fs::path root_;
+};
+
+const std::string small_spec =
+    "name: small\n"
+    "problems:\n"
+    "  - problem: zdt1\n"
+    "    variables: 6\n"
+    "shaping: [none, 'novelty-bonus:k=[3,5]']\n"
+    "settings: {population: 8}\n"
+    "budget: {generations: 12}\n"
+    "seeds: 1..3\n"
+    "baseline: none\n";
+
+// One CSV line's fields (RFC 4180 quotes kept as they are).
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') quoted = !quoted;
+    if (c == ',' && !quoted) {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+// A CSV file with its timing column blanked (the only part that may differ between runs).
+std::string without_timing(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::string result = line + '\n';
+  const std::vector<std::string> header = csv_fields(line);
+  const auto timing = std::find(header.begin(), header.end(), "seconds");
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields = csv_fields(line);
+    if (timing != header.end()) fields[static_cast<std::size_t>(timing - header.begin())] = "-";
+    result += join(fields, ",") + '\n';
+  }
+  return result;
+}
+
+// Every file of a study directory, timing columns blanked.
+std::map<std::string, std::string> contents(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (!entry.is_regular_file() || entry.path().filename() == ".lock") continue;
+    const std::string name = fs::relative(entry.path(), dir).string();
+    if (entry.path().extension() == ".csv") {
+      files[name] = without_timing(entry.path());
+    } else {
+      std::ifstream in(entry.path());
+      std::ostringstream text;
+      text << in.rdbuf();
+      files[name] = text.str();
+    }
+  }
+  return files;
+}
+
+TEST_F(StudyRunner, ASpecExpandsToAGridOfConfigurations) {
+  ShaperRegistry registry = builtin_shaper_registry();
+  const Study study = read_study_spec(spec("small.yaml", small_spec), registry);
+  EXPECT_EQ(study.name, "small");
+  ASSERT_EQ(study.configurations.size(), 3u);
+  EXPECT_EQ(study.configurations[0].variant, "none");
+  EXPECT_EQ(study.configurations[1].variant, "novelty-bonus:k=3");
+  EXPECT_EQ(study.configurations[2].variant, "novelty-bonus:k=5");
+  EXPECT_EQ(study.configurations[1].settings.population, 8u);
+  EXPECT_EQ(study.configurations[1].settings.variables, 6u);
+  EXPECT_EQ(study.configurations[1].settings.generations, 12u);
+  EXPECT_THAT(study.configurations[1].shaping, ::testing::StartsWith("novelty-bonus:k=3,"));
+  EXPECT_EQ(study.seeds, (std::vector<std::uint64_t>{1, 2, 3}));
+  EXPECT_EQ(study.baseline, "none");
+  // The identity does not depend on labels or order.
+  const Study renamed =
+      read_study_spec(spec("renamed.yaml",
+                           "problems: [{problem: zdt1, variables: 6, name: other}]\n"
+                           "shaping: ['novelty-bonus:k=5']\nsettings: {population: 8}\n"
+                           "budget: {generations: 12}\n"),
+                      registry);
+  EXPECT_EQ(renamed.configurations[0].id, study.configurations[2].id);
+  EXPECT_EQ(summary_columns(study),
+            (std::vector<std::string>{"config", "problem", "algorithm", "variant", "shaping",
+                                      "refine", "k", "seed", "hypervolume", "evaluations",
+                                      "generations", "seconds", "front_size", "entropy"}));
+}
+
+TEST_F(StudyRunner, SpecErrorsNameFileLineAndWhatWasExpected) {
+  ShaperRegistry registry = builtin_shaper_registry();
+  const std::string unknown = spec("unknown.yaml", "problems: [{problem: zdt1}]\nseed: 1..3\n");
+  EXPECT_THAT(
+      [&] { read_study_spec(unknown, registry); },
+      testing::ThrowsMessage<ParseError>(HasSubstr(
+          unknown + ":2: study spec: unknown key 'seed'; expected one of: name, problems")));
+  const std::string setting = spec("setting.yaml", "problems: [{problem: zdt1, populaton: 8}]\n");
+  EXPECT_THAT([&] { read_study_spec(setting, registry); },
+              testing::ThrowsMessage<ParseError>(
+                  HasSubstr(setting + ":1: key 'populaton': unknown setting; expected one of:")));
+  const std::string seeds = spec("seeds.yaml", "problems: [{problem: zdt1}]\nseeds: 5..2\n");
+  EXPECT_THAT([&] { read_study_spec(seeds, registry); },
+              testing::ThrowsMessage<ParseError>(HasSubstr(
+                  seeds + ":2: seeds = '5..2' is invalid; expected a range first..last")));
+  const std::string baseline =
+      spec("baseline.yaml", "problems: [{problem: zdt1}]\nshaping: [none]\nbaseline: nope\n");
+  EXPECT_THAT([&] { read_study_spec(baseline, registry); },
+              testing::ThrowsMessage<ParseError>(HasSubstr(
+                  baseline + ":3: baseline = 'nope' is invalid; expected one of the variants: "
+                             "none")));
+  const std::string rule =
+      spec("rule.yaml", "problems: [{problem: zdt1}]\nshaping: ['entropy-bonus:beta=[0,-1]']\n");
+  EXPECT_THAT([&] { read_study_spec(rule, registry); },
+              testing::ThrowsMessage<InvalidArgument>(HasSubstr(
+                  rule + ": configuration zdt1 / nsga2 / entropy-bonus:beta=-1: shaping rule "
+                         "'entropy-bonus': beta = '-1'")));
+  const std::string same =
+      spec("same.yaml", "problems: [{problem: zdt1}]\nshaping: ['none', 'none:']\n");
+  EXPECT_ANY_THROW(read_study_spec(same, registry));
+  const std::string twice = spec("twice.yaml", "problems: [{problem: zdt1}, {problem: zdt1}]\n");
+  EXPECT_THAT([&] { read_study_spec(twice, registry); },
+              testing::ThrowsMessage<ParseError>(HasSubstr(
+                  "problems: two entries are labelled 'zdt1'; give each a distinct `name:`")));
+}
+
+TEST_F(StudyRunner, RunsResumesAndWritesATidySummary) {
+  const std::string path = spec("small.yaml", small_spec);
+  const StudyOutcome first = run(path, "dir");
+  EXPECT_EQ(first.trials, 9u);
+  EXPECT_EQ(first.ran, 9u);
+  EXPECT_EQ(first.failed, 0u);
+  ASSERT_EQ(first.summary.size(), 9u);
+  const Study study = read_study((root_ / "dir").string());
+  for (const StudyConfiguration& c : study.configurations) {
+    for (std::uint64_t seed : study.seeds)
+      EXPECT_TRUE(fs::exists(root_ / "dir" / trial_path(c.id, seed) / "run.yaml"));
+  }
+  std::ifstream summary(root_ / "dir/summary.csv");
+  std::string header;
+  std::getline(summary, header);
+  EXPECT_EQ(header,
+            "config,problem,algorithm,variant,shaping,refine,k,seed,hypervolume,evaluations,"
+            "generations,seconds,front_size,entropy");
+  const auto before = contents(root_ / "dir");
+  const StudyOutcome again = run(path, "dir");
+  EXPECT_EQ(again.finished, 9u);
+  EXPECT_EQ(again.ran, 0u);
+  EXPECT_EQ(contents(root_ / "dir"), before);
+  // summary.csv is rebuilt from the trial directories.
+  fs::remove(root_ / "dir/summary.csv");
+  run(path, "dir");
+  EXPECT_EQ(contents(root_ / "dir"), before);
+}
+
+TEST_F(StudyRunner, ResultsAreIdenticalForAnyNumberOfJobs) {
+  const std::string path = spec("small.yaml", small_spec);
+  run(path, "one", StudyOptions{.jobs = 1});
+  run(path, "two", StudyOptions{.jobs = 2});
+  EXPECT_EQ(contents(root_ / "one"), contents(root_ / "two"));
+}
+
+TEST_F(StudyRunner, AChangedSpecIsRefusedAndExtendingEqualsTheLargerStudy) {
+  const std::string path = spec("small.yaml", small_spec);
+  run(path, "dir");
+  std::string changed = small_spec;
+  changed.replace(changed.find("population: 8"), 13, "population: 10");
+  EXPECT_THAT([&] { run(spec("changed.yaml", changed), "dir"); },
+              testing::ThrowsMessage<InvalidArgument>(
+                  HasSubstr("the spec changes configuration zdt1 / none (")));
+  EXPECT_THAT([&] { run(spec("changed.yaml", changed), "dir"); },
+              testing::ThrowsMessage<InvalidArgument>(
+                  HasSubstr("population: '8' -> '10'; a study's configurations cannot change")));
+  std::string more = small_spec;
+  more.replace(more.find("seeds: 1..3"), 11, "seeds: 1..5");
+  const std::string more_path = spec("more.yaml", more);
+  EXPECT_THAT([&] { run(more_path, "dir"); },
+              testing::ThrowsMessage<InvalidArgument>(HasSubstr(
+                  "the spec adds seed 4, seed 5 to the existing study; rerun with --extend")));
+  const StudyOutcome extended = run(more_path, "dir", StudyOptions{.extend = true});
+  EXPECT_EQ(extended.finished, 9u);
+  EXPECT_EQ(extended.ran, 6u);
+  run(more_path, "at-once");
+  EXPECT_EQ(contents(root_ / "dir"), contents(root_ / "at-once"));
+}
+
+TEST_F(StudyRunner, DryRunListsTrialsAndWritesNothing) {
+  const std::string path = spec("small.yaml", small_spec);
+  std::ostringstream out;
+  run_study(path, (root_ / "dry").string(), StudyOptions{.jobs = 1, .dry_run = true}, out);
+  EXPECT_FALSE(fs::exists(root_ / "dry"));
+  EXPECT_THAT(out.str(), HasSubstr("0 done, 9 to run; estimated time unknown"));
+  run(path, "dir");
+  std::ostringstream after;
+  run_study(path, (root_ / "dir").string(), StudyOptions{.jobs = 2, .dry_run = true}, after);
+  EXPECT_THAT(after.str(), HasSubstr("done    trials/"));
+  EXPECT_THAT(after.str(), HasSubstr("9 done, 0 to run; estimated time 0s with 2 jobs"));
+}
+
+// A study killed with SIGKILL at any moment loses at most its running trials; resumed, it ends
+// identical to one that was never interrupted.
+TEST_F(StudyRunner, AKilledStudyResumesToTheSameResult) {
+  const std::string path = spec("kill.yaml",
+                                "problems:\n"
+                                "  - scenario: " MOSHAPE_ROVER_SCENARIOS
+                                "/exp1-wall.yaml\n"
+                                "    reference_point: [-1, -1]\n"
+                                "shaping: [none, 'entropy-bonus:beta=0.05,k=5']\n"
+                                "budget: {generations: 150}\n"
+                                "seeds: 1..4\n");
+  const fs::path dir = root_ / "killed";
+  for (int round = 0; round < 3; ++round) {
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      std::ostringstream quiet;
+      try {
+        run_study(path, dir.string(), StudyOptions{.jobs = 1}, quiet);
+      } catch (...) {
+        _exit(2);
+      }
+      _exit(0);
+    }
+    // Kill once a few more trials are in place (or right away in the last rounds).
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    auto finished = [&] {
+      std::size_t count = 0;
+      if (fs::exists(dir / "trials")) {
+        for (const auto& entry : fs::recursive_directory_iterator(dir / "trials"))
+          count += entry.path().filename() == "run.yaml";
+      }
+      return count;
+    };
+    const std::size_t target = 2 * static_cast<std::size_t>(round + 1);
+    while (finished() < target && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    kill(child, SIGKILL);
+    int status = 0;
+    waitpid(child, &status, 0);
+  }
+  const StudyOutcome resumed = run(path, "killed");
+  EXPECT_EQ(resumed.failed, 0u);
+  run(path, "clean");
+  EXPECT_EQ(contents(root_ / "killed"), contents(root_ / "clean"));
+}
+
+}  // namespace
+}  // namespace moshape
