@@ -141,7 +141,7 @@ RunResult Nsga2::run(const Problem& problem, const Shaper& prototype, const RunL
 
   detail::Population population = context.initial_population(size);
   CrowdedRanking ranking = crowded_ranking(context.shape(population, 0));
-  context.observe(0, population.raw);
+  context.observe(0, population.raw, population.behaviours);
 
   std::size_t generation = 0;
   while (context.may_run(generation + 1, size)) {
@@ -164,7 +164,7 @@ RunResult Nsga2::run(const Problem& problem, const Shaper& prototype, const RunL
     // Crowding recomputed on the survivors: after pruning, the distances among those left, as
     // in pymoo's pruning survival.
     ranking = crowded_ranking(detail::select_rows(shaped, survivors));
-    context.observe(generation, population.raw);
+    context.observe(generation, population.raw, population.behaviours);
   }
   RunResult result = detail::to_result(std::move(population), context.evaluations(), generation);
   result.refinement = context.refinement_report();

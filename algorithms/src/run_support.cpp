@@ -6,6 +6,7 @@
 #include <iterator>
 #include <limits>
 
+#include <moshape/core/entropy.hpp>
 #include <moshape/core/errors.hpp>
 #include <moshape/core/hypervolume.hpp>
 #include <moshape/core/pareto.hpp>
@@ -211,7 +212,8 @@ ObjectiveMatrix RunContext::shape(const Population& population, std::size_t gene
   return shaped;
 }
 
-void RunContext::observe(std::size_t generation, const ObjectiveMatrix& raw) const {
+void RunContext::observe(std::size_t generation, const ObjectiveMatrix& raw,
+                         const std::vector<SampleMatrix>& behaviours) const {
   if (!observer_) return;
   GenerationStats stats;
   stats.generation = generation;
@@ -223,6 +225,9 @@ void RunContext::observe(std::size_t generation, const ObjectiveMatrix& raw) con
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   stats.refinement_evaluations = refinement_.evaluations;
   stats.refinement_nonfinite = refinement_.nonfinite;
+  if (limits_.behaviour_entropy != 0 && generation % limits_.behaviour_entropy == 0) {
+    stats.entropy = mean_knn_entropy(behaviours);
+  }
   observer_(stats);
 }
 

@@ -71,8 +71,10 @@ class RunContext {
   // The shaper's selection objectives of `population`, checked for shape and finiteness.
   ObjectiveMatrix shape(const Population& population, std::size_t generation);
 
-  // Reports raw statistics of `raw` to the observer (nothing is computed without one).
-  void observe(std::size_t generation, const ObjectiveMatrix& raw) const;
+  // Reports raw statistics of `raw` (and, when due, the mean entropy of `behaviours`) to the
+  // observer (nothing is computed without one).
+  void observe(std::size_t generation, const ObjectiveMatrix& raw,
+               const std::vector<SampleMatrix>& behaviours) const;
 
   // Whether `settings` asks for a refinement round at `generation` (>= 1).
   static bool refinement_due(const std::optional<RefinementSettings>& settings,

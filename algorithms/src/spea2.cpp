@@ -231,7 +231,7 @@ RunResult Spea2::run(const Problem& problem, const Shaper& prototype, const RunL
     archive_fitness.clear();
     for (const std::size_t i : kept)
       archive_fitness.push_back(fitness[i]);
-    context.observe(generation, archive.raw);
+    context.observe(generation, archive.raw, archive.behaviours);
 
     if (!context.may_run(generation + 1, size)) break;
     ++generation;

@@ -605,4 +605,13 @@ double knn_entropy(const SampleMatrix& samples, const EntropySettings& settings)
   return thread_workspace().estimate(samples, settings);
 }
 
+double mean_knn_entropy(const std::vector<SampleMatrix>& sets, const EntropySettings& settings) {
+  if (sets.empty()) return std::numeric_limits<double>::quiet_NaN();
+  EntropyWorkspace& workspace = thread_workspace();
+  double sum = 0.0;
+  for (const SampleMatrix& samples : sets)
+    sum += workspace.estimate(samples, settings);
+  return sum / static_cast<double>(sets.size());
+}
+
 }  // namespace moshape

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include <moshape/core/entropy.hpp>
 #include <moshape/core/errors.hpp>
 #include <moshape/core/hypervolume.hpp>
 #include <moshape/core/pareto.hpp>
@@ -93,22 +94,22 @@ std::string generation_row(const GenerationStats& g) {
          std::to_string(g.refinement_nonfinite) + ',' + number(g.entropy) + '\n';
 }
 
-// Rows of a log thinned to every `every`-th generation: the last one seen is kept back until
-// the next logged one, so that the last generation is always logged (finish()).
+// Rows of a log thinned to every `every`-th generation, always ending with the last one. The
+// newest row is held back until the next arrives, because the run's last row is only known at
+// the end (and gets the final population's entropy then).
 class ThinnedLog {
  public:
   ThinnedLog(OutputFile& file, std::size_t every)
       : file_(file), every_(std::max<std::size_t>(every, 1)) {}
   void add(const GenerationStats& stats) {
-    if (stats.generation % every_ == 0) {
-      file_.write(generation_row(stats));
-      pending_.reset();
-    } else {
-      pending_ = stats;
-    }
+    if (pending_ && pending_->generation % every_ == 0) file_.write(generation_row(*pending_));
+    pending_ = stats;
   }
-  void finish() {
-    if (pending_) file_.write(generation_row(*pending_));
+  void finish(const GenerationStats& last) {
+    if (pending_ && pending_->generation != last.generation && pending_->generation % every_ == 0) {
+      file_.write(generation_row(*pending_));
+    }
+    file_.write(generation_row(last));
     pending_.reset();
   }
 
@@ -249,7 +250,8 @@ ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& registry)
   return run;
 }
 
-SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress) {
+SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress,
+                             std::size_t entropy_every) {
   const auto start = std::chrono::steady_clock::now();
   SingleRunOutcome outcome;
   outcome.resolved = run.config;
@@ -260,7 +262,9 @@ SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress) {
   outcome.senses = run.senses;
   // Each execution shapes with its own copy: a stateful rule (a novelty archive) starts afresh.
   const std::unique_ptr<Shaper> shaper = run.shaper->clone();
-  outcome.result = run.algorithm->run(*run.problem, *shaper, run.limits, run.config.seed,
+  RunLimits limits = run.limits;
+  limits.behaviour_entropy = entropy_every;
+  outcome.result = run.algorithm->run(*run.problem, *shaper, limits, run.config.seed,
                                       [&](const GenerationStats& stats) {
                                         outcome.generations.push_back(stats);
                                         if (progress) progress(stats);
@@ -279,6 +283,8 @@ SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress) {
                                               run.limits.reference_point, seconds));
     if (progress) progress(outcome.generations.back());
   }
+  // The final population's diversity, whatever generations the log computed it for.
+  outcome.generations.back().entropy = mean_knn_entropy(outcome.result.behaviours);
   outcome.extra_files = detail::run_domain_of(run.config)
                             .extra_outputs(*run.problem, outcome.result,
                                            non_dominated_indices(outcome.result.objectives));
@@ -307,11 +313,14 @@ SingleRunOutcome run_into_directory(const ResolvedRun& run, const std::string& d
   OutputFile log(staged.path() / "generations.csv");
   log.write(std::string(generations_header) + '\n');
   ThinnedLog thinned(log, log_every);
-  SingleRunOutcome outcome = execute_run(run, [&](const GenerationStats& stats) {
-    thinned.add(stats);
-    if (progress) progress(stats);
-  });
-  thinned.finish();
+  SingleRunOutcome outcome = execute_run(
+      run,
+      [&](const GenerationStats& stats) {
+        thinned.add(stats);
+        if (progress) progress(stats);
+      },
+      log_every);
+  thinned.finish(outcome.generations.back());
   log.close();
   write_result_files(staged.path(), outcome);
   staged.commit();

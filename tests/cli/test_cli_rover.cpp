@@ -80,7 +80,7 @@ TEST_F(CliRover, AfterRunRefinementAddsOneRowAndCountsItsEvaluations) {
            "bobyqa:members=3,budget=20", "--out", (dir_ / "a").string()});
   ASSERT_EQ(result.status, 0) << result.err;
   const std::string log = slurp(dir_ / "a/generations.csv");
-  EXPECT_THAT(log, HasSubstr("refinement_evaluations,refinement_nonfinite\n"));
+  EXPECT_THAT(log, HasSubstr("refinement_evaluations,refinement_nonfinite,entropy\n"));
   EXPECT_EQ(line_count(log), 1u + 11u + 1u);  // header, generations 0..10, the refined row
   EXPECT_THAT(slurp(dir_ / "a/run.yaml"), HasSubstr("refine: bobyqa:every=0,members=3,budget=20"));
 }
@@ -89,7 +89,8 @@ TEST_F(CliRover, BadSpecsAndFilesAreErrorsNamingThem) {
   const std::string out = (dir_ / "a").string();
   EXPECT_THAT(run({"run", "--refine", "newton", "--out", out}).err, HasSubstr("refine: "));
   EXPECT_THAT(run({"run", "--crossover", "sbx-per-agent", "--generations", "1", "--out", out}).err,
-              HasSubstr("crossover = 'sbx-per-agent' needs a rover scenario"));
+              HasSubstr("crossover = 'sbx-per-agent' needs a multi-agent problem (a rover "
+                        "scenario, --scenario)"));
   std::ofstream(dir_ / "bad.yaml") << "world:\n  size: [20, x]\n";
   const auto bad = run({"run", "--scenario", (dir_ / "bad.yaml").string(), "--out", out});
   EXPECT_EQ(bad.status, 1);

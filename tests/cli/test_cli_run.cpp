@@ -42,7 +42,7 @@ TEST_F(CliRun, WritesTheFourFilesWithHeaders) {
   EXPECT_THAT(slurp(dir_ / "a/front.csv"), ::testing::StartsWith("member,f1,f2\n"));
   EXPECT_THAT(slurp(dir_ / "a/generations.csv"),
               HasSubstr("generation,evaluations,hypervolume,front_size,seconds,"
-                        "refinement_evaluations,refinement_nonfinite\n0,20,"));
+                        "refinement_evaluations,refinement_nonfinite,entropy\n0,20,"));
   EXPECT_THAT(slurp(dir_ / "a/genomes.csv"), HasSubstr("member,x0,x1,"));
   const std::string yaml = slurp(dir_ / "a/run.yaml");
   EXPECT_THAT(yaml, HasSubstr("problem: zdt1"));

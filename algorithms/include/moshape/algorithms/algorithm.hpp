@@ -24,6 +24,10 @@ struct RunLimits {
   // Hypervolume reference point in the internal (minimised) sense, one value per objective;
   // empty = the observer reports NaN hypervolume.
   Vector reference_point = Vector();
+  // The observer's GenerationStats::entropy (mean kNN entropy of the behaviours, the paper's
+  // proxy with k = 5) at every generation g with g % behaviour_entropy == 0; 0 = never. It costs
+  // one estimate per individual, so long runs ask for it only at the generations they log.
+  std::size_t behaviour_entropy = 0;
 
   std::string validation_error() const;  // empty when valid
   void validate() const;                 // throws InvalidArgument(validation_error())
@@ -48,7 +52,7 @@ struct GenerationStats {
   std::size_t refinement_evaluations = 0;
   std::size_t refinement_nonfinite = 0;  // member refinements ended by NaN / infinity
   // Mean kNN entropy (the paper's proxy, k = 5) of the population's behaviours, whatever rule
-  // shapes the run, when RunLimits::behaviour_entropy asks for it; NaN otherwise.
+  // shapes the run, at the generations RunLimits::behaviour_entropy asks for; NaN otherwise.
   double entropy = std::numeric_limits<double>::quiet_NaN();
 };
 

@@ -52,6 +52,11 @@ class EntropyWorkspace {
   std::vector<double> scratch_;
 };
 
+// The mean of knn_entropy over sample sets (e.g. a population's behaviours): the diversity
+// statistic runs and studies log whatever rule shapes them; NaN for no set.
+double mean_knn_entropy(const std::vector<SampleMatrix>& sets,
+                        const EntropySettings& settings = {});
+
 namespace detail {
 
 // The brute-force kernels, forced by tests that compare them bit for bit (every one computes

@@ -84,8 +84,10 @@ struct SingleRunOutcome {
 };
 
 // Runs a resolved run; `progress` (may be empty) sees every generation's statistics as they
-// come, on the calling thread.
-SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress = {});
+// come, on the calling thread, with the behaviour entropy at every `entropy_every`-th generation
+// (0 = none); the outcome's last row always has it.
+SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress = {},
+                             std::size_t entropy_every = 1);
 
 // load_run_plugins + resolve_run + execute_run, for one-off runs.
 SingleRunOutcome execute_run(const RunConfig& config, ShaperRegistry& registry,
