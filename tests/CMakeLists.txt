@@ -57,3 +57,17 @@ if(TARGET test_plugin)
       MOSHAPE_TEST_PLUGIN_${upper}="$<TARGET_FILE:test_plugin_${plugin}>")
   endforeach()
 endif()
+
+# The MPI study test starts `mpirun -np 2 moshape study ...`; labelled mpi, not unit, so the
+# sanitizer pass (which runs the unit label) does not put OpenMPI under LeakSanitizer.
+if(MOSHAPE_STUDIES_WITH_MPI AND TARGET moshape)
+  find_program(MOSHAPE_MPIEXEC NAMES mpiexec mpirun REQUIRED)
+  add_executable(test_study_mpi mpi/test_study_mpi.cpp)
+  target_link_libraries(test_study_mpi PRIVATE moshape::core GTest::gtest GTest::gtest_main)
+  target_include_directories(test_study_mpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_study_mpi PRIVATE MOSHAPE_CLI="$<TARGET_FILE:moshape>"
+    MOSHAPE_MPIEXEC="${MOSHAPE_MPIEXEC}")
+  add_dependencies(test_study_mpi moshape)
+  moshape_set_warnings(test_study_mpi)
+  gtest_discover_tests(test_study_mpi DISCOVERY_MODE PRE_TEST PROPERTIES LABELS mpi)
+endif()

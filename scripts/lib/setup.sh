@@ -12,6 +12,7 @@ MOSHAPE_PACKAGES=(
   libyaml-cpp-dev libnanoflann-dev libtbb-dev libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libpagmo-dev
+  libopenmpi-dev openmpi-bin
   python3 python3-matplotlib
 )
 

@@ -16,11 +16,14 @@
 #include <moshape/core/errors.hpp>
 #include <moshape/core/text.hpp>
 
+#include "studies/study_test_support.hpp"
+
 namespace moshape {
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using testing_support::contents;
 
 class StudyRunner : public ::testing::Test {
  protected:
@@ -59,55 +62,6 @@ const std::string small_spec =
     "budget: {generations: 12}\n"
     "seeds: 1..3\n"
     "baseline: none\n";
-
-// One CSV line's fields (RFC 4180 quotes kept as they are).
-std::vector<std::string> csv_fields(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') quoted = !quoted;
-    if (c == ',' && !quoted) {
-      fields.emplace_back();
-    } else {
-      fields.back() += c;
-    }
-  }
-  return fields;
-}
-
-// A CSV file with its timing column blanked (the only part that may differ between runs).
-std::string without_timing(const fs::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::string result = line + '\n';
-  const std::vector<std::string> header = csv_fields(line);
-  const auto timing = std::find(header.begin(), header.end(), "seconds");
-  while (std::getline(in, line)) {
-    std::vector<std::string> fields = csv_fields(line);
-    if (timing != header.end()) fields[static_cast<std::size_t>(timing - header.begin())] = "-";
-    result += join(fields, ",") + '\n';
-  }
-  return result;
-}
-
-// Every file of a study directory, timing columns blanked.
-std::map<std::string, std::string> contents(const fs::path& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
-    if (!entry.is_regular_file() || entry.path().filename() == ".lock") continue;
-    const std::string name = fs::relative(entry.path(), dir).string();
-    if (entry.path().extension() == ".csv") {
-      files[name] = without_timing(entry.path());
-    } else {
-      std::ifstream in(entry.path());
-      std::ostringstream text;
-      text << in.rdbuf();
-      files[name] = text.str();
-    }
-  }
-  return files;
-}
 
 TEST_F(StudyRunner, ASpecExpandsToAGridOfConfigurations) {
   ShaperRegistry registry = builtin_shaper_registry();
