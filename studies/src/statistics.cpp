@@ -155,6 +155,11 @@ DescriptiveStatistics describe(std::span<const double> values) {
   result.maximum = acc::max(running);
   std::vector<double> copy(values.begin(), values.end());  // median and IQR reorder
   result.median = boost::math::statistics::median(copy);
+  // The halves Boost's interquartile_range takes the medians of (the median left out).
+  std::sort(copy.begin(), copy.end());
+  const auto half = static_cast<std::ptrdiff_t>(std::max<std::size_t>(1, result.n / 2));
+  result.q1 = boost::math::statistics::median(copy.begin(), copy.begin() + half);
+  result.q3 = boost::math::statistics::median(copy.end() - half, copy.end());
   // Boost's interquartile_range needs 3 values; with 1 or 2 the halves are single values.
   result.iqr = result.n >= 3 ? boost::math::statistics::interquartile_range(copy)
                              : result.maximum - result.minimum;

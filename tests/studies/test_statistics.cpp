@@ -42,6 +42,8 @@ TEST(Describe, MeanDeviationAndErrorOfEightValues) {
   EXPECT_NEAR(d.standard_deviation, 2.748376143938713, 1e-14);
   EXPECT_NEAR(d.standard_error, 0.9716977043151993, 1e-14);
   EXPECT_DOUBLE_EQ(d.median, 3.5);
+  EXPECT_DOUBLE_EQ(d.q1, 1.5);
+  EXPECT_DOUBLE_EQ(d.q3, 5.5);
   EXPECT_DOUBLE_EQ(d.iqr, 4.0);
   EXPECT_DOUBLE_EQ(d.minimum, 1.0);
   EXPECT_DOUBLE_EQ(d.maximum, 9.0);
@@ -51,7 +53,21 @@ TEST(Describe, OddSampleLeavesTheMedianOutOfBothHalves) {
   // [hand] 1 3 | 5 | 7 9: quartiles 2 and 8.
   const DescriptiveStatistics d = describe(std::vector<double>{7, 1, 3, 5, 9});
   EXPECT_DOUBLE_EQ(d.median, 5.0);
+  EXPECT_DOUBLE_EQ(d.q1, 2.0);
+  EXPECT_DOUBLE_EQ(d.q3, 8.0);
   EXPECT_DOUBLE_EQ(d.iqr, 6.0);
+}
+
+TEST(Describe, QuartilesAreThoseOfBoostsInterquartileRange) {
+  // [hand] 1 2 3 | 4 5 6: quartiles 2 and 5; 1 2 3 | 4 | 5 6 7: 2 and 6.
+  const DescriptiveStatistics six = describe(std::vector<double>{6, 5, 4, 3, 2, 1});
+  EXPECT_DOUBLE_EQ(six.q1, 2.0);
+  EXPECT_DOUBLE_EQ(six.q3, 5.0);
+  EXPECT_DOUBLE_EQ(six.iqr, 3.0);
+  const DescriptiveStatistics seven = describe(std::vector<double>{7, 6, 5, 4, 3, 2, 1});
+  EXPECT_DOUBLE_EQ(seven.q1, 2.0);
+  EXPECT_DOUBLE_EQ(seven.q3, 6.0);
+  EXPECT_DOUBLE_EQ(seven.iqr, 4.0);
 }
 
 TEST(Describe, OneAndTwoValues) {
@@ -61,9 +77,13 @@ TEST(Describe, OneAndTwoValues) {
   EXPECT_TRUE(std::isnan(one.standard_deviation));
   EXPECT_TRUE(std::isnan(one.standard_error));
   EXPECT_DOUBLE_EQ(one.iqr, 0.0);
+  EXPECT_DOUBLE_EQ(one.q1, 2.5);
+  EXPECT_DOUBLE_EQ(one.q3, 2.5);
   const DescriptiveStatistics two = describe(std::vector<double>{4, 1});
   EXPECT_DOUBLE_EQ(two.median, 2.5);
   EXPECT_DOUBLE_EQ(two.iqr, 3.0);
+  EXPECT_DOUBLE_EQ(two.q1, 1.0);
+  EXPECT_DOUBLE_EQ(two.q3, 4.0);
   EXPECT_DOUBLE_EQ(two.standard_deviation, std::sqrt(4.5));
 }
 

@@ -21,14 +21,17 @@ namespace moshape {
 // statistics (the variance rescaled to the unbiased n - 1 form); median and interquartile
 // range are Boost.Math's (boost::math::statistics::median / interquartile_range: the quartiles
 // are the medians of the lower and upper halves, the median itself left out of both when n is
-// odd). Undefined values (sd and se of one value) are NaN.
+// odd; q1 and q3 are those medians, by Boost's median). Undefined values (sd and se of one
+// value) are NaN.
 struct DescriptiveStatistics {
   std::size_t n = 0;
   double mean = 0.0;
   double standard_deviation = 0.0;  // sample (n - 1) form
   double standard_error = 0.0;      // standard_deviation / sqrt(n)
   double median = 0.0;
-  double iqr = 0.0;  // n = 1: 0; n = 2: the difference of the two values (halves of one value)
+  double q1 = 0.0;   // median of the lower half (n = 1: the value)
+  double q3 = 0.0;   // median of the upper half
+  double iqr = 0.0;  // q3 - q1; n = 2: the difference of the two values (halves of one value)
   double minimum = 0.0;
   double maximum = 0.0;
 };

@@ -1,0 +1,79 @@
+// moshape report: the tables, tests and figures of a study directory (studies/report.hpp).
+
+#include <filesystem>
+#include <ostream>
+
+#include <moshape/core/errors.hpp>
+#include <moshape/studies/report.hpp>
+
+#include "options.hpp"
+
+namespace po = boost::program_options;
+
+namespace moshape::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The installed copy first, then the source tree's (a build that was not installed); "" when
+// neither exists, and the report says that the figures are missing.
+std::string script(const char* installed, const char* source) {
+  for (const fs::path& candidate : {fs::path(installed), fs::path(source)}) {
+    if (fs::exists(candidate)) return candidate.string();
+  }
+  return "";
+}
+
+}  // namespace
+
+int run_report(const std::vector<std::string>& args, Streams streams) {
+  po::options_description options("options");
+  options.add_options()("baseline", po::value<std::string>(),
+                        "the variant every other one is compared with (default: the study's "
+                        "baseline)")("out", po::value<std::string>(),
+                                     "report.md to write (default: DIR/report/report.md)")(
+      "no-figures", "write the tables only")("directory", po::value<std::vector<std::string>>(),
+                                             "the study directory (positional)");
+  const ParsedOptions parsed = parse_options(args, options, "directory");
+  if (parsed.help) {
+    print_help(streams.out, "moshape report DIR [--baseline VARIANT] [--out FILE]",
+               "Writes the report of the study in DIR (made by `moshape study`): report.md with\n"
+               "what was run, per problem the final-hypervolume table, two-sided Mann-Whitney U\n"
+               "and paired Wilcoxon signed-rank tests against the baseline (Holm-adjusted),\n"
+               "Vargha-Delaney A12 and Friedman's test; stats.csv with every number of the\n"
+               "tables; PNG figures beside them (python3 with matplotlib). A partial study is\n"
+               "reported as such.",
+               options);
+    return 0;
+  }
+  const po::variables_map& values = parsed.values;
+  const std::vector<std::string> directories =
+      values.count("directory") ? values["directory"].as<std::vector<std::string>>()
+                                : std::vector<std::string>{};
+  if (directories.size() != 1) throw Error("expected one study directory (see --help)");
+  ReportOptions report_options;
+  if (values.count("baseline")) report_options.baseline = values["baseline"].as<std::string>();
+  if (values.count("out")) report_options.out = values["out"].as<std::string>();
+  report_options.python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  if (!values.count("no-figures")) {  // else both stay empty: no figures
+    report_options.figures_script =
+        script(MOSHAPE_INSTALLED_REPORT_SCRIPT, MOSHAPE_SOURCE_REPORT_SCRIPT);
+    report_options.render_script =
+        script(MOSHAPE_INSTALLED_RENDER_SCRIPT, MOSHAPE_SOURCE_RENDER_SCRIPT);
+  }
+  const bool figures = !values.count("no-figures");
+  if (figures && report_options.figures_script.empty()) {
+    streams.err << "moshape report: cannot find report-figures.py (looked at "
+                << MOSHAPE_INSTALLED_REPORT_SCRIPT << " and " << MOSHAPE_SOURCE_REPORT_SCRIPT
+                << "); no figures drawn\n";
+  }
+  const ReportOutcome outcome = write_report(directories[0], report_options);
+  if (figures && !report_options.figures_script.empty() && !outcome.figure_problems.empty())
+    streams.err << "moshape report: " << outcome.figure_problems << '\n';
+  streams.out << "report: " << outcome.report << " (" << outcome.finished << " of "
+              << outcome.trials << " trials, " << outcome.figures.size() << " figures)\n"
+              << "stats: " << outcome.stats << '\n';
+  return 0;
+}
+
+}  // namespace moshape::cli

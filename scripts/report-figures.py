@@ -1,0 +1,127 @@
+#!/usr/bin/env python3
+"""Draw the figures of a moshape study report as PNG files.
+
+Usage: report-figures.py FIGURES.json --out-dir DIR
+
+FIGURES.json is what `moshape report` writes (studies/src/report_figures.cpp): a list of figures,
+each with its file name, kind, title, axis labels and every number it plots. Statistics (means,
+standard-error bands, attainment surfaces, EAF differences) are computed by moshape in C++; this
+script only draws them. Kinds:
+  bands    series of x, y (mean), lower and upper (the shaded band)
+  box      series of values and box = [low whisker, q1, median, q3, high whisker]: a box per
+           series (drawn from those numbers, not recomputed) and every value as a point
+  lines    series of x, y polylines (attainment surfaces)
+  eafdiff  rectangles [left, bottom, right, top, difference] coloured by difference, plus lines
+Each series has a label and a colour index, so a variant has the same colour in every figure.
+Each PNG is written under a temporary name and renamed into place.
+Needs only python3 and matplotlib (Debian: python3-matplotlib).
+"""
+import argparse
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.collections import PatchCollection  # noqa: E402
+from matplotlib.patches import Rectangle  # noqa: E402
+
+COLOURS = plt.get_cmap("tab10").colors
+
+
+def colour(series):
+    return COLOURS[series.get("colour", 0) % len(COLOURS)]
+
+
+def draw_bands(ax, figure):
+    for s in figure["series"]:
+        c = colour(s)
+        ax.plot(s["x"], s["y"], color=c, linewidth=1.5, label=s["label"])
+        ax.fill_between(s["x"], s["lower"], s["upper"], color=c, alpha=0.25, linewidth=0)
+    ax.legend(title="variant (mean ± s.e.)", fontsize=8)
+
+
+def draw_box(ax, figure):
+    series = figure["series"]
+    boxes = [{"whislo": s["box"][0], "q1": s["box"][1], "med": s["box"][2], "q3": s["box"][3],
+              "whishi": s["box"][4], "label": s["label"]} for s in series]
+    ax.bxp(boxes, widths=0.5, showfliers=False, medianprops={"color": "black"})
+    for i, s in enumerate(series, start=1):
+        n = len(s["values"])
+        offsets = [0.0] if n == 1 else [-0.15 + 0.3 * k / (n - 1) for k in range(n)]
+        ax.scatter([i + o for o in offsets], s["values"], color=colour(s), s=14, zorder=3,
+                   label="%s (%d trials)" % (s["label"], n))
+    ax.set_xticks(range(1, len(series) + 1))
+    ax.set_xticklabels([s["label"] for s in series], rotation=15, ha="right", fontsize=8)
+    ax.legend(fontsize=8)
+
+
+def draw_lines(ax, figure):
+    for s in figure["series"]:
+        ax.plot(s["x"], s["y"], color=colour(s), linewidth=1.5, label=s["label"])
+    ax.legend(fontsize=8)
+
+
+def draw_eafdiff(fig, ax, figure):
+    patches = []
+    values = []
+    for left, bottom, right, top, difference in figure["rectangles"]:
+        patches.append(Rectangle((left, bottom), right - left, top - bottom))
+        values.append(difference)
+    collection = PatchCollection(patches, cmap="RdBu_r", linewidth=0)
+    collection.set_array(values)
+    collection.set_clim(-1, 1)
+    ax.add_collection(collection)
+    fig.colorbar(collection, ax=ax, label=figure["colorbar"])
+    for s in figure["series"]:
+        ax.plot(s["x"], s["y"], color=colour(s), linewidth=1.5, label=s["label"])
+    ax.autoscale_view()
+    ax.legend(fontsize=8)
+
+
+def draw(figure, out_dir):
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    kind = figure["kind"]
+    if kind == "bands":
+        draw_bands(ax, figure)
+    elif kind == "box":
+        draw_box(ax, figure)
+    elif kind == "lines":
+        draw_lines(ax, figure)
+    elif kind == "eafdiff":
+        draw_eafdiff(fig, ax, figure)
+    else:
+        raise ValueError("unknown figure kind %r" % kind)
+    ax.set_title(figure["title"], fontsize=10)
+    ax.set_xlabel(figure["xlabel"])
+    ax.set_ylabel(figure["ylabel"])
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    path = os.path.join(out_dir, figure["file"])
+    temporary = "%s.tmp-%d" % (path, os.getpid())
+    fig.savefig(temporary, dpi=120, format="png")
+    plt.close(fig)
+    os.replace(temporary, path)
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("figures")
+    parser.add_argument("--out-dir", required=True)
+    args = parser.parse_args(argv)
+    with open(args.figures) as f:
+        figures = json.load(f)["figures"]
+    failed = 0
+    for figure in figures:
+        try:
+            draw(figure, args.out_dir)
+        except Exception as error:  # one bad figure must not cost the others
+            print("%s: %s" % (figure.get("file", "?"), error), file=sys.stderr)
+            failed += 1
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

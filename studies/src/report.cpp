@@ -1,0 +1,619 @@
+// moshape report: reads a study directory, computes the tables and tests, writes stats.csv and
+// report.md (figures: report_figures.cpp).
+#include <moshape/studies/report.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include <moshape/core/errors.hpp>
+#include <moshape/core/text.hpp>
+#include <moshape/core/version.hpp>
+#include <moshape/studies/output_files.hpp>
+#include <moshape/studies/statistics.hpp>
+
+#include "report_model.hpp"
+
+namespace moshape {
+namespace detail {
+
+namespace fs = std::filesystem;
+
+std::vector<double> ReportVariant::hypervolumes() const {
+  std::vector<double> values;
+  for (const ReportTrial& trial : trials)
+    values.push_back(trial.summary.hypervolume);
+  return values;
+}
+
+const ReportTrial* ReportVariant::median_trial() const {
+  if (trials.empty()) return nullptr;
+  std::vector<const ReportTrial*> sorted;
+  for (const ReportTrial& trial : trials)
+    sorted.push_back(&trial);
+  std::stable_sort(sorted.begin(), sorted.end(), [](const ReportTrial* a, const ReportTrial* b) {
+    return a->summary.hypervolume < b->summary.hypervolume;
+  });
+  return sorted[(sorted.size() - 1) / 2];
+}
+
+void replace_report_file(const fs::path& path, const std::string& content) {
+  const fs::path temporary = path.string() + ".tmp-" + std::to_string(::getpid());
+  std::error_code ignored;
+  fs::remove(temporary, ignored);
+  write_whole_file(temporary, content);
+  fs::rename(temporary, path);
+}
+
+std::string file_slug(const std::string& label) {
+  std::string slug;
+  for (char c : label) {
+    const bool plain = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_';
+    if (plain) {
+      slug += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    } else if (!slug.empty() && slug.back() != '-') {
+      slug += '-';
+    }
+  }
+  while (!slug.empty() && slug.back() == '-')
+    slug.pop_back();
+  return slug.empty() ? "problem" : slug;
+}
+
+}  // namespace detail
+
+namespace {
+
+namespace fs = std::filesystem;
+using detail::ReportProblem;
+using detail::ReportTrial;
+using detail::ReportVariant;
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// front.csv: a header, then member,objective... in the problem's own sense.
+ObjectiveMatrix read_front(const fs::path& path, std::size_t objectives) {
+  std::ifstream in(path);
+  if (!in) throw InvalidArgument(path.string() + ": cannot open file for reading");
+  std::string line;
+  std::getline(in, line);
+  std::vector<double> values;
+  std::size_t number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    std::istringstream fields(line);
+    std::string field;
+    std::getline(fields, field, ',');  // member
+    std::size_t count = 0;
+    while (std::getline(fields, field, ',')) {
+      try {
+        values.push_back(std::stod(field));
+      } catch (const std::exception&) {
+        throw ParseError(path.string(), number, "expected a number, got '" + field + "'");
+      }
+      ++count;
+    }
+    if (count != objectives) {
+      throw ParseError(path.string(), number,
+                       "expected " + std::to_string(objectives) + " objective values");
+    }
+  }
+  ObjectiveMatrix front(
+      static_cast<Eigen::Index>(values.size() / std::max<std::size_t>(1, objectives)),
+      static_cast<Eigen::Index>(objectives));
+  for (std::size_t i = 0; i < values.size(); ++i)
+    front(static_cast<Eigen::Index>(i / objectives), static_cast<Eigen::Index>(i % objectives)) =
+        values[i];
+  return front;
+}
+
+// The moshape_version line of a run.yaml, "" when there is none.
+std::string recorded_version(const fs::path& run_yaml) {
+  std::ifstream in(run_yaml);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("moshape_version:", 0) == 0) return trim(line.substr(16));
+  }
+  return "";
+}
+
+std::vector<std::string> variant_labels(const Study& study) {
+  std::vector<std::string> labels;
+  for (const StudyConfiguration& c : study.configurations) {
+    if (std::find(labels.begin(), labels.end(), c.variant) == labels.end())
+      labels.push_back(c.variant);
+  }
+  return labels;
+}
+
+std::vector<ReportProblem> load_problems(const fs::path& directory, const Study& study,
+                                         const std::vector<TrialSummary>& summary,
+                                         const std::string& baseline) {
+  std::vector<ReportProblem> problems;
+  std::set<std::string> slugs;
+  for (const StudyConfiguration& c : study.configurations) {
+    auto found = std::find_if(problems.begin(), problems.end(),
+                              [&](const ReportProblem& p) { return p.name == c.problem; });
+    if (found == problems.end()) {
+      ReportProblem problem;
+      problem.name = c.problem;
+      problem.slug = detail::file_slug(c.problem);
+      for (int i = 2; slugs.count(problem.slug); ++i)
+        problem.slug = detail::file_slug(c.problem) + "-" + std::to_string(i);
+      slugs.insert(problem.slug);
+      const Problem built = make_run_problem(c.settings);
+      problem.objective_names = built.objective_names();
+      problem.senses = built.senses();
+      problem.reference_point = c.settings.reference_point;
+      problem.scenario = c.settings.scenario;
+      problems.push_back(std::move(problem));
+      found = problems.end() - 1;
+    }
+    ReportVariant variant;
+    variant.configuration = &c;
+    for (const TrialSummary& row : summary) {
+      if (row.config != c.id) continue;
+      ReportTrial trial;
+      trial.seed = row.seed;
+      trial.directory = directory / trial_path(c.id, row.seed);
+      trial.summary = row;
+      trial.log = read_generations((trial.directory / "generations.csv").string());
+      trial.front = read_front(trial.directory / "front.csv", found->senses.size());
+      flip_to_minimisation(trial.front, found->senses);
+      variant.trials.push_back(std::move(trial));
+    }
+    if (found->reference_point.empty() && !variant.trials.empty()) {
+      // The resolved reference point (the problem's default) is in the trial's run.yaml.
+      found->reference_point =
+          read_run_config((variant.trials.front().directory / "run.yaml").string()).reference_point;
+    }
+    found->variants.push_back(std::move(variant));
+  }
+  for (ReportProblem& problem : problems) {
+    problem.baseline = ReportProblem::npos;
+    double best_mean = -std::numeric_limits<double>::infinity();
+    for (std::size_t v = 0; v < problem.variants.size(); ++v) {
+      const ReportVariant& variant = problem.variants[v];
+      if (variant.configuration->variant == baseline) {
+        problem.baseline = v;
+        continue;
+      }
+      if (variant.trials.empty()) continue;
+      const double mean = describe(variant.hypervolumes()).mean;
+      if (mean > best_mean) {
+        best_mean = mean;
+        problem.best = v;
+      }
+    }
+  }
+  return problems;
+}
+
+// One variant against the baseline of its problem.
+struct Comparison {
+  std::size_t problem = 0;
+  std::size_t variant = 0;
+  std::string skipped;  // why there is no test, "" when there is
+  TestResult mann_whitney;
+  double a12 = nan;
+  std::optional<TestResult> wilcoxon;  // when the two share seeds
+  double mann_whitney_holm = nan;
+  double wilcoxon_holm = nan;
+};
+
+std::vector<Comparison> compare(const std::vector<ReportProblem>& problems) {
+  std::vector<Comparison> comparisons;
+  for (std::size_t p = 0; p < problems.size(); ++p) {
+    const ReportProblem& problem = problems[p];
+    for (std::size_t v = 0; v < problem.variants.size(); ++v) {
+      if (v == problem.baseline) continue;
+      Comparison c;
+      c.problem = p;
+      c.variant = v;
+      const ReportVariant& variant = problem.variants[v];
+      if (problem.baseline == ReportProblem::npos) {
+        c.skipped = "the problem has no baseline variant";
+      } else if (variant.trials.empty() || problem.variants[problem.baseline].trials.empty()) {
+        c.skipped = "no finished trials on one side";
+      }
+      if (!c.skipped.empty()) {
+        comparisons.push_back(c);
+        continue;
+      }
+      const ReportVariant& base = problem.variants[problem.baseline];
+      c.mann_whitney = mann_whitney_u(variant.hypervolumes(), base.hypervolumes());
+      c.a12 = vargha_delaney_a12(variant.hypervolumes(), base.hypervolumes());
+      std::vector<double> x, y;
+      for (const ReportTrial& trial : variant.trials) {
+        for (const ReportTrial& other : base.trials) {
+          if (other.seed != trial.seed) continue;
+          x.push_back(trial.summary.hypervolume);
+          y.push_back(other.summary.hypervolume);
+        }
+      }
+      if (!x.empty()) c.wilcoxon = wilcoxon_signed_rank(x, y);
+      comparisons.push_back(c);
+    }
+  }
+  // Holm over every comparison of the report, one family per test.
+  std::vector<double> mw, wsr;
+  for (const Comparison& c : comparisons) {
+    mw.push_back(c.skipped.empty() ? c.mann_whitney.p_value : nan);
+    wsr.push_back(c.wilcoxon ? c.wilcoxon->p_value : nan);
+  }
+  const std::vector<double> mw_holm = holm_adjust(mw);
+  const std::vector<double> wsr_holm = holm_adjust(wsr);
+  for (std::size_t i = 0; i < comparisons.size(); ++i) {
+    comparisons[i].mann_whitney_holm = mw_holm[i];
+    comparisons[i].wilcoxon_holm = wsr_holm[i];
+  }
+  return comparisons;
+}
+
+// Friedman over the seeds every variant of the problem has, with three or more variants.
+struct FriedmanOutcome {
+  std::optional<TestResult> test;
+  std::string skipped;
+};
+
+FriedmanOutcome friedman_of(const ReportProblem& problem) {
+  FriedmanOutcome outcome;
+  if (problem.variants.size() < 3) return outcome;
+  std::map<std::uint64_t, std::vector<double>> by_seed;
+  for (const ReportVariant& variant : problem.variants) {
+    for (const ReportTrial& trial : variant.trials)
+      by_seed[trial.seed].push_back(trial.summary.hypervolume);
+  }
+  std::vector<std::vector<double>> blocks;
+  for (const auto& [seed, values] : by_seed) {
+    if (values.size() == problem.variants.size()) blocks.push_back(values);
+  }
+  if (blocks.size() < 2) {
+    outcome.skipped = "fewer than 2 seeds finished for every variant";
+  } else {
+    outcome.test = friedman_test(blocks);
+  }
+  return outcome;
+}
+
+bool logs_entropy(const ReportProblem& problem) {
+  for (const ReportVariant& variant : problem.variants) {
+    for (const ReportTrial& trial : variant.trials) {
+      for (const GenerationStats& g : trial.log) {
+        if (std::isfinite(g.entropy)) return true;
+      }
+    }
+  }
+  return false;
+}
+
+// Numbers as tables show them: `digits` significant digits, "–" for NaN.
+std::string shown(double value, int digits = 6) {
+  if (std::isnan(value)) return "–";
+  std::ostringstream out;
+  out << std::setprecision(digits) << value;
+  return out.str();
+}
+
+std::string cell(const std::string& text) {
+  std::string escaped;
+  for (char c : text)
+    escaped += c == '|' ? std::string("\\|") : std::string(1, c);
+  return escaped;
+}
+
+std::string seed_list(const std::vector<std::uint64_t>& seeds) {
+  bool consecutive = seeds.size() > 2;
+  for (std::size_t i = 1; i < seeds.size(); ++i)
+    consecutive = consecutive && seeds[i] == seeds[i - 1] + 1;
+  if (consecutive) return std::to_string(seeds.front()) + ".." + std::to_string(seeds.back());
+  std::vector<std::string> texts;
+  for (std::uint64_t seed : seeds)
+    texts.push_back(std::to_string(seed));
+  return join(texts);
+}
+
+std::string duration(double seconds) {
+  std::ostringstream out;
+  if (seconds < 120) {
+    out << std::fixed << std::setprecision(1) << seconds << " s";
+  } else if (seconds < 7200) {
+    out << std::fixed << std::setprecision(1) << seconds / 60 << " min";
+  } else {
+    out << std::fixed << std::setprecision(2) << seconds / 3600 << " h";
+  }
+  return out.str();
+}
+
+std::string budget(const RunConfig& settings) {
+  return settings.evaluations > 0 ? std::to_string(settings.evaluations) + " evaluations"
+                                  : std::to_string(settings.generations) + " generations";
+}
+
+std::string point_text(const std::vector<double>& point) {
+  if (point.empty()) return "(the problem's default)";
+  std::vector<std::string> texts;
+  for (double value : point)
+    texts.push_back(shortest_text(value));
+  return "[" + join(texts) + "]";
+}
+
+// Footnotes: each distinct method once, numbered.
+class Methods {
+ public:
+  std::string mark(const std::string& method) {
+    auto found = std::find(methods_.begin(), methods_.end(), method);
+    if (found == methods_.end()) found = methods_.insert(methods_.end(), method);
+    return " [" + std::to_string(found - methods_.begin() + 1) + "]";
+  }
+  std::string notes() const {
+    std::string text;
+    for (std::size_t i = 0; i < methods_.size(); ++i)
+      text += "[" + std::to_string(i + 1) + "] " + methods_[i] + "  \n";
+    return text;
+  }
+
+ private:
+  std::vector<std::string> methods_;
+};
+
+// stats.csv rows: problem,variant,baseline,quantity,value,note.
+class StatsTable {
+ public:
+  void add(const std::string& problem, const std::string& variant, const std::string& baseline,
+           const std::string& quantity, double value, const std::string& note = "") {
+    text_ += csv_field(problem) + ',' + csv_field(variant) + ',' + csv_field(baseline) + ',' +
+             quantity + ',' + (std::isnan(value) ? std::string("NA") : shortest_text(value)) + ',' +
+             csv_field(note) + '\n';
+  }
+  const std::string& text() const { return text_; }
+
+ private:
+  std::string text_ = "problem,variant,baseline,quantity,value,note\n";
+};
+
+struct WallTime {
+  double compute = 0.0;  // sum of the trials' seconds
+  double span = 0.0;     // first start to last end, from file times
+};
+
+WallTime wall_time(const std::vector<ReportProblem>& problems) {
+  WallTime time;
+  double first = std::numeric_limits<double>::infinity();
+  double last = -first;
+  for (const ReportProblem& problem : problems) {
+    for (const ReportVariant& variant : problem.variants) {
+      for (const ReportTrial& trial : variant.trials) {
+        time.compute += trial.summary.seconds;
+        const double end = std::chrono::duration<double>(
+                               fs::last_write_time(trial.directory / "run.yaml").time_since_epoch())
+                               .count();
+        first = std::min(first, end - trial.summary.seconds);
+        last = std::max(last, end);
+      }
+    }
+  }
+  time.span = last > first ? last - first : 0.0;
+  return time;
+}
+
+std::string header_section(const fs::path& directory, const Study& study,
+                           const std::vector<ReportProblem>& problems, const std::string& baseline,
+                           std::size_t trials, std::size_t finished) {
+  std::ostringstream md;
+  md << "# Study report: " << study.name << "\n\n";
+  if (finished < trials) {
+    md << "**" << finished << " of " << trials
+       << " trials finished.** The study is partial: every number below is of the finished "
+          "trials only.\n\n";
+  }
+  std::set<std::string> versions;
+  for (const ReportProblem& problem : problems) {
+    for (const ReportVariant& variant : problem.variants) {
+      for (const ReportTrial& trial : variant.trials) {
+        const std::string version = recorded_version(trial.directory / "run.yaml");
+        versions.insert(version.empty() ? "unknown" : version);
+      }
+    }
+  }
+  const WallTime time = wall_time(problems);
+  md << "Study directory `" << directory.string() << "`; report by moshape " << version_string;
+  if (!versions.empty())
+    md << ", trials run by moshape "
+       << join(std::vector<std::string>(versions.begin(), versions.end()));
+  md << ".\n\n## What was run\n\n"
+     << "- spec: `" << study.name << "` (resolved in `study.yaml` of the study directory: "
+     << "every configuration with all its settings)\n"
+     << "- seeds: " << seed_list(study.seeds) << " (" << study.seeds.size()
+     << " per configuration, the same for every configuration, so comparisons are paired by "
+        "seed)\n"
+     << "- baseline: `" << baseline << "`\n"
+     << "- trials: " << finished << " of " << trials << " finished; compute time "
+     << duration(time.compute) << " (sum of the trials' times), wall time " << duration(time.span)
+     << " (first trial's start to last trial's end)\n\n"
+     << "| problem | variant | algorithm | shaping | refine | population | budget | finished |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
+  for (const ReportProblem& problem : problems) {
+    for (const ReportVariant& variant : problem.variants) {
+      const StudyConfiguration& c = *variant.configuration;
+      md << "| " << cell(c.problem) << " | " << cell(c.variant) << " | " << cell(c.algorithm)
+         << " | `" << cell(c.shaping) << "` | "
+         << (c.refine.empty() ? "–" : "`" + cell(c.refine) + "`") << " | " << c.settings.population
+         << " | " << budget(c.settings) << " | " << variant.trials.size() << " of "
+         << study.seeds.size() << " |\n";
+    }
+  }
+  md << "\n| problem | objectives | hypervolume reference point |\n|---|---|---|\n";
+  for (const ReportProblem& problem : problems) {
+    std::vector<std::string> objectives;
+    for (std::size_t i = 0; i < problem.senses.size(); ++i)
+      objectives.push_back(problem.objective_names[i] + " (" + to_string(problem.senses[i]) + ")");
+    md << "| " << cell(problem.name) << " | " << cell(join(objectives)) << " | "
+       << point_text(problem.reference_point) << " |\n";
+  }
+  md << "\nHypervolume is of the raw objectives of each trial's final non-dominated set "
+        "(larger is better); \"best\" and \"worst\" are the largest and smallest.\n\n";
+  return md.str();
+}
+
+}  // namespace
+
+ReportOutcome write_report(const std::string& directory, const ReportOptions& options) {
+  const fs::path dir(directory);
+  if (!fs::exists(dir / "study.yaml")) {
+    throw InvalidArgument(directory +
+                          " is not a study directory (it has no study.yaml; `moshape study SPEC "
+                          "--out DIR` makes one)");
+  }
+  const Study study = read_study(directory);
+  const std::vector<TrialSummary> summary = rebuild_summary(directory, study);
+  const std::vector<std::string> labels = variant_labels(study);
+  const std::string baseline = options.baseline.empty() ? study.baseline : options.baseline;
+  if (std::find(labels.begin(), labels.end(), baseline) == labels.end()) {
+    throw InvalidArgument(
+        invalid_text("", "baseline", baseline, "a variant of the study: " + join(labels)));
+  }
+  const std::vector<ReportProblem> problems = load_problems(dir, study, summary, baseline);
+  const std::vector<Comparison> comparisons = compare(problems);
+
+  ReportOutcome outcome;
+  outcome.trials = study.configurations.size() * study.seeds.size();
+  outcome.finished = summary.size();
+  const fs::path report =
+      options.out.empty() ? dir / "report" / "report.md" : fs::path(options.out);
+  const fs::path folder = report.has_parent_path() ? report.parent_path() : fs::path(".");
+  fs::create_directories(folder);
+  outcome.report = report.string();
+  outcome.stats = (folder / "stats.csv").string();
+
+  detail::DrawnFigures figures;
+  if (options.figures_script.empty()) {
+    figures.per_problem.resize(problems.size());
+    figures.problems = "no figures were drawn (no drawing script was given)";
+  } else {
+    figures = detail::draw_report_figures(problems, folder, options);
+  }
+  outcome.figure_problems = figures.problems;
+
+  StatsTable stats;
+  std::ostringstream md;
+  md << header_section(dir, study, problems, baseline, outcome.trials, outcome.finished);
+  if (!figures.problems.empty()) md << "**Figures:** " << figures.problems << "\n\n";
+  Methods methods;
+  for (std::size_t p = 0; p < problems.size(); ++p) {
+    const ReportProblem& problem = problems[p];
+    md << "## " << problem.name << "\n\n### Final hypervolume\n\n"
+       << "| variant | n | mean ± s.e. | sd | median | IQR | best | worst |\n"
+       << "|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t v = 0; v < problem.variants.size(); ++v) {
+      const std::string& label = problem.variants[v].configuration->variant;
+      const std::string name = cell(label) + (v == problem.baseline ? " (baseline)" : "");
+      if (problem.variants[v].trials.empty()) {
+        md << "| " << name << " | 0 | – | – | – | – | – | – |\n";
+        stats.add(problem.name, label, "", "n", 0);
+        continue;
+      }
+      const DescriptiveStatistics d = describe(problem.variants[v].hypervolumes());
+      md << "| " << name << " | " << d.n << " | " << shown(d.mean) << " ± "
+         << shown(d.standard_error, 4) << " | " << shown(d.standard_deviation, 4) << " | "
+         << shown(d.median) << " | " << shown(d.iqr, 4) << " | " << shown(d.maximum) << " | "
+         << shown(d.minimum) << " |\n";
+      const std::pair<const char*, double> rows[] = {{"n", static_cast<double>(d.n)},
+                                                     {"mean", d.mean},
+                                                     {"standard_error", d.standard_error},
+                                                     {"standard_deviation", d.standard_deviation},
+                                                     {"median", d.median},
+                                                     {"iqr", d.iqr},
+                                                     {"best", d.maximum},
+                                                     {"worst", d.minimum}};
+      for (const auto& [quantity, value] : rows)
+        stats.add(problem.name, label, "", quantity, value);
+    }
+    const std::string base = problem.baseline == ReportProblem::npos
+                                 ? baseline
+                                 : problem.variants[problem.baseline].configuration->variant;
+    md << "\n### Against the baseline `" << base << "`\n\n"
+       << "Two-sided tests of the final hypervolume; p (Holm): adjusted over all "
+       << comparisons.size()
+       << " comparisons of this report. A12: the probability that a trial of the variant beats "
+          "one of the baseline (0.5: no difference).\n\n"
+       << "| variant | n | W | p Mann–Whitney | p (Holm) | pairs | V | p Wilcoxon | p (Holm) | A12 "
+          "| effect |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const Comparison& c : comparisons) {
+      if (c.problem != p) continue;
+      const ReportVariant& variant = problem.variants[c.variant];
+      const std::string& label = variant.configuration->variant;
+      if (!c.skipped.empty()) {
+        md << "| " << cell(label) << " | " << variant.trials.size() << " | " << c.skipped
+           << " | | | | | | | | |\n";
+        continue;
+      }
+      md << "| " << cell(label) << " | " << variant.trials.size() << " | "
+         << shown(c.mann_whitney.statistic) << " | " << shown(c.mann_whitney.p_value, 4)
+         << methods.mark(c.mann_whitney.method) << " | " << shown(c.mann_whitney_holm, 4) << " | ";
+      if (c.wilcoxon) {
+        md << c.wilcoxon->n << " | " << shown(c.wilcoxon->statistic) << " | "
+           << shown(c.wilcoxon->p_value, 4) << methods.mark(c.wilcoxon->method) << " | "
+           << shown(c.wilcoxon_holm, 4) << " | ";
+      } else {
+        md << "0 | – | – | – | ";
+      }
+      md << shown(c.a12, 3) << " | " << a12_magnitude(c.a12) << " |\n";
+      stats.add(problem.name, label, base, "mann_whitney_w", c.mann_whitney.statistic);
+      stats.add(problem.name, label, base, "mann_whitney_p", c.mann_whitney.p_value,
+                c.mann_whitney.method);
+      stats.add(problem.name, label, base, "mann_whitney_p_holm", c.mann_whitney_holm);
+      if (c.wilcoxon) {
+        stats.add(problem.name, label, base, "wilcoxon_pairs", static_cast<double>(c.wilcoxon->n));
+        stats.add(problem.name, label, base, "wilcoxon_v", c.wilcoxon->statistic);
+        stats.add(problem.name, label, base, "wilcoxon_p", c.wilcoxon->p_value, c.wilcoxon->method);
+        stats.add(problem.name, label, base, "wilcoxon_p_holm", c.wilcoxon_holm);
+      }
+      stats.add(problem.name, label, base, "a12", c.a12, a12_magnitude(c.a12));
+    }
+    md << "\n";
+    const FriedmanOutcome friedman = friedman_of(problem);
+    if (friedman.test) {
+      const TestResult& f = *friedman.test;
+      md << "Friedman test over the " << f.n
+         << " seeds every variant finished: χ² = " << shown(f.statistic, 4) << ", "
+         << problem.variants.size() - 1 << " degrees of freedom, p = " << shown(f.p_value, 4)
+         << methods.mark(f.method) << ".\n\n";
+      stats.add(problem.name, "", "", "friedman_chi_square", f.statistic);
+      stats.add(problem.name, "", "", "friedman_df",
+                static_cast<double>(problem.variants.size() - 1));
+      stats.add(problem.name, "", "", "friedman_blocks", static_cast<double>(f.n));
+      stats.add(problem.name, "", "", "friedman_p", f.p_value, f.method);
+    } else if (!friedman.skipped.empty()) {
+      md << "Friedman test: not computed, " << friedman.skipped << ".\n\n";
+    }
+    if (!logs_entropy(problem)) {
+      md << "The trials logged no behaviour entropy (the entropy column of generations.csv is "
+            "nan), so there is no entropy figure.\n\n";
+    }
+    if (p < figures.per_problem.size() && !figures.per_problem[p].empty()) {
+      md << "### Figures\n\n";
+      for (const detail::ReportFigure& figure : figures.per_problem[p])
+        md << "![" << figure.title << "](" << figure.file << ")\n\n*" << figure.caption << "*\n\n";
+    }
+  }
+  if (!methods.notes().empty()) md << "## Methods\n\n" << methods.notes();
+  detail::replace_report_file(outcome.stats, stats.text());
+  detail::replace_report_file(report, md.str());  // last: everything it links exists
+  for (const auto& list : figures.per_problem) {
+    for (const detail::ReportFigure& figure : list)
+      outcome.figures.push_back((folder / figure.file).string());
+  }
+  return outcome;
+}
+
+}  // namespace moshape

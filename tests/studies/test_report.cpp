@@ -1,0 +1,227 @@
+// The report of a study directory: the smoke study's tables and figures, a partial study, a
+// three-variant study with Friedman's test, baselines and output folders.
+#include <moshape/studies/report.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <moshape/core/errors.hpp>
+#include <moshape/core/text.hpp>
+#include <moshape/studies/statistics.hpp>
+#include <moshape/studies/study.hpp>
+
+namespace moshape {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+const fs::path source_root = fs::path(MOSHAPE_ROVER_SCENARIOS) / ".." / ".." / "..";
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+ReportOptions with_figures() {
+  ReportOptions options;
+  options.figures_script = (source_root / "scripts" / "report-figures.py").string();
+  options.render_script = (source_root / "scripts" / "render-rover.py").string();
+  return options;
+}
+
+// The files report.md links as images: ![title](file).
+std::vector<std::string> linked_files(const std::string& markdown) {
+  std::vector<std::string> files;
+  const std::regex image(R"(!\[[^\]]*\]\(([^)]+)\))");
+  for (auto it = std::sregex_iterator(markdown.begin(), markdown.end(), image);
+       it != std::sregex_iterator(); ++it)
+    files.push_back((*it)[1]);
+  return files;
+}
+
+class Report : public ::testing::Test {
+ protected:
+  // studies/specs/smoke.yaml, run once for every test of the suite.
+  static void SetUpTestSuite() {
+    smoke_ = new fs::path(fs::temp_directory_path() / "moshape_report_smoke");
+    fs::remove_all(*smoke_);
+    StudyOptions options;
+    options.jobs = 2;
+    std::ostringstream ignored;
+    run_study((source_root / "studies" / "specs" / "smoke.yaml").string(), smoke_->string(),
+              options, ignored);
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*smoke_);
+    delete smoke_;
+  }
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("moshape_report_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // A copy of the smoke study to change.
+  fs::path smoke_copy() const {
+    const fs::path copy = dir_ / "smoke";
+    fs::copy(*smoke_, copy, fs::copy_options::recursive);
+    fs::remove_all(copy / "report");
+    return copy;
+  }
+
+  static fs::path* smoke_;
+  fs::path dir_;
+};
+
+fs::path* Report::smoke_ = nullptr;
+
+TEST_F(Report, SmokeStudyHasItsTablesAndEveryFigureItLinks) {
+  const fs::path study = smoke_copy();
+  const ReportOutcome outcome = write_report(study.string(), with_figures());
+  EXPECT_EQ(outcome.report, (study / "report" / "report.md").string());
+  EXPECT_EQ(outcome.trials, 6u);
+  EXPECT_EQ(outcome.finished, 6u);
+  EXPECT_EQ(outcome.figure_problems, "");
+  const std::string md = slurp(outcome.report);
+  EXPECT_THAT(md, HasSubstr("# Study report: smoke\n"));
+  EXPECT_THAT(md, Not(HasSubstr("trials finished.**")));  // complete: no partial banner
+  EXPECT_THAT(md, HasSubstr("- seeds: 1..3 (3 per configuration"));
+  EXPECT_THAT(md, HasSubstr("- baseline: `none`"));
+  EXPECT_THAT(md, HasSubstr("| exp1-wall | reward-a (maximise), reward-b (maximise) | [-1, -1] |"));
+  EXPECT_THAT(md, HasSubstr("| exp1-wall | none | nsga2 | `none` | – | 75 | 200 generations | "
+                            "3 of 3 |"));
+  EXPECT_THAT(md, HasSubstr("## exp1-wall\n\n### Final hypervolume\n\n| variant | n | mean ± s.e. "
+                            "| sd | median | IQR | best | worst |"));
+  EXPECT_THAT(md, HasSubstr("| none (baseline) | 3 | "));
+  EXPECT_THAT(md, HasSubstr("### Against the baseline `none`"));
+  EXPECT_THAT(md, HasSubstr("| entropy-bonus:beta=0.05,k=5 | 3 | "));
+  EXPECT_THAT(md, HasSubstr("Mann-Whitney U, two-sided"));
+  EXPECT_THAT(md, HasSubstr("Wilcoxon signed-rank, two-sided"));
+  EXPECT_THAT(md, HasSubstr("report by moshape "));
+
+  // Every linked figure exists, and every figure kind of a two-objective rover problem is there.
+  const std::vector<std::string> files = linked_files(md);
+  for (const std::string& file : files)
+    EXPECT_TRUE(fs::exists(study / "report" / file)) << file;
+  EXPECT_THAT(files,
+              ::testing::IsSupersetOf({"exp1-wall-hypervolume.png", "exp1-wall-final.png",
+                                       "exp1-wall-attainment.png", "exp1-wall-eafdiff.png",
+                                       "exp1-wall-none-trajectories.png",
+                                       "exp1-wall-entropy-bonus-beta-0.05-k-5-trajectories.png"}));
+  EXPECT_EQ(outcome.figures.size(), files.size());
+}
+
+TEST_F(Report, StatsCsvHoldsTheTableNumbers) {
+  const fs::path study = smoke_copy();
+  ReportOptions options;  // no figures
+  const ReportOutcome outcome = write_report(study.string(), options);
+  const std::string csv = slurp(outcome.stats);
+  EXPECT_THAT(csv, ::testing::StartsWith("problem,variant,baseline,quantity,value,note\n"));
+  EXPECT_THAT(csv, HasSubstr("\nexp1-wall,none,,n,3,\n"));
+  // The mean of the baseline's final hypervolumes, from summary.csv's rows.
+  const Study read = read_study(study.string());
+  std::vector<double> values;
+  for (const TrialSummary& row : rebuild_summary(study.string(), read)) {
+    if (read.configuration(row.config).variant == "none") values.push_back(row.hypervolume);
+  }
+  std::ostringstream mean;
+  mean << "\nexp1-wall,none,,mean," << shortest_text(describe(values).mean) << ",\n";
+  EXPECT_THAT(csv, HasSubstr(mean.str()));
+  // Labels holding commas are quoted (RFC 4180), and a p-value's note is its method.
+  EXPECT_THAT(csv, HasSubstr("exp1-wall,\"entropy-bonus:beta=0.05,k=5\",none,mann_whitney_p,"));
+  EXPECT_THAT(csv, HasSubstr("exp1-wall,\"entropy-bonus:beta=0.05,k=5\",none,wilcoxon_p_holm,"));
+  EXPECT_THAT(csv, HasSubstr("exp1-wall,\"entropy-bonus:beta=0.05,k=5\",none,a12,"));
+  // Without scripts the report says why it has no figures, and links none.
+  const std::string md = slurp(outcome.report);
+  EXPECT_THAT(md, HasSubstr("**Figures:** no figures were drawn (no drawing script was given)"));
+  EXPECT_TRUE(linked_files(md).empty());
+}
+
+TEST_F(Report, PartialStudySaysSoAtTheTop) {
+  const fs::path study = smoke_copy();
+  const Study read = read_study(study.string());
+  fs::remove_all(study / trial_path(read.configurations[1].id, 3));
+  const ReportOutcome outcome = write_report(study.string());
+  EXPECT_EQ(outcome.finished, 5u);
+  const std::string md = slurp(outcome.report);
+  EXPECT_THAT(md, ::testing::StartsWith("# Study report: smoke\n\n**5 of 6 trials finished.** "
+                                        "The study is partial"));
+  EXPECT_THAT(md, HasSubstr("| entropy-bonus:beta=0.05,k=5 | 2 | "));
+}
+
+TEST_F(Report, BaselineFromTheOptionsAndOutElsewhere) {
+  const fs::path study = smoke_copy();
+  ReportOptions options;
+  options.baseline = "entropy-bonus:beta=0.05,k=5";
+  options.out = (dir_ / "elsewhere" / "paper.md").string();
+  const ReportOutcome outcome = write_report(study.string(), options);
+  EXPECT_EQ(outcome.stats, (dir_ / "elsewhere" / "stats.csv").string());
+  const std::string md = slurp(dir_ / "elsewhere" / "paper.md");
+  EXPECT_THAT(md, HasSubstr("### Against the baseline `entropy-bonus:beta=0.05,k=5`"));
+  EXPECT_THAT(md, HasSubstr("| entropy-bonus:beta=0.05,k=5 (baseline) | 3 | "));
+  EXPECT_FALSE(fs::exists(study / "report"));
+}
+
+TEST_F(Report, RefusesAnUnknownBaselineAndADirectoryWithoutAStudy) {
+  const fs::path study = smoke_copy();
+  ReportOptions options;
+  options.baseline = "beta=1";
+  try {
+    write_report(study.string(), options);
+    FAIL();
+  } catch (const InvalidArgument& error) {
+    EXPECT_STREQ(error.what(),
+                 "baseline = 'beta=1' is invalid; expected a variant of the study: none, "
+                 "entropy-bonus:beta=0.05,k=5");
+  }
+  try {
+    write_report(dir_.string());
+    FAIL();
+  } catch (const InvalidArgument& error) {
+    EXPECT_EQ(error.what(), dir_.string() +
+                                " is not a study directory (it has no study.yaml; `moshape study "
+                                "SPEC --out DIR` makes one)");
+  }
+}
+
+TEST_F(Report, ThreeVariantsGetFriedmanAndHolmOverAllComparisons) {
+  const fs::path spec = dir_ / "three.yaml";
+  std::ofstream(spec) << "name: three\n"
+                         "problems:\n"
+                         "  - name: zdt1\n"
+                         "    problem: zdt1\n"
+                         "    reference_point: [1.1, 10]\n"
+                         "shaping: [none, \"novelty-bonus:k=3\", \"entropy-bonus:beta=0.05,k=3\"]\n"
+                         "budget: {generations: 4}\n"
+                         "seeds: 1..4\n"
+                         "settings: {population: 8}\n";
+  StudyOptions study_options;
+  study_options.jobs = 2;
+  std::ostringstream ignored;
+  run_study(spec.string(), (dir_ / "study").string(), study_options, ignored);
+  const ReportOutcome outcome = write_report((dir_ / "study").string(), with_figures());
+  const std::string md = slurp(outcome.report);
+  EXPECT_THAT(md, HasSubstr("adjusted over all 2 comparisons of this report"));
+  EXPECT_THAT(md, HasSubstr("Friedman test over the 4 seeds every variant finished: χ² = "));
+  EXPECT_THAT(md, HasSubstr("Friedman rank sum, chi-square approximation with 2 degrees of "
+                            "freedom, tie corrected"));
+  EXPECT_THAT(slurp(outcome.stats), HasSubstr("\nzdt1,,,friedman_blocks,4,\n"));
+  for (const std::string& file : linked_files(md))
+    EXPECT_TRUE(fs::exists(dir_ / "study" / "report" / file)) << file;
+  EXPECT_THAT(linked_files(md), ::testing::Contains("zdt1-eafdiff.png"));
+}
+
+}  // namespace
+}  // namespace moshape
