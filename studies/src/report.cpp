@@ -542,9 +542,10 @@ ReportOutcome write_report(const std::string& directory, const ReportOptions& op
                                  ? baseline
                                  : problem.variants[problem.baseline].configuration->variant;
     md << "\n### Against the baseline `" << base << "`\n\n"
-       << "Two-sided tests of the final hypervolume; p (Holm): adjusted over all "
-       << comparisons.size()
-       << " comparisons of this report. A12: the probability that a trial of the variant beats "
+       << "Two-sided tests of the final hypervolume; p (Holm): adjusted over "
+       << (comparisons.size() == 1 ? std::string("the one comparison")
+                                   : "all " + std::to_string(comparisons.size()) + " comparisons")
+       << " of this report, per test. A12: the probability that a trial of the variant beats "
           "one of the baseline (0.5: no difference).\n\n"
        << "| variant | n | W | p Mann–Whitney | p (Holm) | pairs | V | p Wilcoxon | p (Holm) | A12 "
           "| effect |\n|---|---|---|---|---|---|---|---|---|---|---|\n";

@@ -213,7 +213,7 @@ TEST_F(Report, ThreeVariantsGetFriedmanAndHolmOverAllComparisons) {
   run_study(spec.string(), (dir_ / "study").string(), study_options, ignored);
   const ReportOutcome outcome = write_report((dir_ / "study").string(), with_figures());
   const std::string md = slurp(outcome.report);
-  EXPECT_THAT(md, HasSubstr("adjusted over all 2 comparisons of this report"));
+  EXPECT_THAT(md, HasSubstr("adjusted over all 2 comparisons of this report, per test"));
   EXPECT_THAT(md, HasSubstr("Friedman test over the 4 seeds every variant finished: χ² = "));
   EXPECT_THAT(md, HasSubstr("Friedman rank sum, chi-square approximation with 2 degrees of "
                             "freedom, tie corrected"));

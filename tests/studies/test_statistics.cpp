@@ -120,6 +120,20 @@ TEST(MannWhitney, SmallestSamplesExactly) {
   EXPECT_NEAR(r.p_value, 1.0 / 3.0, 1e-15);
 }
 
+TEST(MannWhitney, ExactTailOfLargerSamples) {
+  // [scipy] mannwhitneyu(method="exact"), x = 31, 33, ..., 109 (40 values), y = 2, 4, ..., 90
+  // (45 values): U = 1335, p = 9.087519939909859e-05; the counts' tail keeps its precision.
+  std::vector<double> x, y;
+  for (int i = 0; i < 40; ++i)
+    x.push_back(31 + 2 * i);
+  for (int i = 1; i <= 45; ++i)
+    y.push_back(2 * i);
+  const TestResult r = mann_whitney_u(x, y);
+  EXPECT_DOUBLE_EQ(r.statistic, 1335.0);
+  EXPECT_NEAR(r.p_value / 9.087519939909859e-05, 1.0, 1e-10);
+  EXPECT_EQ(r.method, "Mann-Whitney U, two-sided, exact distribution");
+}
+
 TEST(MannWhitney, NormalApproximationWithTies) {
   // [scipy] mannwhitneyu(method="asymptotic", use_continuity=True): U = 18.5, p = 0.29150936...
   const std::vector<double> x = {1, 2, 2, 3, 4, 5, 5, 5};
