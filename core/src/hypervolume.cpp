@@ -157,4 +157,18 @@ Vector hypervolume_contributions(const ObjectiveMatrix& points, const Vector& re
   }
 }
 
+std::vector<Eigen::Index> smallest_contributors(const ObjectiveMatrix& points,
+                                                const Vector& reference, std::size_t k) {
+  const Vector contributions = hypervolume_contributions(points, reference);
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(contributions.size()));
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = static_cast<Eigen::Index>(i);
+  const auto middle = order.begin() + static_cast<std::ptrdiff_t>(std::min(k, order.size()));
+  std::partial_sort(order.begin(), middle, order.end(), [&](Eigen::Index a, Eigen::Index b) {
+    return contributions[a] < contributions[b] || (contributions[a] == contributions[b] && a < b);
+  });
+  order.erase(middle, order.end());
+  return order;
+}
+
 }  // namespace moshape

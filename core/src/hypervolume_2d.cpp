@@ -22,8 +22,17 @@ struct KeyY {
 
 // Per-thread buffers: at 10^6 points, fresh pages for the two 16 MB arrays cost as much as
 // the sort itself. They are kept (grow-only) for the thread's next call, until released.
+struct KeyYIndex {
+  std::uint64_t key;  // order_key(x)
+  double y;
+  std::uint32_t index;
+};
+
 struct Buffers2d {
   std::vector<KeyY> items, scratch;
+  struct {
+    std::vector<KeyYIndex> items, scratch;
+  } indexed;  // for the contributions
 };
 
 }  // namespace
@@ -35,7 +44,9 @@ void release_hv_2d_buffers() {
 double hv_2d(PointsView points, const double* reference) {
   const double rx = reference[0];
   const double ry = reference[1];
-  auto& [items, scratch] = thread_buffers<Buffers2d>();
+  auto& buffers = thread_buffers<Buffers2d>();
+  auto& items = buffers.items;
+  auto& scratch = buffers.scratch;
   items.clear();
   items.reserve(points.size);
   for (std::size_t i = 0; i < points.size; ++i) {
@@ -77,73 +88,51 @@ Vector contributions_1d(PointsView points, const double* reference) {
   return result;
 }
 
-namespace {
-
-// One point of the non-dominated staircase and the points only it dominates.
-struct FrontEntry {
-  std::size_t index;
-  bool duplicated = false;
-  std::vector<std::size_t> shadowed;  // in (x, y) order
-};
-
-// Area of the union of the boxes [p, corner] of `shadowed` (sorted by x, then y).
-double shadow_area(PointsView points, const std::vector<std::size_t>& shadowed,
-                   const double* corner) {
-  double best_y = corner[1];
-  double area = 0.0;
-  for (std::size_t i : shadowed) {
-    const double* p = points[i];
-    if (p[1] < best_y) {
-      area += (corner[0] - p[0]) * (best_y - p[1]);
-      best_y = p[1];
-    }
-  }
-  return area;
-}
-
-}  // namespace
-
+// One sweep in x order (the hypervolume kernel's radix sort). Each staircase point c owns the
+// rectangle [c.x, next.x) x [c.y, upper), upper being the previous staircase y; the points after
+// it in x order, until the next staircase point, are the ones only c dominates. Their union is
+// a staircase too, so c's exclusive area is the region below it, summed as positive strips
+// (no "rectangle minus shadow" cancellation) and closed when the next staircase point appears.
 Vector contributions_2d(PointsView points, const double* reference) {
+  const double rx = reference[0];
+  const double ry = reference[1];
   Vector result = Vector::Zero(static_cast<Eigen::Index>(points.size));
-  std::vector<std::size_t> order;
-  order.reserve(points.size);
+  auto& [items, scratch] = thread_buffers<Buffers2d>().indexed;
+  items.clear();
+  items.reserve(points.size);
   for (std::size_t i = 0; i < points.size; ++i) {
-    if (is_inside(points[i], reference, 2)) order.push_back(i);
-  }
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const double* p = points[a];
-    const double* q = points[b];
-    return p[0] < q[0] || (p[0] == q[0] && p[1] < q[1]);
-  });
-  // Split into the staircase and, for each staircase point, the points dominated by it alone:
-  // those are the only ones that cut into its exclusive region.
-  std::vector<FrontEntry> front;
-  double best_y = reference[1];
-  for (std::size_t i : order) {
     const double* p = points[i];
-    if (p[1] < best_y) {
-      front.push_back({i, false, {}});
-      best_y = p[1];
-      continue;
+    if (p[0] < rx && p[1] < ry) {
+      items.push_back({order_key(p[0]), p[1], static_cast<std::uint32_t>(i)});
     }
-    FrontEntry& owner = front.back();  // non-empty: p is dominated by an earlier point
-    const double* q = points[owner.index];
-    if (p[0] == q[0] && p[1] == q[1]) {
-      owner.duplicated = true;
-      continue;
+  }
+  radix_sort(items, scratch);
+  // Equal x in any y order is fine: a staircase point followed by one with the same x and a
+  // lower y closes with zero area, and its y then bounds the newcomer (its box covers above it).
+  bool open = false;
+  std::uint32_t owner = 0;
+  double cy = ry;       // the current staircase point's y (the best y so far)
+  double strips = 0.0;  // its exclusive area left of kx
+  double kx = 0.0;      // the x and y of its region's current upper-right step
+  double ky = ry;
+  for (const KeyYIndex& item : items) {
+    const double x = from_order_key(item.key);
+    const double y = item.y;
+    if (y < cy) {
+      if (open) result[static_cast<Eigen::Index>(owner)] = strips + (x - kx) * (ky - cy);
+      open = true;
+      owner = item.index;
+      strips = 0.0;
+      kx = x;
+      ky = cy;
+      cy = y;
+    } else if (y < ky) {  // dominated by the current point only: a new step of its shadow
+      strips += (x - kx) * (ky - cy);
+      kx = x;
+      ky = y;
     }
-    const double upper = front.size() > 1 ? points[front[front.size() - 2].index][1] : reference[1];
-    if (p[1] < upper) owner.shadowed.push_back(i);
   }
-  for (std::size_t k = 0; k < front.size(); ++k) {
-    if (front[k].duplicated) continue;
-    const double* p = points[front[k].index];
-    const double corner[2] = {k + 1 < front.size() ? points[front[k + 1].index][0] : reference[0],
-                              k > 0 ? points[front[k - 1].index][1] : reference[1]};
-    const double region = (corner[0] - p[0]) * (corner[1] - p[1]);
-    result[static_cast<Eigen::Index>(front[k].index)] =
-        region - shadow_area(points, front[k].shadowed, corner);
-  }
+  if (open) result[static_cast<Eigen::Index>(owner)] = strips + (rx - kx) * (ky - cy);
   return result;
 }
 

@@ -153,6 +153,7 @@ struct Buffers3d {
 
 void release_hv_3d_buffers() {
   thread_buffers<Buffers3d>() = {};
+  release_hvc3d_buffers();
 }
 
 double hv_3d(PointsView points, const double* reference) {

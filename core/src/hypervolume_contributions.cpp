@@ -21,27 +21,262 @@ std::vector<std::uint32_t> inside_indices(PointsView points, std::size_t dim,
   return inside;
 }
 
-void fill_sorted_by(PointsView points, std::vector<std::uint32_t> order, std::size_t axis,
-                    OrderedSet3d::Column& column) {
-  std::sort(order.begin(), order.end(),
-            [&](std::uint32_t a, std::uint32_t b) { return points[a][axis] < points[b][axis]; });
-  column.clear();
-  column.reserve(order.size());
-  for (std::uint32_t i : order)
-    column.push_back(points[i][0], points[i][1], points[i][2], i);
+using Step = ContributionWorkspace::Step;
+
+// A staircase point's exclusive region in the current x-y section: [px, xlim) x [py, ylim)
+// minus the boxes of `steps` (from `head` on: x increasing, y decreasing, strictly inside),
+// the points only it dominates. `area` is kept up to date by sums of non-negative terms.
+struct Cell {
+  double xlim, ylim, area;
+  double z;             // the height since which `area` holds
+  std::uint32_t point;  // index of the point (and of its result)
+  std::uint32_t slot;   // its steps in the pool
+  std::uint32_t head;   // steps before head were dropped from the front
+};
+
+bool is_empty(const Cell& c, double px, double py) {
+  return c.xlim <= px || c.ylim <= py;
 }
+
+// A point left of p (x <= px) at y covers everything at or above y.
+void lower_ylim(Cell& c, std::vector<Step>& steps, double px, double py, double y) {
+  if (y <= py) {
+    c.ylim = y;
+    c.area = 0.0;
+    return;
+  }
+  std::size_t head = c.head;
+  double lost = ((head < steps.size() ? steps[head].x : c.xlim) - px) * (c.ylim - y);
+  while (head < steps.size() && steps[head].y >= y) {
+    const double right = head + 1 < steps.size() ? steps[head + 1].x : c.xlim;
+    lost += (right - steps[head].x) * (steps[head].y - y);
+    ++head;
+  }
+  c.head = static_cast<std::uint32_t>(head);
+  c.ylim = y;
+  c.area = std::max(0.0, c.area - lost);
+}
+
+// A point below p (y <= py) at x covers everything at or right of x.
+void lower_xlim(Cell& c, std::vector<Step>& steps, double px, double py, double x) {
+  if (x <= px) {
+    c.xlim = x;
+    c.area = 0.0;
+    return;
+  }
+  double right = c.xlim;
+  double lost = 0.0;
+  while (steps.size() > c.head && steps.back().x >= x) {
+    lost += (right - steps.back().x) * (steps.back().y - py);
+    right = steps.back().x;
+    steps.pop_back();
+  }
+  const double height = steps.size() > c.head ? steps.back().y : c.ylim;
+  lost += (right - x) * (height - py);
+  c.xlim = x;
+  c.area = std::max(0.0, c.area - lost);
+}
+
+// A point strictly inside the region's bounds (px < x < xlim, py < y < ylim).
+void insert_step(Cell& c, std::vector<Step>& steps, double py, double x, double y) {
+  const auto first = steps.begin() + static_cast<std::ptrdiff_t>(c.head);
+  auto at = std::lower_bound(first, steps.end(), x,
+                             [](const Step& s, double value) { return s.x < value; });
+  if (at != first && std::prev(at)->y <= y) return;  // already covered
+  if (at != steps.end() && at->x == x && at->y <= y) return;
+  double left = x;
+  double height = at != first ? std::prev(at)->y : c.ylim;
+  double covered = 0.0;
+  auto end = at;
+  while (end != steps.end() && end->y >= y) {
+    covered += (end->x - left) * (height - y);
+    left = end->x;
+    height = end->y;
+    ++end;
+  }
+  covered += ((end != steps.end() ? end->x : c.xlim) - left) * (height - y);
+  c.area = std::max(0.0, c.area - covered);
+  static_cast<void>(py);
+  if (end != at) {
+    *at = {x, y};
+    steps.erase(at + 1, end);
+  } else {
+    steps.insert(at, {x, y});
+  }
+}
+
+double region_area(const Cell& c, const std::vector<Step>& steps, double px, double py) {
+  double x = px;
+  double height = c.ylim;
+  double area = 0.0;
+  for (std::size_t k = c.head; k < steps.size(); ++k) {
+    area += (steps[k].x - x) * (height - py);
+    x = steps[k].x;
+    height = steps[k].y;
+  }
+  return area + (c.xlim - x) * (height - py);
+}
+
+using KeyIndex = Sweep3dWorkspace::KeyIndex;
+
+// Per-thread buffers (grow-only until released with the 3-D kernel's).
+struct BuffersC3d {
+  std::vector<KeyIndex> by_z, by_x, scratch;
+  std::vector<std::uint32_t> rank_of;
+  std::vector<double> xs, ys;
+  std::vector<Cell> cells;  // by x rank, valid while the rank is on the staircase
+  std::vector<std::uint8_t> alive;
+  std::vector<std::vector<Step>> pool;
+  std::vector<std::uint32_t> free_slots;
+  RankSet staircase;
+};
 
 }  // namespace
 
+void release_hvc3d_buffers() {
+  thread_buffers<BuffersC3d>() = {};
+}
+
+// In the manner of HVC3D (Guerreiro & Fonseca 2018): one sweep upwards in z over the x-y
+// staircase of the points seen so far. Each staircase point keeps its exclusive region in the
+// current section (a Cell) and integrates its area over z. A new point either is weakly
+// dominated in x-y by a staircase point (it then only cuts into that point's region, if at all:
+// the other regions are disjoint from that point's box), or joins the staircase: the points it
+// dominates leave (their boxes, the only ones inside its region, become its region's steps) and
+// its two neighbours' regions are clipped. Everything but the steps' vector inserts is
+// O(log n) amortised per point.
 Vector contributions_3d(PointsView points, const double* reference) {
   Vector result = Vector::Zero(static_cast<Eigen::Index>(points.size));
-  const std::vector<std::uint32_t> inside = inside_indices(points, 3, reference);
-  OrderedSet3d set;
-  fill_sorted_by(points, inside, 0, set.by_x);
-  fill_sorted_by(points, inside, 2, set.by_z);
-  ContributionWorkspace work;
-  for (std::uint32_t i : inside) {
-    result[i] = contribution_3d(points[i], set, i, reference, work).volume;
+  auto& b = thread_buffers<BuffersC3d>();
+  b.by_z.clear();
+  b.by_x.clear();
+  for (std::size_t i = 0; i < points.size; ++i) {
+    if (!is_inside(points[i], reference, 3)) continue;
+    const auto index = static_cast<std::uint32_t>(i);
+    b.by_z.push_back({order_key(points[i][2]), index});
+    b.by_x.push_back({order_key(points[i][0]), index});
+  }
+  const std::size_t n = b.by_z.size();
+  if (n == 0) return result;
+  radix_sort(b.by_z, b.scratch);
+  radix_sort(b.by_x, b.scratch);
+  b.rank_of.resize(points.size);
+  b.xs.resize(n);
+  b.ys.resize(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    const std::uint32_t i = b.by_x[r].index;
+    b.rank_of[i] = static_cast<std::uint32_t>(r);
+    b.xs[r] = points[i][0];
+    b.ys[r] = points[i][1];
+  }
+  b.cells.resize(n);
+  b.alive.assign(n, 0);
+  b.free_slots.clear();
+  for (std::size_t s = b.pool.size(); s-- > 0;)
+    b.free_slots.push_back(static_cast<std::uint32_t>(s));
+  RankSet& staircase = b.staircase;
+  staircase.reset(n);
+  const double* xs = b.xs.data();
+  const double* ys = b.ys.data();
+  const double rx = reference[0];
+  const double ry = reference[1];
+  constexpr std::size_t none = RankSet::npos;
+
+  const auto accumulate = [&](Cell& c, double z) {
+    result[c.point] += c.area * (z - c.z);
+    c.z = z;
+  };
+  const auto leave = [&](std::size_t rank, double z) {
+    accumulate(b.cells[rank], z);
+    b.free_slots.push_back(b.cells[rank].slot);
+    b.alive[rank] = 0;
+    staircase.erase(rank);
+  };
+
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = b.by_z[k].index;
+    const double z = points[i][2];
+    const std::size_t r = b.rank_of[i];
+    const double ux = xs[r];
+    const double uy = ys[r];
+    std::size_t before = staircase.previous(r);  // x <= ux
+    std::size_t after = staircase.next(r);       // x >= ux
+    std::size_t dominator = none;
+    if (after != none && xs[after] == ux && ys[after] <= uy) {
+      dominator = after;
+    } else if (before != none && ys[before] <= uy) {
+      dominator = before;
+    }
+    if (dominator != none) {
+      Cell& c = b.cells[dominator];
+      const double px = xs[dominator];
+      const double py = ys[dominator];
+      if (ux < c.xlim && uy < c.ylim && !is_empty(c, px, py)) {
+        accumulate(c, z);
+        std::vector<Step>& steps = b.pool[c.slot];
+        if (ux == px) {
+          lower_ylim(c, steps, px, py, uy);
+        } else if (uy == py) {
+          lower_xlim(c, steps, px, py, ux);
+        } else {
+          insert_step(c, steps, py, ux, uy);
+        }
+      }
+      continue;
+    }
+    // u joins the staircase: the points it dominates leave and become its region's steps.
+    std::uint32_t slot;
+    if (b.free_slots.empty()) {
+      slot = static_cast<std::uint32_t>(b.pool.size());
+      b.pool.emplace_back();
+    } else {
+      slot = b.free_slots.back();
+      b.free_slots.pop_back();
+    }
+    std::vector<Step>& steps = b.pool[slot];
+    steps.clear();
+    double xlim = rx;
+    double ylim = ry;
+    if (before != none && xs[before] == ux) {  // above u (ys > uy): it bounds u's region
+      ylim = ys[before];
+      leave(before, z);
+      before = staircase.previous(before);
+    }
+    while (after != none && ys[after] >= uy) {
+      if (xs[after] == ux) {
+        ylim = std::min(ylim, ys[after]);
+      } else if (ys[after] == uy) {
+        xlim = xs[after];
+      } else {
+        steps.push_back({xs[after], ys[after]});
+      }
+      leave(after, z);
+      after = staircase.next(after);
+    }
+    if (after != none) xlim = std::min(xlim, xs[after]);
+    if (before != none) ylim = std::min(ylim, ys[before]);
+    Cell& c = b.cells[r];
+    c = {xlim, ylim, 0.0, z, i, slot, 0};
+    c.area = region_area(c, steps, ux, uy);
+    b.alive[r] = 1;
+    staircase.insert(r);
+    if (before != none) {
+      Cell& p = b.cells[before];
+      if (ux < p.xlim && !is_empty(p, xs[before], ys[before])) {
+        accumulate(p, z);
+        lower_xlim(p, b.pool[p.slot], xs[before], ys[before], ux);
+      }
+    }
+    if (after != none) {
+      Cell& q = b.cells[after];
+      if (uy < q.ylim && !is_empty(q, xs[after], ys[after])) {
+        accumulate(q, z);
+        lower_ylim(q, b.pool[q.slot], xs[after], ys[after], uy);
+      }
+    }
+  }
+  for (std::size_t r = 0; r < n; ++r) {
+    if (b.alive[r] != 0) accumulate(b.cells[r], reference[2]);
   }
   return result;
 }

@@ -112,7 +112,8 @@ Buffers& thread_buffers() {
 
 // Free the calling thread's buffers of the kernels above (see release_thread_caches()).
 void release_hv_2d_buffers();
-void release_hv_3d_buffers();
+void release_hv_3d_buffers();  // also those of contributions_3d
+void release_hvc3d_buffers();
 void release_hv_4d_buffers();
 void release_wfg_buffers();
 double hv_brute_force(PointsView points, std::size_t dim, const double* reference);

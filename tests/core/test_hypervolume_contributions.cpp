@@ -5,9 +5,12 @@
 
 #include "core/hypervolume_test_sets.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <moshape/core/benchmark_sets.hpp>
 #include <moshape/core/errors.hpp>
@@ -125,6 +128,90 @@ TEST(HypervolumeContributions, MatchDefinitionOnMediumSets) {
     expect_all_close(hypervolume_contributions(points, reference),
                      contributions_by_definition(points, reference), "m=" + std::to_string(m));
   }
+}
+
+// 2-D and 3-D sweeps against the definition on larger sets mixing a front, grid points (ties,
+// duplicates, points on or past the reference), dominated copies and exact duplicates.
+TEST(HypervolumeContributions, SweepsMatchDefinitionOnMixedSets) {
+  Engine engine = make_engine(31337);
+  for (Eigen::Index m = 2; m <= 3; ++m) {
+    for (int trial = 0; trial < 30; ++trial) {
+      const auto front_size = static_cast<Eigen::Index>(1 + uniform_index(engine, 80));
+      const auto extra = static_cast<Eigen::Index>(uniform_index(engine, 40));
+      const ObjectiveMatrix front = sphere_front_sample(front_size, m, engine);
+      ObjectiveMatrix points(front.rows() + 2 * extra + 2, m);
+      points.topRows(front.rows()) = front;
+      points.middleRows(front.rows(), extra) =
+          trial % 3 == 0 ? grid_points(engine, extra, m) : uniform_points(engine, extra, m);
+      for (Eigen::Index k = 0; k < extra; ++k) {
+        // A copy of a front point pushed up in some objectives (dominated), or left as is.
+        auto row = points.row(front.rows() + extra + k);
+        row = front.row(static_cast<Eigen::Index>(uniform_index(engine, front.rows())));
+        const auto axis = static_cast<Eigen::Index>(uniform_index(engine, m + 1));
+        if (axis < m) row[axis] += 0.05 * static_cast<double>(uniform_index(engine, 3));
+      }
+      points.row(points.rows() - 2) = front.row(0);    // an exact duplicate
+      points.row(points.rows() - 1).setConstant(1.5);  // outside the reference box
+      const Vector reference = Vector::Constant(m, 1.1);
+      expect_all_close(hypervolume_contributions(points, reference),
+                       contributions_by_definition(points, reference),
+                       "m=" + std::to_string(m) + " trial=" + std::to_string(trial));
+    }
+  }
+}
+
+TEST(HypervolumeContributions, GridSetsMatchDefinitionInTwoAndThreeDimensions) {
+  Engine engine = make_engine(99);
+  for (Eigen::Index m = 2; m <= 3; ++m) {
+    for (int trial = 0; trial < 60; ++trial) {
+      const auto n = static_cast<Eigen::Index>(1 + uniform_index(engine, 60));
+      const ObjectiveMatrix points = grid_points(engine, n, m);
+      const Vector reference = Vector::Constant(m, 1.0);
+      expect_all_close(hypervolume_contributions(points, reference),
+                       contributions_by_definition(points, reference),
+                       "m=" + std::to_string(m) + " trial=" + std::to_string(trial));
+    }
+  }
+}
+
+TEST(HypervolumeContributions, MatchDefinitionInSevenAndEightDimensions) {
+  Engine engine = make_engine(8);
+  for (Eigen::Index m = 7; m <= 8; ++m) {
+    for (int trial = 0; trial < 6; ++trial) {
+      const auto n = static_cast<Eigen::Index>(2 + uniform_index(engine, 8));
+      ObjectiveMatrix points =
+          trial % 2 == 0 ? grid_points(engine, n, m) : uniform_points(engine, n, m);
+      points.row(n - 1) = points.row(0);
+      const Vector reference = Vector::Constant(m, 1.0);
+      expect_all_close(hypervolume_contributions(points, reference),
+                       contributions_by_definition(points, reference),
+                       "m=" + std::to_string(m) + " trial=" + std::to_string(trial));
+    }
+  }
+}
+
+TEST(HypervolumeContributions, SmallestContributorsAgreeWithAFullSort) {
+  Engine engine = make_engine(5);
+  for (Eigen::Index m = 2; m <= 5; ++m) {
+    const ObjectiveMatrix points =
+        m == 5 ? grid_points(engine, 30, m) : ObjectiveMatrix(sphere_front_sample(50, m, engine));
+    const Vector reference = Vector::Constant(m, 1.1);
+    const Vector c = hypervolume_contributions(points, reference);
+    std::vector<Eigen::Index> sorted(static_cast<std::size_t>(points.rows()));
+    for (std::size_t i = 0; i < sorted.size(); ++i)
+      sorted[i] = static_cast<Eigen::Index>(i);
+    std::stable_sort(sorted.begin(), sorted.end(),
+                     [&](Eigen::Index a, Eigen::Index b) { return c[a] < c[b]; });
+    for (std::size_t k :
+         {std::size_t{0}, std::size_t{1}, std::size_t{7}, sorted.size(), sorted.size() + 3}) {
+      const std::vector<Eigen::Index> smallest = smallest_contributors(points, reference, k);
+      const std::vector<Eigen::Index> expected(
+          sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(std::min(k, sorted.size())));
+      EXPECT_EQ(smallest, expected) << "m=" << m << " k=" << k;
+    }
+  }
+  EXPECT_THROW(smallest_contributors(ObjectiveMatrix::Zero(2, 3), Vector::Constant(2, 1.0), 1),
+               InvalidArgument);
 }
 
 TEST(HypervolumeContributions, RejectsBadInput) {

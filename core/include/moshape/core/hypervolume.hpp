@@ -3,7 +3,9 @@
 // point, choosing the fastest algorithm per dimension. Points that do not strictly dominate the
 // reference point contribute nothing; dominated and duplicate points are handled.
 
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include <moshape/core/types.hpp>
 
@@ -27,6 +29,13 @@ double hypervolume(const ObjectiveMatrix& points, const Vector& reference,
 
 // Exclusive contribution of every point: HV(all) - HV(all but that point). Exact for any
 // dimension; fast dedicated algorithms in 2-D and 3-D. Duplicated points contribute 0.
+// O(n log n) in 2-D and 3-D.
 Vector hypervolume_contributions(const ObjectiveMatrix& points, const Vector& reference);
+
+// Row indices of the min(k, rows) points with the smallest exclusive contributions, ascending
+// by contribution, ties by index (what an SMS-EMOA-style truncation step removes first).
+// Throws like hypervolume_contributions.
+std::vector<Eigen::Index> smallest_contributors(const ObjectiveMatrix& points,
+                                                const Vector& reference, std::size_t k);
 
 }  // namespace moshape
