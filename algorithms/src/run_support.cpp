@@ -221,7 +221,7 @@ void RunContext::observe(std::size_t generation, const ObjectiveMatrix& raw,
   stats.hypervolume = limits_.reference_point.size() == 0
                           ? std::numeric_limits<double>::quiet_NaN()
                           : hypervolume(raw, limits_.reference_point);
-  stats.front_size = non_dominated_indices(raw).size();
+  stats.front_size = distinct_non_dominated(raw).members.size();  // distinct points
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   stats.refinement_evaluations = refinement_.evaluations;
   stats.refinement_nonfinite = refinement_.nonfinite;

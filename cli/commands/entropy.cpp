@@ -7,6 +7,7 @@
 
 #include <moshape/core/entropy.hpp>
 #include <moshape/core/errors.hpp>
+#include <moshape/core/text.hpp>
 
 #include "inputs.hpp"
 #include "options.hpp"
@@ -63,6 +64,17 @@ int run_entropy(const std::vector<std::string>& args, Streams streams) {
   settings.validate();
 
   const std::vector<InputSets> inputs = read_inputs(input_files(values, "input"), streams);
+  // Sets with N <= k have no k-th neighbour: their estimate is 0. One warning names them all.
+  std::vector<std::string> too_small;
+  for (const InputSets& input : inputs) {
+    for (std::size_t i = 0; i < input.sets.size(); ++i) {
+      if (input.sets[i].points.rows() <= settings.k) too_small.push_back(set_name(input, i));
+    }
+  }
+  if (!too_small.empty()) {
+    streams.err << "moshape entropy: warning: estimate 0 for " << join(too_small, "; ")
+                << ": no more than k = " << settings.k << " samples\n";
+  }
   std::chrono::duration<double> seconds{0};
   streams.out << std::setprecision(17);
   for (const InputSets& input : inputs) {

@@ -45,6 +45,15 @@ void check_dimension(const PointSet& set, const std::string& source, const Vecto
   }
 }
 
+// True when some point is strictly better than the reference in every (minimised) objective,
+// the only way a set gets a hypervolume above 0.
+bool some_point_dominates(const ObjectiveMatrix& points, const Vector& reference) {
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    if ((points.row(i).transpose().array() < reference.array()).all()) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 int run_hv(const std::vector<std::string>& args, Streams streams) {
@@ -87,6 +96,18 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
     for (PointSet& set : input.sets) {
       check_dimension(set, input.source, reference);
       if (maximise) set.points = -set.points;
+    }
+  }
+
+  // A set no point of which strictly dominates the reference has hypervolume 0: the value stays,
+  // and stderr says which set and why (a reference on the wrong side is a common slip).
+  for (const InputSets& input : inputs) {
+    for (std::size_t i = 0; i < input.sets.size(); ++i) {
+      if (!some_point_dominates(input.sets[i].points, reference)) {
+        streams.err << "moshape hv: warning: " << set_name(input, i)
+                    << ": hypervolume 0: no point is strictly " << (maximise ? "greater" : "less")
+                    << " than the reference point in every objective\n";
+      }
     }
   }
 

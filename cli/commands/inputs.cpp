@@ -17,7 +17,19 @@ std::vector<InputSets> read_inputs(const std::vector<std::string>& files, Stream
     if (!in) throw InvalidArgument(file + ": cannot open file for reading");
     inputs.push_back({file, read_point_sets(in, file)});
   }
+  for (const InputSets& input : inputs) {
+    if (input.sets.empty()) {
+      throw Error(input.source +
+                  ": no point set (the input is empty or holds only blank lines and "
+                  "comments)");
+    }
+  }
   return inputs;
+}
+
+std::string set_name(const InputSets& input, std::size_t index) {
+  return input.source + " set " + std::to_string(index + 1) + " (line " +
+         std::to_string(input.sets[index].first_line) + ")";
 }
 
 }  // namespace moshape::cli

@@ -35,7 +35,14 @@ ParsedOptions parse_options(const std::vector<std::string>& args, po::options_de
 
 void print_help(std::ostream& out, const std::string& synopsis, const std::string& about,
                 const po::options_description& options) {
-  out << "usage: " << synopsis << "\n\n" << about << "\n\n" << options;
+  // The positional collectors are plumbing, not options a user types: the synopsis shows them.
+  po::options_description visible("options", 80, 40);
+  for (const auto& option : options.options()) {
+    const std::string& name = option->long_name();
+    if (name == "input" || name == "spec" || name == "directory") continue;
+    visible.add(option);
+  }
+  out << "usage: " << synopsis << "\n\n" << about << "\n\n" << visible;
 }
 
 std::string invalid_option(const std::string& option, const std::string& text,

@@ -23,7 +23,8 @@ ParsedOptions parse_options(const std::vector<std::string>& args,
                             boost::program_options::options_description& options,
                             const std::string& positional_name);
 
-// Usage text: one synopsis line, a paragraph, then every option.
+// Usage text: one synopsis line, a paragraph, then every option but the positional collectors
+// ("input", "spec", "directory": the synopsis shows those arguments).
 void print_help(std::ostream& out, const std::string& synopsis, const std::string& about,
                 const boost::program_options::options_description& options);
 

@@ -112,7 +112,8 @@ int run_run(const std::vector<std::string>& args, Streams streams) {
                "One optimisation run. Writes DIR/front.csv (final non-dominated set, raw\n"
                "objectives in the problem's sense), DIR/genomes.csv (their decision vectors),\n"
                "DIR/generations.csv (generation,evaluations,hypervolume,front_size,seconds,\n"
-               "refinement_evaluations,refinement_nonfinite; written as the run goes) and\n"
+               "refinement_evaluations,refinement_nonfinite,entropy; written as the run goes;\n"
+               "front_size counts distinct objective vectors; front.csv lists each once) and\n"
                "DIR/run.yaml (the resolved configuration: `--config DIR/run.yaml` reruns it from\n"
                "anywhere), and for rover scenarios DIR/trajectories.csv (member,step,rover,x,y of\n"
                "the front) and DIR/scenario.yaml (a copy of the scenario file). DIR is checked\n"
@@ -135,6 +136,8 @@ int run_run(const std::vector<std::string>& args, Streams streams) {
   ShaperRegistry registry = builtin_shaper_registry();
   load_run_plugins(config, registry);
   const ResolvedRun run = resolve_run(config, registry);
+  for (const std::string& warning : run.warnings)
+    streams.err << "moshape run: warning: " << warning << '\n';
   ProgressLine progress(streams.err, config.generations);
   const SingleRunOutcome outcome =
       run_into_directory(run, values["out"].as<std::string>(),

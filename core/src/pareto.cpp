@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <string>
 
@@ -190,6 +191,24 @@ std::vector<std::size_t> non_dominated_indices(const ObjectiveMatrix& points) {
   }
   std::sort(front.begin(), front.end());
   return front;
+}
+
+DistinctFront distinct_non_dominated(const ObjectiveMatrix& points) {
+  DistinctFront distinct;
+  std::map<std::vector<double>, std::size_t> position;  // vector -> its place in `distinct`
+  for (const std::size_t p : non_dominated_indices(points)) {
+    std::vector<double> key(static_cast<std::size_t>(points.cols()));
+    for (Eigen::Index j = 0; j < points.cols(); ++j)
+      key[static_cast<std::size_t>(j)] = points(static_cast<Eigen::Index>(p), j);
+    const auto [found, inserted] = position.emplace(std::move(key), distinct.members.size());
+    if (inserted) {
+      distinct.members.push_back(p);
+      distinct.counts.push_back(1);
+    } else {
+      ++distinct.counts[found->second];
+    }
+  }
+  return distinct;
 }
 
 std::vector<double> crowding_distance(const ObjectiveMatrix& points,

@@ -132,7 +132,7 @@ GenerationStats refined_row(const GenerationStats& last, const RunResult& result
   GenerationStats row = last;
   row.generation = last.generation + 1;
   row.evaluations = result.evaluations;
-  const std::vector<std::size_t> front = non_dominated_indices(result.objectives);
+  const std::vector<std::size_t> front = distinct_non_dominated(result.objectives).members;
   ObjectiveMatrix points(static_cast<Eigen::Index>(front.size()), result.objectives.cols());
   for (std::size_t i = 0; i < front.size(); ++i) {
     points.row(static_cast<Eigen::Index>(i)) =
@@ -158,7 +158,8 @@ std::string run_yaml(const SingleRunOutcome& outcome) {
 
 // Every file but generations.csv.
 void write_result_files(const fs::path& dir, const SingleRunOutcome& outcome) {
-  const std::vector<std::size_t> front = non_dominated_indices(outcome.result.objectives);
+  // One row per distinct non-dominated objective vector (the lowest-index member holding it).
+  const std::vector<std::size_t> front = distinct_non_dominated(outcome.result.objectives).members;
   write_whole_file(dir / "front.csv", front_csv(outcome, front));
   write_whole_file(dir / "genomes.csv", genomes_csv(outcome, front));
   for (const RunFile& file : outcome.extra_files)
@@ -188,6 +189,20 @@ ResolvedRun with_seed(ResolvedRun run, std::uint64_t seed) {
   run.config.seed = seed;
   run.identity = run_identity(run.config, run.scenario_digest);
   return run;
+}
+
+// The kNN entropy of a one-sample behaviour is 0 (a single point has no neighbour), so the
+// entropy rules leave selection as it is on such problems (ZDT, DTLZ): one warning says so.
+static std::vector<std::string> resolve_warnings(const ResolvedRun& run) {
+  const std::string& spec = run.config.shaping;
+  const std::string rule = spec.substr(0, spec.find(':'));
+  if (rule != "entropy-bonus" && rule != "entropy-objective") return {};
+  const Bounds& bounds = run.problem->bounds();
+  const Vector middle = (bounds.lower + bounds.upper) / 2.0;
+  if (!middle.allFinite() || run.problem->evaluate(middle).behaviour.rows() > 1) return {};
+  return {"shaping '" + spec + "' changes nothing on problem '" + run.problem->name() +
+          "': its behaviour has one sample per individual, so the kNN entropy is 0; "
+          "novelty-bonus compares behaviours across the population instead"};
 }
 
 ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& registry) {
@@ -247,6 +262,7 @@ ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& registry)
         "at least the initial population (" + std::to_string(config.population) + ")"));
   }
   run.identity = run_identity(run.config, run.scenario_digest);
+  run.warnings = resolve_warnings(run);
   return run;
 }
 
@@ -285,9 +301,10 @@ SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress,
   }
   // The final population's diversity, whatever generations the log computed it for.
   outcome.generations.back().entropy = mean_knn_entropy(outcome.result.behaviours);
-  outcome.extra_files = detail::run_domain_of(run.config)
-                            .extra_outputs(*run.problem, outcome.result,
-                                           non_dominated_indices(outcome.result.objectives));
+  outcome.extra_files =
+      detail::run_domain_of(run.config)
+          .extra_outputs(*run.problem, outcome.result,
+                         distinct_non_dominated(outcome.result.objectives).members);
   return outcome;
 }
 

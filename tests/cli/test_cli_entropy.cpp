@@ -27,6 +27,23 @@ TEST(CliEntropy, TooFewSamplesGiveZero) {
   EXPECT_EQ(run({"entropy"}, "0 0\n1 1\n2 2\n").out, "0\n");  // N = 3 <= k = 5
 }
 
+TEST(CliEntropy, OneWarningNamesEverySetWithTooFewSamples) {
+  const auto result = run({"entropy", "-k", "2"}, "0\n1\n\n0\n1\n3\n\n5\n");
+  EXPECT_EQ(result.status, 0);
+  EXPECT_EQ(result.err,
+            "moshape entropy: warning: estimate 0 for <stdin> set 1 (line 1); <stdin> set 3 "
+            "(line 8): no more than k = 2 samples\n");
+  EXPECT_EQ(run({"entropy", "-k", "1"}, "0\n1\n").err, "");
+}
+
+TEST(CliEntropy, InputWithoutAnySetIsAnError) {
+  const auto result = run({"entropy"}, "# nothing\n");
+  EXPECT_EQ(result.status, 1);
+  EXPECT_EQ(result.err,
+            "moshape entropy: <stdin>: no point set (the input is empty or holds only blank lines "
+            "and comments)\n");
+}
+
 TEST(CliEntropy, KlEstimatorDiffersFromProxy) {
   const std::string samples = "0\n1\n3\n6\n10\n15\n";
   const auto proxy = run({"entropy", "-k", "2"}, samples);

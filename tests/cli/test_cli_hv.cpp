@@ -98,6 +98,37 @@ TEST(CliHv, BadReferenceAndUnknownOptionAreErrors) {
   EXPECT_THAT(unknown.err, HasSubstr("--maximize-all"));
 }
 
+TEST(CliHv, InputWithoutAnySetIsAnErrorNamingIt) {
+  for (const char* text : {"", "# only a comment\n", "\n\n  \n", "# a\n\n# b\n"}) {
+    const auto result = run({"hv", "-r", "1 1"}, text);
+    EXPECT_EQ(result.status, 1);
+    EXPECT_EQ(result.err,
+              "moshape hv: <stdin>: no point set (the input is empty or holds only blank lines "
+              "and comments)\n");
+    EXPECT_EQ(result.out, "");
+  }
+}
+
+TEST(CliHv, ZeroBecauseNothingDominatesTheReferenceIsKeptWithAWarning) {
+  const auto maximised = run({"hv", "-r", "1 1", "--maximise"}, "1 1\n0 3\n\n2 2\n");
+  EXPECT_EQ(maximised.status, 0);
+  EXPECT_EQ(maximised.out, "0\n1\n");
+  EXPECT_EQ(maximised.err,
+            "moshape hv: warning: <stdin> set 1 (line 1): hypervolume 0: no point is strictly "
+            "greater than the reference point in every objective\n");
+  const auto minimised = run({"hv", "-r", "1 1"}, "0.5 0.5\n\n# x\n1 0\n");
+  EXPECT_EQ(minimised.out, "0.25\n0\n");
+  EXPECT_EQ(minimised.err,
+            "moshape hv: warning: <stdin> set 2 (line 4): hypervolume 0: no point is strictly "
+            "less than the reference point in every objective\n");
+}
+
+TEST(CliHv, HelpHidesTheInternalInputOption) {
+  const auto result = run({"hv", "--help"});
+  EXPECT_THAT(result.out, ::testing::Not(HasSubstr("--input")));
+  EXPECT_THAT(result.out, HasSubstr("[FILE...]"));
+}
+
 TEST(CliHv, HelpDocumentsEveryOption) {
   const auto result = run({"hv", "--help"});
   EXPECT_EQ(result.status, 0);

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -60,6 +61,33 @@ TEST_F(CliRover, ScenarioRunUsesTable1DefaultsAndWritesTrajectories) {
   // 26 positions (25 steps + the final one) x 2 rovers per front member.
   const std::size_t members = line_count(slurp(dir_ / "a/front.csv")) - 1;
   EXPECT_EQ(line_count(trajectories) - 1, members * 26 * 2);
+  // Each distinct objective vector once, and front_size counts exactly those rows.
+  std::istringstream rows(slurp(dir_ / "a/front.csv"));
+  std::string row;
+  std::getline(rows, row);
+  std::set<std::string> points;
+  while (std::getline(rows, row))
+    EXPECT_TRUE(points.insert(row.substr(row.find(',') + 1)).second) << row;
+  EXPECT_THAT(result.out, HasSubstr("front_size " + std::to_string(members) + "\n"));
+  EXPECT_EQ(line_count(slurp(dir_ / "a/genomes.csv")) - 1, members);
+}
+
+TEST_F(CliRover, EntropyRulesOnOneSampleBehavioursWarnBeforeTheRun) {
+  const auto result = run({"run", "--problem", "zdt1", "--population", "8", "--generations", "1",
+                           "--shaping", "entropy-objective", "--out", (dir_ / "a").string()});
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(result.err,
+            "moshape run: warning: shaping 'entropy-objective:k=5,estimator=proxy,floor=1e-12' "
+            "changes nothing on problem 'zdt1': its behaviour has one sample per individual, so "
+            "the kNN entropy is 0; novelty-bonus compares behaviours across the population "
+            "instead\n");
+  const auto rover = run({"run", "--scenario", exp1, "--generations", "1", "--population", "8",
+                          "--shaping", "entropy-bonus", "--out", (dir_ / "b").string()});
+  ASSERT_EQ(rover.status, 0) << rover.err;
+  EXPECT_EQ(rover.err, "");
+  const auto novelty = run({"run", "--problem", "zdt1", "--population", "8", "--generations", "1",
+                            "--shaping", "novelty-bonus", "--out", (dir_ / "c").string()});
+  EXPECT_EQ(novelty.err, "");
 }
 
 TEST_F(CliRover, RerunFromRunYamlIsIdentical) {

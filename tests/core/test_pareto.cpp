@@ -221,3 +221,21 @@ TEST(CrowdingDistance, RejectsIndicesOutOfRange) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(DistinctNonDominated, OneMemberPerVectorWithItsCount) {
+  ObjectiveMatrix points(6, 2);
+  points << 1, 3,  //
+      2, 2,        //
+      1, 3,        //
+      3, 3,        // dominated
+      2, 2,        //
+      1, 3;
+  const moshape::DistinctFront distinct = moshape::distinct_non_dominated(points);
+  EXPECT_THAT(distinct.members, ElementsAre(0u, 1u));
+  EXPECT_THAT(distinct.counts, ElementsAre(3u, 2u));
+  EXPECT_TRUE(moshape::distinct_non_dominated(ObjectiveMatrix(0, 2)).members.empty());
+}
+
+}  // namespace

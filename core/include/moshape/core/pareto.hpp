@@ -25,6 +25,15 @@ std::vector<std::size_t> non_domination_ranks(const ObjectiveMatrix& points);
 // Indices (ascending) of the points no other point dominates. Duplicates are all kept.
 std::vector<std::size_t> non_dominated_indices(const ObjectiveMatrix& points);
 
+// The distinct non-dominated objective vectors: members[i] is the lowest index holding the i-th
+// one (ascending), counts[i] how many points hold exactly that vector. A front of 75 members of
+// which 66 share one vector has 10 distinct points.
+struct DistinctFront {
+  std::vector<std::size_t> members;
+  std::vector<std::size_t> counts;
+};
+DistinctFront distinct_non_dominated(const ObjectiveMatrix& points);
+
 // Crowding distance (Deb et al. 2002) of the members of one front, in the order of `front`.
 // Boundary members get +infinity; each objective's contribution is normalised by its range in
 // the front (a zero range contributes nothing).

@@ -51,6 +51,9 @@ struct ResolvedRun {
   std::shared_ptr<const Algorithm> algorithm;
   std::optional<RefinementSettings> after_run_refinement;  // every = 0: the final front
   RunLimits limits;  // the algorithm's share of the budget; reference point minimised
+  // Things about the run that are legal but probably not meant, one sentence each, for the
+  // caller to show before the run starts (e.g. an entropy rule on one-sample behaviours).
+  std::vector<std::string> warnings;
 };
 
 // Loads the plug-ins of `config` into `registry` (a path loaded before is harmless), so that
