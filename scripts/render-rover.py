@@ -5,20 +5,38 @@ Usage: render-rover.py GEOMETRY.json [--trajectories trajectories.csv] [--member
 
 GEOMETRY.json is what moshape::rover::scenario_geometry_json() writes. trajectories.csv has the
 header `member,step,rover,x,y` (one row per front member, step 0..T and rover; step 0 = start).
-Needs only python3 and matplotlib (Debian: python3-matplotlib).
+When a front.csv lies beside it (a run directory), the legend gives each member's objectives.
+The legend beside the map explains every mark. Needs only python3 and matplotlib (Debian:
+python3-matplotlib).
 """
 import argparse
 import csv
 import json
+import os
 import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 
 GROUP_COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown"]
+MAX_MEMBER_ENTRIES = 8  # more members: the first and last few, with "..." between
+
+
+def read_front(path):
+    """{member: (objective names, values)} from a run's front.csv, or {} if it is not there."""
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
+    except OSError:
+        return {}, []
+    if not rows or rows[0][:1] != ["member"]:
+        return {}, []
+    names = rows[0][1:]
+    return {int(r[0]): r[1:] for r in rows[1:] if r}, names
 
 
 def read_trajectories(path, members):
@@ -33,9 +51,53 @@ def read_trajectories(path, members):
     return {key: sorted(points) for key, points in paths.items()}
 
 
-def render(geometry, trajectories, out, title=None):
+def legend_handles(geometry, members, colour_of, front, names):
+    """Proxy artists for the legend: paths, rover line styles, marks, POI groups, labels."""
+    handles = []
+
+    def entry(label, **style):
+        style.setdefault("color", "black")
+        style.setdefault("linestyle", "none")
+        handles.append(Line2D([], [], label=label, **style))
+
+    if members:
+        shown = members
+        if len(members) > MAX_MEMBER_ENTRIES:
+            half = MAX_MEMBER_ENTRIES // 2
+            shown = members[:half] + [None] + members[-half:]
+        heading = "front member" + (" (" + ", ".join(names) + ")" if front else "")
+        entry(heading, linestyle="none", marker="none")
+        for member in shown:
+            if member is None:
+                entry("...", marker="none")
+                continue
+            values = front.get(member)
+            label = "#%d" % member + (" (" + ", ".join(values) + ")" if values else "")
+            entry(label, color=colour_of(member), linestyle="-", linewidth=2)
+        rovers = len(geometry["rovers"])
+        entry("even rover (R0%s)" % (", R2, ..." if rovers > 2 else ""), linestyle="-")
+        if rovers > 1:
+            entry("odd rover (R1%s)" % (", R3, ..." if rovers > 3 else ""), linestyle="--")
+        entry("last position", marker="x")
+    entry("start", marker="s", markersize=6)
+    groups = sorted({poi["group"] for poi in geometry["pois"]})
+    for group in groups:
+        entry("POI group %d (radius shaded)" % group, marker="o", markersize=8,
+              color=GROUP_COLOURS[group % len(GROUP_COLOURS)])
+    if any(poi["repeat"] for poi in geometry["pois"]):
+        entry("star: pays every step", marker="*", markersize=10, color="grey")
+    if not all(poi["repeat"] for poi in geometry["pois"]):
+        entry("dot: pays once", marker="o", markersize=8, color="grey")
+    if any(poi["coupling"] != 1 for poi in geometry["pois"]):
+        entry("r ×c: reward r, c rovers at once", marker="$r$", markersize=7)
+    else:
+        entry("r: reward r", marker="$r$", markersize=7)
+    return handles
+
+
+def render(geometry, trajectories, out, title=None, front=None, names=None):
     width, height = geometry["world"]
-    fig, ax = plt.subplots(figsize=(6, 6 * height / width))
+    fig, ax = plt.subplots(figsize=(8.6, 6 * height / width))
     ax.set_xlim(0, width)
     ax.set_ylim(0, height)
     ax.set_aspect("equal")
@@ -55,16 +117,23 @@ def render(geometry, trajectories, out, title=None):
         ax.annotate("R%d" % i, (x, y), textcoords="offset points", xytext=(-14, -12), fontsize=8)
     cmap = plt.get_cmap("viridis")
     members = sorted({m for (m, _) in trajectories})
+
+    def colour_of(member):
+        return cmap(members.index(member) / max(1, len(members) - 1))
+
     for (member, rover), points in sorted(trajectories.items()):
-        colour = cmap(members.index(member) / max(1, len(members) - 1))
+        colour = colour_of(member)
         xs = [p[1] for p in points]
         ys = [p[2] for p in points]
         ax.plot(xs, ys, color=colour, linewidth=1.2, alpha=0.8,
                 linestyle="-" if rover % 2 == 0 else "--")
         ax.plot(xs[-1], ys[-1], marker="x", color=colour)
     ax.grid(alpha=0.2)
+    ax.legend(handles=legend_handles(geometry, members, colour_of, front or {}, names or []),
+              loc="upper left", bbox_to_anchor=(1.02, 1), fontsize=8, frameon=False,
+              borderaxespad=0, handlelength=2.2)
     fig.tight_layout()
-    fig.savefig(out, dpi=120)
+    fig.savefig(out, dpi=120, bbox_inches="tight")
     plt.close(fig)
 
 
@@ -80,7 +149,10 @@ def main(argv):
         geometry = json.load(f)
     members = None if not args.members else {int(m) for m in args.members.split(",")}
     trajectories = read_trajectories(args.trajectories, members) if args.trajectories else {}
-    render(geometry, trajectories, args.out, args.title)
+    front, names = {}, []
+    if args.trajectories:
+        front, names = read_front(os.path.join(os.path.dirname(args.trajectories), "front.csv"))
+    render(geometry, trajectories, args.out, args.title, front, names)
     return 0
 
 

@@ -352,11 +352,7 @@ std::string last_line(const fs::path& log) {
 std::string trajectories_caption(const ReportTrial& trial) {
   return "seed " + std::to_string(trial.seed) + " (the median-hypervolume trial, hypervolume " +
          shortest_text(trial.summary.hypervolume) +
-         "): the paths of its front members, one colour per member (viridis, in member order), "
-         "solid for even and dashed for odd rovers, × the last position; black squares R0, R1, "
-         "...: the starts; circles: the POIs with their observation radius, coloured by POI "
-         "group, a star when repeatable, labelled with the reward (×c when c rovers must "
-         "observe it together).";
+         "): the paths of its front members; the legend explains the marks.";
 }
 
 }  // namespace
