@@ -22,17 +22,16 @@ struct KeyY {
 
 // Per-thread buffers: at 10^6 points, fresh pages for the two 16 MB arrays cost as much as
 // the sort itself. They are kept (grow-only) for the thread's next call, until released.
-struct KeyYIndex {
+struct KeyIndex {
   std::uint64_t key;  // order_key(x)
-  double y;
   std::uint32_t index;
 };
 
 struct Buffers2d {
   std::vector<KeyY> items, scratch;
   struct {
-    std::vector<KeyYIndex> items, scratch;
-  } indexed;  // for the contributions
+    std::vector<KeyIndex> items, scratch;  // 16 bytes: fewer fresh pages
+  } indexed;                               // for the contributions
 };
 
 }  // namespace
@@ -103,7 +102,7 @@ Vector contributions_2d(PointsView points, const double* reference) {
   for (std::size_t i = 0; i < points.size; ++i) {
     const double* p = points[i];
     if (p[0] < rx && p[1] < ry) {
-      items.push_back({order_key(p[0]), p[1], static_cast<std::uint32_t>(i)});
+      items.push_back({order_key(p[0]), static_cast<std::uint32_t>(i)});
     }
   }
   radix_sort(items, scratch);
@@ -115,9 +114,9 @@ Vector contributions_2d(PointsView points, const double* reference) {
   double strips = 0.0;  // its exclusive area left of kx
   double kx = 0.0;      // the x and y of its region's current upper-right step
   double ky = ry;
-  for (const KeyYIndex& item : items) {
+  for (const KeyIndex& item : items) {
     const double x = from_order_key(item.key);
-    const double y = item.y;
+    const double y = points[item.index][1];
     if (y < cy) {
       if (open) result[static_cast<Eigen::Index>(owner)] = strips + (x - kx) * (ky - cy);
       open = true;

@@ -30,7 +30,6 @@ struct Cell {
   double xlim, ylim, area;
   double z;             // the height since which `area` holds
   std::uint32_t point;  // index of the point (and of its result)
-  std::uint32_t slot;   // its steps in the pool
   std::uint32_t head;   // steps before head were dropped from the front
 };
 
@@ -119,14 +118,12 @@ double region_area(const Cell& c, const std::vector<Step>& steps, double px, dou
 
 using KeyIndex = Sweep3dWorkspace::KeyIndex;
 
-// Per-thread buffers (grow-only until released with the 3-D kernel's).
+// Per-thread buffers (grow-only until released with the 3-D kernel's). The footprint is kept
+// small on purpose: on a first call, fresh pages cost more than the sweep itself.
 struct BuffersC3d {
   std::vector<KeyIndex> by_z, by_x, scratch;
-  std::vector<std::uint32_t> rank_of;
-  std::vector<double> xs, ys;
-  std::vector<Cell> cells;  // by x rank, valid while the rank is on the staircase
-  std::vector<std::uint8_t> alive;
-  std::vector<std::vector<Step>> pool;
+  std::vector<Cell> cells;               // the staircase points' regions, by slot
+  std::vector<std::vector<Step>> steps;  // by slot, reused with it
   std::vector<std::uint32_t> free_slots;
   RankSet staircase;
 };
@@ -150,6 +147,8 @@ Vector contributions_3d(PointsView points, const double* reference) {
   auto& b = thread_buffers<BuffersC3d>();
   b.by_z.clear();
   b.by_x.clear();
+  b.by_z.reserve(points.size);
+  b.by_x.reserve(points.size);
   for (std::size_t i = 0; i < points.size; ++i) {
     if (!is_inside(points[i], reference, 3)) continue;
     const auto index = static_cast<std::uint32_t>(i);
@@ -160,60 +159,61 @@ Vector contributions_3d(PointsView points, const double* reference) {
   if (n == 0) return result;
   radix_sort(b.by_z, b.scratch);
   radix_sort(b.by_x, b.scratch);
-  b.rank_of.resize(points.size);
-  b.xs.resize(n);
-  b.ys.resize(n);
+  // After the sorts, by_x[r].key holds rank r's slot (or none) and scratch[i].index point i's
+  // x rank: no further arrays.
+  constexpr std::uint64_t no_slot = ~std::uint64_t{0};
+  b.scratch.resize(std::max(b.scratch.size(), points.size));
+  KeyIndex* by_x = b.by_x.data();
   for (std::size_t r = 0; r < n; ++r) {
-    const std::uint32_t i = b.by_x[r].index;
-    b.rank_of[i] = static_cast<std::uint32_t>(r);
-    b.xs[r] = points[i][0];
-    b.ys[r] = points[i][1];
+    b.scratch[by_x[r].index].index = static_cast<std::uint32_t>(r);
+    by_x[r].key = no_slot;
   }
-  b.cells.resize(n);
-  b.alive.assign(n, 0);
   b.free_slots.clear();
-  for (std::size_t s = b.pool.size(); s-- > 0;)
+  for (std::size_t s = b.cells.size(); s-- > 0;)
     b.free_slots.push_back(static_cast<std::uint32_t>(s));
   RankSet& staircase = b.staircase;
   staircase.reset(n);
-  const double* xs = b.xs.data();
-  const double* ys = b.ys.data();
   const double rx = reference[0];
   const double ry = reference[1];
   constexpr std::size_t none = RankSet::npos;
-
+  const auto x_of = [&](std::size_t rank) { return points[by_x[rank].index][0]; };
+  const auto y_of = [&](std::size_t rank) { return points[by_x[rank].index][1]; };
+  const auto cell_of = [&](std::size_t rank) -> Cell& { return b.cells[by_x[rank].key]; };
+  const auto steps_of = [&](std::size_t rank) -> std::vector<Step>& {
+    return b.steps[by_x[rank].key];
+  };
   const auto accumulate = [&](Cell& c, double z) {
     result[c.point] += c.area * (z - c.z);
     c.z = z;
   };
   const auto leave = [&](std::size_t rank, double z) {
-    accumulate(b.cells[rank], z);
-    b.free_slots.push_back(b.cells[rank].slot);
-    b.alive[rank] = 0;
+    accumulate(cell_of(rank), z);
+    b.free_slots.push_back(static_cast<std::uint32_t>(by_x[rank].key));
+    by_x[rank].key = no_slot;
     staircase.erase(rank);
   };
 
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = b.by_z[k].index;
     const double z = points[i][2];
-    const std::size_t r = b.rank_of[i];
-    const double ux = xs[r];
-    const double uy = ys[r];
+    const std::size_t r = b.scratch[i].index;
+    const double ux = points[i][0];
+    const double uy = points[i][1];
     std::size_t before = staircase.previous(r);  // x <= ux
     std::size_t after = staircase.next(r);       // x >= ux
     std::size_t dominator = none;
-    if (after != none && xs[after] == ux && ys[after] <= uy) {
+    if (after != none && x_of(after) == ux && y_of(after) <= uy) {
       dominator = after;
-    } else if (before != none && ys[before] <= uy) {
+    } else if (before != none && y_of(before) <= uy) {
       dominator = before;
     }
     if (dominator != none) {
-      Cell& c = b.cells[dominator];
-      const double px = xs[dominator];
-      const double py = ys[dominator];
+      Cell& c = cell_of(dominator);
+      const double px = x_of(dominator);
+      const double py = y_of(dominator);
       if (ux < c.xlim && uy < c.ylim && !is_empty(c, px, py)) {
         accumulate(c, z);
-        std::vector<Step>& steps = b.pool[c.slot];
+        std::vector<Step>& steps = steps_of(dominator);
         if (ux == px) {
           lower_ylim(c, steps, px, py, uy);
         } else if (uy == py) {
@@ -227,56 +227,61 @@ Vector contributions_3d(PointsView points, const double* reference) {
     // u joins the staircase: the points it dominates leave and become its region's steps.
     std::uint32_t slot;
     if (b.free_slots.empty()) {
-      slot = static_cast<std::uint32_t>(b.pool.size());
-      b.pool.emplace_back();
+      slot = static_cast<std::uint32_t>(b.cells.size());
+      b.cells.emplace_back();
+      b.steps.emplace_back();
     } else {
       slot = b.free_slots.back();
       b.free_slots.pop_back();
     }
-    std::vector<Step>& steps = b.pool[slot];
+    std::vector<Step>& steps = b.steps[slot];
     steps.clear();
     double xlim = rx;
     double ylim = ry;
-    if (before != none && xs[before] == ux) {  // above u (ys > uy): it bounds u's region
-      ylim = ys[before];
+    if (before != none && x_of(before) == ux) {  // above u (y > uy): it bounds u's region
+      ylim = y_of(before);
       leave(before, z);
       before = staircase.previous(before);
     }
-    while (after != none && ys[after] >= uy) {
-      if (xs[after] == ux) {
-        ylim = std::min(ylim, ys[after]);
-      } else if (ys[after] == uy) {
-        xlim = xs[after];
+    while (after != none && y_of(after) >= uy) {
+      const double x = x_of(after);
+      const double y = y_of(after);
+      if (x == ux) {
+        ylim = std::min(ylim, y);
+      } else if (y == uy) {
+        xlim = x;
       } else {
-        steps.push_back({xs[after], ys[after]});
+        steps.push_back({x, y});
       }
       leave(after, z);
       after = staircase.next(after);
     }
-    if (after != none) xlim = std::min(xlim, xs[after]);
-    if (before != none) ylim = std::min(ylim, ys[before]);
-    Cell& c = b.cells[r];
-    c = {xlim, ylim, 0.0, z, i, slot, 0};
+    if (after != none) xlim = std::min(xlim, x_of(after));
+    if (before != none) ylim = std::min(ylim, y_of(before));
+    Cell& c = b.cells[slot];
+    c = {xlim, ylim, 0.0, z, i, 0};
     c.area = region_area(c, steps, ux, uy);
-    b.alive[r] = 1;
+    by_x[r].key = slot;
     staircase.insert(r);
     if (before != none) {
-      Cell& p = b.cells[before];
-      if (ux < p.xlim && !is_empty(p, xs[before], ys[before])) {
+      Cell& p = cell_of(before);
+      const double px = x_of(before);
+      if (ux < p.xlim && !is_empty(p, px, y_of(before))) {
         accumulate(p, z);
-        lower_xlim(p, b.pool[p.slot], xs[before], ys[before], ux);
+        lower_xlim(p, steps_of(before), px, y_of(before), ux);
       }
     }
     if (after != none) {
-      Cell& q = b.cells[after];
-      if (uy < q.ylim && !is_empty(q, xs[after], ys[after])) {
+      Cell& q = cell_of(after);
+      const double qx = x_of(after);
+      if (uy < q.ylim && !is_empty(q, qx, y_of(after))) {
         accumulate(q, z);
-        lower_ylim(q, b.pool[q.slot], xs[after], ys[after], uy);
+        lower_ylim(q, steps_of(after), qx, y_of(after), uy);
       }
     }
   }
   for (std::size_t r = 0; r < n; ++r) {
-    if (b.alive[r] != 0) accumulate(b.cells[r], reference[2]);
+    if (by_x[r].key != no_slot) accumulate(b.cells[by_x[r].key], reference[2]);
   }
   return result;
 }
