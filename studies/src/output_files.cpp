@@ -7,6 +7,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <string>
 #include <system_error>
 #include <vector>
 
@@ -28,6 +30,21 @@ void sync_directory(const fs::path& dir) {
   const int error = errno;
   ::close(fd);
   if (synced != 0) throw Error(dir.string() + ": cannot sync directory: " + reason(error));
+}
+
+// The process's file-creation mask, read without changing it (umask() can only be read by
+// setting it, which would race with other threads creating files).
+mode_t process_umask() {
+  static const mode_t mask = [] {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line)) {
+      if (line.rfind("Umask:", 0) == 0)
+        return static_cast<mode_t>(std::stoul(line.substr(6), nullptr, 8));
+    }
+    return static_cast<mode_t>(022);
+  }();
+  return mask;
 }
 
 // The nearest ancestor of `path` that exists (or "" when none does, for a relative path).
@@ -116,6 +133,9 @@ StagedDirectory::StagedDirectory(std::string target) : target_(std::move(target)
     throw Error(who + " cannot be created: " + reason(errno));
   }
   staging_ = fs::path(buffer.data());
+  // mkdtemp makes the directory private (0700); the result is an ordinary directory, with the
+  // permissions mkdir would give it.
+  ::chmod(staging_.c_str(), 0777 & ~process_umask());
 }
 
 StagedDirectory::~StagedDirectory() {

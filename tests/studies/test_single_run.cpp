@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -71,6 +73,11 @@ TEST(SingleRun, OutputsAreStagedAndAFailedWriteLeavesNothing) {
     EXPECT_TRUE(fs::exists(dir / file)) << file;
   }
   EXPECT_EQ(entries(parent), std::vector<fs::path>{"run"});  // no staging directory left
+  // An ordinary directory, not mkdtemp's private one.
+  const mode_t mask = ::umask(022);
+  ::umask(mask);
+  EXPECT_EQ(static_cast<unsigned>(fs::status(dir).permissions() & fs::perms::mask),
+            0777u & ~static_cast<unsigned>(mask));
   EXPECT_THAT([&] { write_run_outputs(dir.string(), outcome); },
               testing::ThrowsMessage<Error>("output directory '" + dir.string() +
                                             "' already exists and is not empty; choose another "
