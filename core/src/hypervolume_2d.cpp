@@ -1,6 +1,7 @@
 // 1-D and 2-D hypervolume and exclusive contributions.
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -22,16 +23,9 @@ struct KeyY {
 
 // Per-thread buffers: at 10^6 points, fresh pages for the two 16 MB arrays cost as much as
 // the sort itself. They are kept (grow-only) for the thread's next call, until released.
-struct KeyIndex {
-  std::uint64_t key;  // order_key(x)
-  std::uint32_t index;
-};
-
 struct Buffers2d {
   std::vector<KeyY> items, scratch;
-  struct {
-    std::vector<KeyIndex> items, scratch;  // 16 bytes: fewer fresh pages
-  } indexed;                               // for the contributions
+  std::vector<std::uint32_t> indices, index_scratch;  // for the contributions
 };
 
 }  // namespace
@@ -87,6 +81,49 @@ Vector contributions_1d(PointsView points, const double* reference) {
   return result;
 }
 
+// LSD radix sort of point indices by order_key(x), the keys recomputed from the points at each
+// pass: 4-byte items instead of 16 keep the fresh pages of a first call few (on a VM each page
+// fault costs about as much as sorting a hundred items). Equal keys keep ascending index order.
+void sort_indices_by_x(PointsView points, std::vector<std::uint32_t>& items,
+                       std::vector<std::uint32_t>& scratch) {
+  constexpr int kBits = 11;
+  constexpr int kPasses = (64 + kBits - 1) / kBits;
+  constexpr std::size_t kBuckets = std::size_t{1} << kBits;
+  const std::size_t n = items.size();
+  const auto key = [&](std::uint32_t i) { return order_key(points[i][0]); };
+  if (n < 256) {
+    std::sort(items.begin(), items.end(), [&](std::uint32_t a, std::uint32_t b) {
+      const std::uint64_t ka = key(a);
+      const std::uint64_t kb = key(b);
+      return ka < kb || (ka == kb && a < b);
+    });
+    return;
+  }
+  std::array<std::array<std::uint32_t, kBuckets>, kPasses> counts{};
+  for (std::uint32_t i : items) {
+    const std::uint64_t k = key(i);
+    for (int pass = 0; pass < kPasses; ++pass) {
+      ++counts[pass][(k >> (pass * kBits)) & (kBuckets - 1)];
+    }
+  }
+  scratch.resize(n);
+  const std::uint64_t first_key = key(items[0]);
+  for (int pass = 0; pass < kPasses; ++pass) {
+    auto& count = counts[pass];
+    if (count[(first_key >> (pass * kBits)) & (kBuckets - 1)] == n) continue;
+    std::uint32_t offset = 0;
+    for (auto& c : count) {
+      const std::uint32_t here = c;
+      c = offset;
+      offset += here;
+    }
+    for (std::uint32_t i : items) {
+      scratch[count[(key(i) >> (pass * kBits)) & (kBuckets - 1)]++] = i;
+    }
+    items.swap(scratch);
+  }
+}
+
 // One sweep in x order (the hypervolume kernel's radix sort). Each staircase point c owns the
 // rectangle [c.x, next.x) x [c.y, upper), upper being the previous staircase y; the points after
 // it in x order, until the next staircase point, are the ones only c dominates. Their union is
@@ -96,16 +133,15 @@ Vector contributions_2d(PointsView points, const double* reference) {
   const double rx = reference[0];
   const double ry = reference[1];
   Vector result = Vector::Zero(static_cast<Eigen::Index>(points.size));
-  auto& [items, scratch] = thread_buffers<Buffers2d>().indexed;
+  auto& buffers = thread_buffers<Buffers2d>();
+  std::vector<std::uint32_t>& items = buffers.indices;
   items.clear();
   items.reserve(points.size);
   for (std::size_t i = 0; i < points.size; ++i) {
     const double* p = points[i];
-    if (p[0] < rx && p[1] < ry) {
-      items.push_back({order_key(p[0]), static_cast<std::uint32_t>(i)});
-    }
+    if (p[0] < rx && p[1] < ry) items.push_back(static_cast<std::uint32_t>(i));
   }
-  radix_sort(items, scratch);
+  sort_indices_by_x(points, items, buffers.index_scratch);
   // Equal x in any y order is fine: a staircase point followed by one with the same x and a
   // lower y closes with zero area, and its y then bounds the newcomer (its box covers above it).
   bool open = false;
@@ -114,13 +150,13 @@ Vector contributions_2d(PointsView points, const double* reference) {
   double strips = 0.0;  // its exclusive area left of kx
   double kx = 0.0;      // the x and y of its region's current upper-right step
   double ky = ry;
-  for (const KeyIndex& item : items) {
-    const double x = from_order_key(item.key);
-    const double y = points[item.index][1];
+  for (const std::uint32_t index : items) {
+    const double x = points[index][0] + 0.0;  // -0.0 as +0.0, like the sort's keys
+    const double y = points[index][1];
     if (y < cy) {
       if (open) result[static_cast<Eigen::Index>(owner)] = strips + (x - kx) * (ky - cy);
       open = true;
-      owner = item.index;
+      owner = index;
       strips = 0.0;
       kx = x;
       ky = cy;
