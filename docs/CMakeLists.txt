@@ -16,3 +16,55 @@ add_test(NAME downstream_find_package
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream-work
           -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run-downstream.cmake)
 set_tests_properties(downstream_find_package PROPERTIES LABELS docs)
+
+# Tutorials (docs/tutorials/*.md): every code block that names a file must equal its region of
+# that file, and the files they show are built and run here.
+find_program(MOSHAPE_DOCS_PYTHON NAMES python3)
+find_program(MOSHAPE_DOCS_SH NAMES sh)
+if(MOSHAPE_DOCS_PYTHON)
+  file(GLOB MOSHAPE_TUTORIALS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/*.md)
+  add_test(NAME tutorial_snippets
+    COMMAND ${MOSHAPE_DOCS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/check_snippets.py
+            ${PROJECT_SOURCE_DIR} ${MOSHAPE_TUTORIALS})
+  set_tests_properties(tutorial_snippets PROPERTIES LABELS docs)
+endif()
+
+# Tutorial "write your own shaping rule": the coverage-bonus plug-in, its conformance check and
+# its study (listing, study and report through the moshape command).
+if(MOSHAPE_SHARED_LIBS)
+  add_library(coverage_bonus MODULE examples/plugins/coverage_bonus.cpp)
+  target_link_libraries(coverage_bonus PRIVATE moshape::shaping)
+  moshape_set_warnings(coverage_bonus)
+  add_executable(check_coverage_bonus examples/plugins/check_coverage_bonus.cpp)
+  target_link_libraries(check_coverage_bonus PRIVATE moshape::shaping)
+  add_dependencies(check_coverage_bonus coverage_bonus)
+  moshape_set_warnings(check_coverage_bonus)
+  add_test(NAME tutorial_coverage_conformance
+    COMMAND check_coverage_bonus $<TARGET_FILE:coverage_bonus>)
+  set_tests_properties(tutorial_coverage_conformance PROPERTIES LABELS docs)
+  if(TARGET moshape AND MOSHAPE_DOCS_SH)
+    add_test(NAME tutorial_shaping_rule
+      COMMAND ${MOSHAPE_DOCS_SH} ${CMAKE_CURRENT_SOURCE_DIR}/examples/shaping_rule_tutorial.sh
+              $<TARGET_FILE:moshape> $<TARGET_FILE:coverage_bonus> ${PROJECT_SOURCE_DIR}
+              ${CMAKE_CURRENT_BINARY_DIR}/tutorial-shaping-rule)
+    set_tests_properties(tutorial_shaping_rule PROPERTIES LABELS docs)
+  endif()
+endif()
+
+# Tutorial "reproduce the paper": the smoke study, --extend and the Slurm script run locally.
+if(TARGET moshape AND MOSHAPE_DOCS_SH)
+  add_test(NAME tutorial_reproduce_paper
+    COMMAND ${MOSHAPE_DOCS_SH} ${CMAKE_CURRENT_SOURCE_DIR}/examples/reproduce_paper.sh
+            $<TARGET_FILE:moshape> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/tutorial-reproduce-paper)
+  set_tests_properties(tutorial_reproduce_paper PROPERTIES LABELS docs)
+endif()
+
+# Tutorial "microbenchmark": moshape hv/entropy --time and the benchmark binaries, briefly.
+if(TARGET moshape AND TARGET bench_hypervolume AND TARGET bench_entropy AND MOSHAPE_DOCS_SH)
+  add_test(NAME tutorial_microbenchmark
+    COMMAND ${MOSHAPE_DOCS_SH} ${CMAKE_CURRENT_SOURCE_DIR}/examples/microbenchmark.sh
+            $<TARGET_FILE:moshape> $<TARGET_FILE_DIR:bench_hypervolume>
+            ${CMAKE_CURRENT_BINARY_DIR}/tutorial-microbenchmark)
+  set_tests_properties(tutorial_microbenchmark PROPERTIES LABELS docs ENVIRONMENT MIN_TIME=0.01)
+endif()
