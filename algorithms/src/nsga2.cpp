@@ -1,6 +1,7 @@
 #include <moshape/algorithms/nsga2.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include <moshape/core/errors.hpp>
@@ -60,6 +61,21 @@ std::optional<Nsga2Survival> nsga2_survival_from_name(const std::string& name) {
   return std::nullopt;
 }
 
+const std::vector<std::string>& nsga2_duplicates_names() {
+  static const std::vector<std::string> names = {"keep", "last"};
+  return names;
+}
+
+std::string nsga2_duplicates_name(Nsga2Duplicates duplicates) {
+  return duplicates == Nsga2Duplicates::last ? "last" : "keep";
+}
+
+std::optional<Nsga2Duplicates> nsga2_duplicates_from_name(const std::string& name) {
+  if (name == "keep") return Nsga2Duplicates::keep;
+  if (name == "last") return Nsga2Duplicates::last;
+  return std::nullopt;
+}
+
 std::string Nsga2Settings::validation_error() const {
   // Odd sizes are fine (the paper's Table 1 uses 75): the last pair's second child is dropped.
   if (population < 4) {
@@ -68,6 +84,10 @@ std::string Nsga2Settings::validation_error() const {
   if (survival != Nsga2Survival::crowding && survival != Nsga2Survival::pruning_crowding) {
     return detail::invalid_field("nsga2", "survival", static_cast<int>(survival),
                                  "crowding or pruning-crowding");
+  }
+  if (duplicates != Nsga2Duplicates::keep && duplicates != Nsga2Duplicates::last) {
+    return detail::invalid_field("nsga2", "duplicates", static_cast<int>(duplicates),
+                                 "keep or last");
   }
   return detail::in_run_refinement_error("nsga2", refinement);
 }
@@ -85,7 +105,10 @@ std::string Nsga2::description() const {
   const std::string survival = settings_.survival == Nsga2Survival::crowding
                                    ? ""
                                    : ",survival=" + nsga2_survival_name(settings_.survival);
-  return "nsga2:population=" + std::to_string(settings_.population) + survival + ";" +
+  const std::string duplicates = settings_.duplicates == Nsga2Duplicates::keep
+                                     ? ""
+                                     : ",duplicates=" + nsga2_duplicates_name(settings_.duplicates);
+  return "nsga2:population=" + std::to_string(settings_.population) + survival + duplicates + ";" +
          settings_.variation.description() + detail::refinement_description(settings_.refinement);
 }
 
@@ -103,8 +126,68 @@ CrowdedRanking crowded_ranking(const ObjectiveMatrix& points) {
   return ranking;
 }
 
+std::vector<std::size_t> duplicate_rows(const ObjectiveMatrix& points) {
+  const auto size = static_cast<std::size_t>(points.rows());
+  const Eigen::Index columns = points.cols();
+  // A total order on doubles: NaN after every number, all NaNs equal.
+  auto less = [](double a, double b) {
+    if (std::isnan(a) || std::isnan(b)) return !std::isnan(a) && std::isnan(b);
+    return a < b;
+  };
+  auto equal = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+  std::vector<std::size_t> order(size);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    for (Eigen::Index c = 0; c < columns; ++c) {
+      const double x = points(static_cast<Eigen::Index>(a), c);
+      const double y = points(static_cast<Eigen::Index>(b), c);
+      if (less(x, y)) return true;
+      if (less(y, x)) return false;
+    }
+    return a < b;  // equal rows: lower index first, so it is the one kept
+  });
+  std::vector<std::size_t> copies;
+  for (std::size_t i = 1; i < size; ++i) {
+    bool same = true;
+    for (Eigen::Index c = 0; c < columns && same; ++c) {
+      same = equal(points(static_cast<Eigen::Index>(order[i]), c),
+                   points(static_cast<Eigen::Index>(order[i - 1]), c));
+    }
+    if (same) copies.push_back(order[i]);
+  }
+  std::sort(copies.begin(), copies.end());
+  return copies;
+}
+
 std::vector<std::size_t> nsga2_survivors(const ObjectiveMatrix& points, std::size_t count,
-                                         Nsga2Survival survival) {
+                                         Nsga2Survival survival, Nsga2Duplicates duplicates) {
+  if (duplicates == Nsga2Duplicates::last) {
+    const std::vector<std::size_t> copies = duplicate_rows(points);
+    if (!copies.empty()) {
+      std::vector<std::size_t> distinct;
+      const auto size = static_cast<std::size_t>(points.rows());
+      for (std::size_t i = 0, c = 0; i < size; ++i) {
+        if (c < copies.size() && copies[c] == i) {
+          ++c;
+        } else {
+          distinct.push_back(i);
+        }
+      }
+      // Survival on the distinct rows, then on the copies for the places left; indices mapped
+      // back (both lists ascending, so each part's ascending order is kept).
+      std::vector<std::size_t> survivors;
+      for (std::size_t i : nsga2_survivors(detail::select_rows(points, distinct),
+                                           std::min(count, distinct.size()), survival))
+        survivors.push_back(distinct[i]);
+      if (survivors.size() < count) {
+        for (std::size_t i : nsga2_survivors(detail::select_rows(points, copies),
+                                             count - survivors.size(), survival))
+          survivors.push_back(copies[i]);
+      }
+      std::sort(survivors.begin(), survivors.end());
+      return survivors;
+    }
+  }
   std::vector<std::size_t> survivors;
   for (const std::vector<std::size_t>& front : non_dominated_sort(points)) {
     if (survivors.size() + front.size() <= count) {
@@ -159,7 +242,7 @@ RunResult Nsga2::run(const Problem& problem, const Shaper& prototype, const RunL
       merged = detail::concatenate(std::move(merged), std::move(refined));
     }
     const ObjectiveMatrix shaped = context.shape(merged, generation);
-    const std::vector<std::size_t> survivors = nsga2_survivors(shaped, size, settings_.survival);
+    const std::vector<std::size_t> survivors = nsga2_survivors(shaped, size, settings_.survival, settings_.duplicates);
     population = detail::select(std::move(merged), survivors);
     // Crowding recomputed on the survivors: after pruning, the distances among those left, as
     // in pymoo's pruning survival.

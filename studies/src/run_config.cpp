@@ -152,6 +152,27 @@ std::vector<RunField> make_fields() {
     };
     fields.push_back(std::move(f));
   }
+  {
+    RunField f;
+    f.key = "duplicates";
+    f.help =
+        "NSGA-II's members whose objective vector equals an earlier member's: keep (ranked like "
+        "any member, Deb et al. 2002) or last (ranked after every distinct member of the merged "
+        "population)";
+    f.get = [](const RunConfig& c) {
+      return std::vector<std::string>{nsga2_duplicates_name(c.duplicates)};
+    };
+    f.set = [](RunConfig& c, const std::vector<std::string>& items, const std::string& name) {
+      const std::string& text = single(items, name);
+      const std::optional<Nsga2Duplicates> duplicates = nsga2_duplicates_from_name(text);
+      if (!duplicates) {
+        throw InvalidArgument(
+            invalid_text("", name, text, "one of: " + join(nsga2_duplicates_names())));
+      }
+      c.duplicates = *duplicates;
+    };
+    fields.push_back(std::move(f));
+  }
   fields.push_back(count_field("generations", "generations after the initial population",
                                &RunConfig::generations));
   fields.push_back(count_field("evaluations",
@@ -234,6 +255,13 @@ std::vector<RunField> make_fields() {
     }
   }
   return fields;
+}
+
+// Settings added after runs were recorded: a run.yaml that moshape wrote may lack them (they
+// then keep their defaults), and at their defaults they are left out of run_identity(), so the
+// runs and studies made before them keep their identities.
+bool added_later(const std::string& key) {
+  return key == "duplicates";
 }
 
 // run.yaml keys that record the run rather than set it.
@@ -348,6 +376,10 @@ std::string RunConfig::validation_error() const {
     return "survival = '" + nsga2_survival_name(survival) + "' is an nsga2 setting; expected " +
            "survival = 'crowding' (the default) with algorithm = '" + algorithm + "'";
   }
+  if (algorithm != "nsga2" && duplicates != Nsga2Duplicates::keep) {
+    return "duplicates = '" + nsga2_duplicates_name(duplicates) + "' is an nsga2 setting; " +
+           "expected duplicates = 'keep' (the default) with algorithm = '" + algorithm + "'";
+  }
   if (generations == 0 && evaluations == 0) {
     return "generations = 0 and evaluations = 0; expected a limit: generations >= 1 or "
            "evaluations >= 1";
@@ -435,7 +467,7 @@ RunConfig read_run_config(const std::string& path) {
   if (written_by_moshape) {
     std::vector<std::string> missing;
     for (const std::string& key : run_field_keys()) {
-      if (!given.count(key)) missing.push_back(key);
+      if (!given.count(key) && !added_later(key)) missing.push_back(key);
     }
     if (!missing.empty()) {
       throw ParseError(path, 1,
@@ -492,6 +524,7 @@ std::string run_identity(const RunConfig& config, const std::string& scenario_di
   for (const RunField& field : run_fields()) {
     if (!field.identity) continue;
     std::vector<std::string> items = field.get(config);
+    if (added_later(field.key) && items == field.get(RunConfig{})) continue;
     // The scenario counts by its content, not by where it lies.
     if (field.key == "scenario" && !config.scenario.empty()) items = {scenario_digest};
     canonical += field.key + "=";
@@ -563,6 +596,7 @@ std::unique_ptr<Algorithm> make_run_algorithm(const RunConfig& config, const Pro
   settings.variation = variation_of(config, problem);
   settings.refinement = refinement;
   settings.survival = config.survival;
+  settings.duplicates = config.duplicates;
   return std::make_unique<Nsga2>(settings);
 }
 

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -366,6 +367,110 @@ TEST(Nsga2, ConvergesOnDtlz2WithThreeObjectives) {
   const double distance = igd(result.objectives, dtlz2.pareto_front(1000));
   RecordProperty("igd", std::to_string(distance));
   EXPECT_LT(distance, 0.08);
+}
+
+
+// ZDT1 with objectives rounded to a grid of 0.25: many members share an objective vector, as the
+// rover scenarios' integer rewards make them do.
+struct CoarseZdt1 {
+  ZdtProblem zdt{ZdtFunction::zdt1};
+  Bounds bounds() const { return zdt.bounds(); }
+  std::vector<Sense> senses() const { return zdt.senses(); }
+  Evaluation evaluate(const Vector& x) const {
+    Evaluation evaluation = zdt.evaluate(x);
+    for (double& value : evaluation.objectives)
+      value = std::round(value * 4.0) / 4.0;
+    return evaluation;
+  }
+};
+
+TEST(Nsga2Duplicates, DuplicateRowsAreTheLaterCopiesNaNEqualToNaN) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  ObjectiveMatrix points(7, 2);
+  points << 1, 2,  //
+      0, 3,        //
+      1, 2,        // copy of 0
+      nan, 1,      //
+      0, 3,        // copy of 1
+      nan, 1,      // copy of 3
+      1, 2;        // copy of 0
+  EXPECT_THAT(duplicate_rows(points), ::testing::ElementsAre(2, 4, 5, 6));
+  EXPECT_TRUE(duplicate_rows(ObjectiveMatrix(0, 2)).empty());
+  ObjectiveMatrix signed_zero(2, 1);
+  signed_zero << 0.0, -0.0;  // equal numbers
+  EXPECT_THAT(duplicate_rows(signed_zero), ::testing::ElementsAre(1));
+}
+
+TEST(Nsga2Duplicates, CopiesAreRankedAfterEveryDistinctMember) {
+  // Minimised. Front 0: (0,3) and four copies of (3,0); front 1: (1,4), (3.5,1); front 2.
+  ObjectiveMatrix points(8, 2);
+  points << 3, 0,  // 0 front 0
+      3, 0,        // 1 copy of 0
+      0, 3,        // 2 front 0
+      3, 0,        // 3 copy of 0
+      3, 0,        // 4 copy of 0
+      1, 4,        // 5 front 1
+      3.5, 1,      // 6 front 1
+      4, 4;        // 7 front 2
+  // keep: front 0 (0, 1, 2, 3, 4) fits in 5 places whole, copies included.
+  EXPECT_THAT(nsga2_survivors(points, 5), ::testing::ElementsAre(0, 1, 2, 3, 4));
+  EXPECT_THAT(nsga2_survivors(points, 5, Nsga2Survival::crowding, Nsga2Duplicates::keep),
+              ::testing::ElementsAre(0, 1, 2, 3, 4));
+  // last: every distinct member (0, 2, 5, 6, 7) before any copy.
+  EXPECT_THAT(nsga2_survivors(points, 5, Nsga2Survival::crowding, Nsga2Duplicates::last),
+              ::testing::ElementsAre(0, 2, 5, 6, 7));
+  // Fewer places: the distinct ones by rank, then crowding (5 and 6 are both boundary: lower
+  // index); more places: one copy fills the last.
+  EXPECT_THAT(nsga2_survivors(points, 3, Nsga2Survival::crowding, Nsga2Duplicates::last),
+              ::testing::ElementsAre(0, 2, 5));
+  const std::vector<std::size_t> six =
+      nsga2_survivors(points, 6, Nsga2Survival::crowding, Nsga2Duplicates::last);
+  ASSERT_EQ(six.size(), 6u);
+  for (std::size_t member : {0, 2, 5, 6, 7})
+    EXPECT_TRUE(std::count(six.begin(), six.end(), member)) << member;
+  EXPECT_THAT(
+      nsga2_survivors(points, 4, Nsga2Survival::pruning_crowding, Nsga2Duplicates::last).size(),
+      4u);
+  // Without copies, last is keep.
+  ObjectiveMatrix distinct(4, 2);
+  distinct << 0, 3, 1, 2, 3, 0, 2, 2;
+  for (std::size_t count = 1; count <= 4; ++count) {
+    EXPECT_EQ(nsga2_survivors(distinct, count, Nsga2Survival::crowding, Nsga2Duplicates::last),
+              nsga2_survivors(distinct, count));
+  }
+}
+
+TEST(Nsga2Duplicates, DefaultIsKeepAndLastRunsAreReproducibleAndDiffer) {
+  EXPECT_EQ(Nsga2Settings{}.duplicates, Nsga2Duplicates::keep);
+  const Problem problem{CoarseZdt1{}};
+  IdentityShaper shaper;
+  const Nsga2 by_default(Nsga2Settings{.population = 24});
+  const Nsga2 keep(Nsga2Settings{.population = 24, .duplicates = Nsga2Duplicates::keep});
+  const Nsga2 last(Nsga2Settings{.population = 24, .duplicates = Nsga2Duplicates::last});
+  ObserverLog first, second;
+  const RunResult d = by_default.run(problem, shaper, zdt_limits(30), 5, {});
+  const RunResult k = keep.run(problem, shaper, zdt_limits(30), 5, {});
+  const RunResult a = last.run(problem, shaper, zdt_limits(30), 5, first.observer());
+  const RunResult b = last.run(problem, shaper, zdt_limits(30), 5, second.observer());
+  EXPECT_TRUE(identical(d, k));
+  EXPECT_TRUE(identical(a, b));
+  EXPECT_EQ(first.rows, second.rows);
+  EXPECT_FALSE(identical(a, k));
+  // The final population of `last` holds fewer copies than that of `keep`.
+  EXPECT_LT(duplicate_rows(a.objectives).size(), duplicate_rows(k.objectives).size());
+}
+
+TEST(Nsga2Duplicates, DescriptionNamesAndValidation) {
+  EXPECT_THAT(Nsga2(Nsga2Settings{}).description(),
+              ::testing::StartsWith("nsga2:population=100;crossover="));
+  EXPECT_THAT(Nsga2(Nsga2Settings{.duplicates = Nsga2Duplicates::last}).description(),
+              ::testing::StartsWith("nsga2:population=100,duplicates=last;crossover="));
+  EXPECT_THAT(nsga2_duplicates_names(), ::testing::ElementsAre("keep", "last"));
+  for (const std::string& name : nsga2_duplicates_names())
+    EXPECT_EQ(nsga2_duplicates_name(*nsga2_duplicates_from_name(name)), name);
+  EXPECT_FALSE(nsga2_duplicates_from_name("first").has_value());
+  EXPECT_EQ((Nsga2Settings{.duplicates = static_cast<Nsga2Duplicates>(5)}).validation_error(),
+            "nsga2: duplicates = 5 is invalid; expected keep or last");
 }
 
 }  // namespace

@@ -113,6 +113,67 @@ TEST(RunConfig, SurvivalErrorsNameKeyValueAndWhatIsAllowed) {
   EXPECT_EQ(config.validation_error(), "");
 }
 
+TEST(RunConfig, DuplicatesRoundTripsReachesTheAlgorithmAndKeepsOldIdentities) {
+  RunConfig config;
+  std::ostringstream defaults;
+  write_run_config(defaults, config);
+  EXPECT_THAT(defaults.str(), HasSubstr("duplicates: keep\n"));
+  config.duplicates = Nsga2Duplicates::last;
+  std::ostringstream yaml;
+  write_run_config(yaml, config);
+  EXPECT_THAT(yaml.str(), HasSubstr("duplicates: last\n"));
+  const RunConfig back = read_run_config(write_file("duplicates.yaml", yaml.str()).string());
+  EXPECT_EQ(back.duplicates, Nsga2Duplicates::last);
+  EXPECT_THAT(make_run_algorithm(back, make_run_problem(back))->description(),
+              ::testing::StartsWith("nsga2:population=100,duplicates=last;"));
+  EXPECT_NE(run_identity(back), run_identity(RunConfig{}));
+  EXPECT_EQ(find_run_field("duplicates")->flag, "duplicates");
+  // A run.yaml moshape wrote before the setting existed (verbatim, from `moshape run
+  // --generations 1`) is complete without it, reads as keep, and keeps its identity.
+  const std::string before =
+      "# moshape run configuration: `moshape run --config run.yaml` repeats it\n"
+      "moshape_version: 0.1.0\n"
+      "identity: 2765557b14a25b4d\n"
+      "scenario: \"\"\n"
+      "problem: zdt1\n"
+      "objectives: 0\n"
+      "variables: 0\n"
+      "algorithm: nsga2\n"
+      "population: 100\n"
+      "archive: 0\n"
+      "survival: crowding\n"
+      "generations: 1\n"
+      "evaluations: 0\n"
+      "crossover: sbx\n"
+      "crossover_probability: 0.9\n"
+      "crossover_eta: 20\n"
+      "mutation: polynomial\n"
+      "mutation_probability: 0\n"
+      "mutation_eta: 20\n"
+      "mutation_rate: 0.75\n"
+      "mutation_scale: 0.5\n"
+      "shaping: none\n"
+      "refine: \"\"\n"
+      "plugins: []\n"
+      "seed: 1\n"
+      "threads: 1\n"
+      "reference_point: [1.1, 1.1]\n";
+  const RunConfig old = read_run_config(write_file("before_duplicates.yaml", before).string());
+  EXPECT_EQ(old.duplicates, Nsga2Duplicates::keep);
+  EXPECT_EQ(run_identity(old), "2765557b14a25b4d");
+  // Errors name the key, the value and what is allowed; spea2 refuses `last`.
+  const std::string unknown = write_file("bad_duplicates.yaml", "duplicates: drop\n").string();
+  EXPECT_THAT([&] { read_run_config(unknown); },
+              testing::ThrowsMessage<Error>(HasSubstr(
+                  unknown + ":1: duplicates = 'drop' is invalid; expected one of: keep, last")));
+  RunConfig spea2;
+  spea2.algorithm = "spea2";
+  spea2.duplicates = Nsga2Duplicates::last;
+  EXPECT_EQ(spea2.validation_error(),
+            "duplicates = 'last' is an nsga2 setting; expected duplicates = 'keep' (the default) "
+            "with algorithm = 'spea2'");
+}
+
 TEST(RunConfig, PartialFilesKeepDefaults) {
   const RunConfig config = read_run_config(write_file("partial.yaml", "population: 8\n").string());
   EXPECT_EQ(config.population, 8u);

@@ -30,6 +30,22 @@ std::string nsga2_survival_name(Nsga2Survival survival);
 const std::vector<std::string>& nsga2_survival_names();
 std::optional<Nsga2Survival> nsga2_survival_from_name(const std::string& name);  // nullopt: unknown
 
+// What survival does with members whose objective vector (the shaped one selection sees; the
+// raw one under `none`) equals that of a member of lower index in the merged population.
+enum class Nsga2Duplicates {
+  keep,  // Deb et al. 2002: copies are ranked like any member (a copy has crowding distance 0
+         // next to its twin, but a whole front of copies may survive)
+  last,  // copies are ranked after every distinct member of the merged population: survival
+         // runs on the distinct vectors first (non-domination, then the `survival` rule), and
+         // copies fill only the places left, chosen among themselves by the same rule. The
+         // effect of eliminating duplicates (pymoo's default, Blank and Deb 2020) whenever
+         // enough distinct members exist, without discarding evaluations. Tournaments are
+         // unchanged (they see the survivors' ranks and crowding distances).
+};
+std::string nsga2_duplicates_name(Nsga2Duplicates duplicates);  // "keep", "last"
+const std::vector<std::string>& nsga2_duplicates_names();
+std::optional<Nsga2Duplicates> nsga2_duplicates_from_name(const std::string& name);
+
 struct Nsga2Settings {
   std::size_t population = 100;  // >= 4 (odd sizes allowed)
   std::size_t threads = 1;       // evaluation threads; 0 = every hardware thread
@@ -42,6 +58,7 @@ struct Nsga2Settings {
   std::optional<RefinementSettings> refinement = std::nullopt;
   // Tournaments always see the crowding distances of the survivors, recomputed on them.
   Nsga2Survival survival = Nsga2Survival::crowding;
+  Nsga2Duplicates duplicates = Nsga2Duplicates::keep;
 
   std::string validation_error() const;  // empty when valid
   void validate() const;                 // throws InvalidArgument(validation_error())
@@ -70,9 +87,15 @@ CrowdedRanking crowded_ranking(const ObjectiveMatrix& points);
 
 // The `count` survivors (ascending indices) of NSGA-II's environmental selection: whole fronts
 // while they fit, then members of the next front chosen by `survival`: crowding keeps the most
-// crowding-distant (ties: lower index); pruning-crowding is prune_by_crowding.
+// crowding-distant (ties: lower index); pruning-crowding is prune_by_crowding. With
+// duplicates = last, the same on the distinct rows first (a row equal to one of lower index is a
+// copy; NaN equals NaN here), then on the copies for the places left (see Nsga2Duplicates).
 std::vector<std::size_t> nsga2_survivors(const ObjectiveMatrix& points, std::size_t count,
-                                         Nsga2Survival survival = Nsga2Survival::crowding);
+                                         Nsga2Survival survival = Nsga2Survival::crowding,
+                                         Nsga2Duplicates duplicates = Nsga2Duplicates::keep);
+
+// Indices (ascending) of the rows equal to a row of lower index (NaN equals NaN).
+std::vector<std::size_t> duplicate_rows(const ObjectiveMatrix& points);
 
 // The `keep` members (ascending indices) left of `front` after removing, one at a time, the
 // member of smallest crowding distance among those remaining (ties: the later one in `front` goes),

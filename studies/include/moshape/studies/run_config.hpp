@@ -35,6 +35,8 @@ struct RunConfig {
   std::size_t archive = 0;  // SPEA2 archive size; 0 = population
   // NSGA-II's truncation of the last front; anything but crowding is an error for spea2.
   Nsga2Survival survival = Nsga2Survival::crowding;
+  // NSGA-II's handling of objective-vector copies (Nsga2Duplicates); `last` is an error for spea2.
+  Nsga2Duplicates duplicates = Nsga2Duplicates::keep;
   std::size_t generations = 250;
   std::size_t evaluations = 0;
 

@@ -1,0 +1,193 @@
+// Escape rate: far POIs, per-POI payments recomputed by the rover library's reward rule, a
+// trial's front read from trajectories.csv, and the Wilson interval.
+#include <moshape/studies/escape.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include <moshape/core/errors.hpp>
+#include <moshape/problems/rover/rover.hpp>
+
+#include "rover/scripted.hpp"
+
+namespace moshape {
+namespace {
+
+namespace fs = std::filesystem;
+using rover::testing::Route;
+using rover::testing::scenario_path;
+using rover::testing::team;
+
+rover::RoverScenario exp1() {
+  return rover::load_rover_scenario(scenario_path("exp1-wall.yaml"));
+}
+
+// The objectives as the per-POI payments add up: every POI into every objective holding it (the
+// scenarios here have whole-episode objectives).
+Vector objectives_from(const rover::RoverScenario& scenario, const std::vector<double>& paid) {
+  Vector total = Vector::Zero(static_cast<Eigen::Index>(scenario.objectives.size()));
+  for (std::size_t o = 0; o < scenario.objectives.size(); ++o)
+    for (std::size_t p = 0; p < scenario.pois.size(); ++p)
+      if (scenario.objective_includes(o, p)) total[static_cast<Eigen::Index>(o)] += paid[p];
+  return total;
+}
+
+TEST(Escape, FarPoisAreThoseNamedFar) {
+  EXPECT_THAT(far_pois(exp1()), ::testing::ElementsAre(2, 3));
+  for (const char* file : {"exp1-wall-short.yaml", "exp1-wall-medium.yaml", "exp1-wall-long.yaml"})
+    EXPECT_THAT(far_pois(rover::load_rover_scenario(scenario_path(file))),
+                ::testing::ElementsAre(2, 3))
+        << file;
+  EXPECT_TRUE(far_pois(rover::load_rover_scenario(scenario_path("exp2-temporal.yaml"))).empty());
+  rover::Poi poi;
+  poi.name = "farther";
+  EXPECT_TRUE(is_far_poi(poi));
+  poi.name = "near-far";
+  EXPECT_FALSE(is_far_poi(poi));
+}
+
+TEST(Escape, PoiPayoutsAddUpToTheEpisodesObjectives) {
+  const rover::RoverScenario scenario = exp1();
+  const rover::RoverWorld world(scenario);
+  const std::vector<std::pair<Route, std::vector<bool>>> cases = {
+      {Route{{{3, 12.5}}}, {true, false, false, false}},
+      {Route{{{3, 7.5}}}, {false, true, false, false}},
+      {Route{{{9.5, 19.2}, {10.5, 19.2}, {15, 12.5}}}, {false, false, true, false}},
+      {Route{{{9.5, 0.8}, {10.5, 0.8}, {15, 7.5}}}, {false, false, false, true}},
+      {Route{{{15, 12.5}}}, {false, false, false, false}},
+  };
+  for (const auto& [route, positive] : cases) {
+    const rover::Rollout rollout = rover::simulate(world, team(route));
+    const std::vector<double> paid = poi_payouts(scenario, rollout.positions);
+    ASSERT_EQ(paid.size(), 4u);
+    EXPECT_EQ(objectives_from(scenario, paid), rollout.objectives);
+    for (std::size_t p = 0; p < 4; ++p)
+      EXPECT_EQ(paid[p] > 0, positive[p]) << "POI " << p;
+  }
+  // A one-rover visit pays nothing: coupling 2.
+  const rover::Rollout alone = rover::simulate(
+      world, rover::testing::follow({Route{{{3, 12.5}}}, Route{{{3, 7.5}}}}));
+  EXPECT_EQ(poi_payouts(scenario, alone.positions), std::vector<double>(4, 0.0));
+  EXPECT_THAT([&] { poi_payouts(scenario, SampleMatrix::Zero(3, 4)); },
+              ::testing::ThrowsMessage<InvalidArgument>(::testing::HasSubstr("expected 26 x 4")));
+}
+
+TEST(Escape, OneTimePoisAndWindowsFollowTheLibrary) {
+  // Experiment 2: one-time POIs (each pays once), objectives over windows.
+  const rover::RoverScenario scenario =
+      rover::load_rover_scenario(scenario_path("exp2-temporal.yaml"));
+  const rover::RoverWorld world(scenario);
+  auto at = [&](const std::string& name) {
+    for (const rover::Poi& poi : scenario.pois)
+      if (poi.name == name) return poi.location;
+    throw std::runtime_error(name);
+  };
+  const rover::Rollout rollout = rover::simulate(
+      world, rover::testing::follow({Route{{at("inner-0"), at("inner-1"), at("outer-3")}},
+                                     Route{{at("inner-3"), at("inner-2"), at("outer-3")}}}));
+  const std::vector<double> paid = poi_payouts(scenario, rollout.positions);
+  double total = 0;
+  for (std::size_t p = 0; p < paid.size(); ++p) {
+    EXPECT_TRUE(paid[p] == 0 || paid[p] == scenario.pois[p].reward) << scenario.pois[p].name;
+    total += paid[p];
+  }
+  EXPECT_EQ(total, rollout.objectives[1]);  // the whole-episode objective
+}
+
+fs::path trial_directory(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("moshape_escape_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void write_trajectories(const fs::path& dir, const std::vector<SampleMatrix>& paths) {
+  std::ofstream out(dir / "trajectories.csv");
+  out << std::setprecision(17) << "member,step,rover,x,y\n";
+  for (std::size_t m = 0; m < paths.size(); ++m)
+    for (Eigen::Index t = 0; t < paths[m].rows(); ++t)
+      for (Eigen::Index r = 0; r < paths[m].cols() / 2; ++r)
+        out << 2 * m << ',' << t << ',' << r << ',' << paths[m](t, 2 * r) << ','
+            << paths[m](t, 2 * r + 1) << '\n';
+}
+
+TEST(Escape, ATrialEscapesWhenOneFrontMemberIsPaidByAFarPoi) {
+  const rover::RoverScenario scenario = exp1();
+  const rover::RoverWorld world(scenario);
+  const SampleMatrix near = rover::simulate(world, team(Route{{{3, 12.5}}})).positions;
+  const SampleMatrix far =
+      rover::simulate(world, team(Route{{{9.5, 0.8}, {10.5, 0.8}, {15, 7.5}}})).positions;
+  const fs::path stuck = trial_directory("stuck");
+  write_trajectories(stuck, {near, near});
+  const TrialEscape a = trial_escape(stuck.string(), scenario);
+  EXPECT_EQ(a.members, 2u);
+  EXPECT_EQ(a.escaped_members, 0u);
+  EXPECT_FALSE(a.escaped());
+  const fs::path escaped = trial_directory("escaped");
+  write_trajectories(escaped, {near, far, near});
+  const TrialEscape b = trial_escape(escaped.string(), scenario);
+  EXPECT_EQ(b.members, 3u);
+  EXPECT_EQ(b.escaped_members, 1u);
+  EXPECT_TRUE(b.escaped());
+  const std::vector<MemberPath> read =
+      read_trajectories((escaped / "trajectories.csv").string(), 2);
+  ASSERT_EQ(read.size(), 3u);
+  EXPECT_EQ(read[1].member, 2u);
+  EXPECT_EQ(read[1].positions, far);  // 17 digits: exact
+  fs::remove_all(stuck);
+  fs::remove_all(escaped);
+}
+
+TEST(Escape, MalformedTrajectoriesNameTheFileAndLine) {
+  const fs::path dir = trial_directory("malformed");
+  const std::string path = (dir / "trajectories.csv").string();
+  std::ofstream(path) << "member,step,rover,x,y\n0,0,0,5,9.5\n0,0,1,5,x\n";
+  EXPECT_THAT([&] { read_trajectories(path, 2); },
+              ::testing::ThrowsMessage<ParseError>(
+                  ::testing::HasSubstr(path + ":3: expected a number, got 'x'")));
+  std::ofstream(path) << "member,step,rover,x,y\n0,1,0,5,9.5\n";
+  EXPECT_THAT([&] { read_trajectories(path, 2); },
+              ::testing::ThrowsMessage<ParseError>(::testing::HasSubstr(path + ":2: steps")));
+  std::ofstream(path) << "member,step,rover,x,y\n0,0,0,5,9.5\n0,0,1,5,10.5\n";
+  EXPECT_THAT([&] { trial_escape(dir.string(), exp1()); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  ::testing::HasSubstr("member 0 has 1 steps; expected 26")));
+  EXPECT_THAT([&] { read_trajectories((dir / "none.csv").string(), 2); },
+              ::testing::ThrowsMessage<InvalidArgument>(::testing::HasSubstr("cannot open")));
+  fs::remove_all(dir);
+}
+
+TEST(Escape, WilsonIntervalMatchesTheClosedForm) {
+  // Reference: (k + z^2/2 +- z sqrt(k (n - k) / n + z^2 / 4)) / (n + z^2), z = 1.959963984540054,
+  // computed in Python.
+  struct Case {
+    std::size_t k, n;
+    double low, high;
+  };
+  for (const Case& c : {Case{0, 20, 0.0, 0.16112515805281938},
+                        Case{10, 20, 0.29929800819821234, 0.7007019918017876},
+                        Case{20, 20, 0.8388748419471806, 1.0},
+                        Case{3, 20, 0.052368745896216616, 0.36041886474075696},
+                        Case{1, 7, 0.025679624344743596, 0.5131278292743189}}) {
+    const Proportion p = wilson_interval(c.k, c.n);
+    EXPECT_EQ(p.successes, c.k);
+    EXPECT_EQ(p.trials, c.n);
+    EXPECT_DOUBLE_EQ(p.rate, static_cast<double>(c.k) / static_cast<double>(c.n));
+    EXPECT_NEAR(p.low, c.low, 1e-12) << c.k << "/" << c.n;
+    EXPECT_NEAR(p.high, c.high, 1e-12) << c.k << "/" << c.n;
+  }
+  EXPECT_LT(wilson_interval(3, 20, 0.99).low, wilson_interval(3, 20).low);
+  const Proportion none = wilson_interval(0, 0);
+  EXPECT_TRUE(std::isnan(none.rate) && std::isnan(none.low) && std::isnan(none.high));
+  EXPECT_THROW(wilson_interval(3, 2), InvalidArgument);
+  EXPECT_THROW(wilson_interval(1, 2, 1.0), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace moshape
