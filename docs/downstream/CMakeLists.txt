@@ -2,12 +2,16 @@
 # a shaping-rule plug-in that the installed `moshape` loads at run time.
 cmake_minimum_required(VERSION 3.22)
 project(moshape_downstream LANGUAGES CXX)
+# [tutorial:find-package]
 find_package(moshape 0.1 REQUIRED)
 add_executable(downstream main.cpp)
 target_link_libraries(downstream PRIVATE moshape::core)
+# [tutorial:find-package]
 # The plug-in links the installed shared moshape::shaping, the very library the host has loaded.
 if(NOT moshape_SHARED_LIBS)
   message(FATAL_ERROR "a shaping plug-in needs moshape built with MOSHAPE_SHARED_LIBS=ON")
 endif()
+# [tutorial:plugin]
 add_library(my_rules MODULE my_rules.cpp)
 target_link_libraries(my_rules PRIVATE moshape::shaping)
+# [tutorial:plugin]
