@@ -1,10 +1,12 @@
-// Exact hypervolume: moshape against pagmo2 on the table of (n, m) cells. Input: n
+// Exact hypervolume: moshape against pagmo2 on the table of (n, m) cells; exclusive
+// contributions and the k smallest contributors on the contributions' table. Input: n
 // points on the unit-sphere front (sphere_front_sample), reference 1.1 in every objective.
 // The pagmo2 cases run on identical points and fail (SkipWithError) if the values disagree.
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -57,6 +59,30 @@ void BM_moshape(benchmark::State& state) {
   set_counters(state, value);
 }
 
+// Exclusive contributions of every point (moocore's `hv -c` is the peer, timed outside this
+// binary: see docs/results/performance.md). The counter is the sum of the contributions.
+void BM_moshape_contributions(benchmark::State& state) {
+  const Input& data = input(state.range(0), state.range(1));
+  double sum = 0.0;
+  for (auto _ : state) {
+    const moshape::Vector c = moshape::hypervolume_contributions(data.points, data.reference);
+    sum = c.sum();
+    benchmark::DoNotOptimize(sum);
+  }
+  set_counters(state, sum);
+}
+
+// The k = n / 10 smallest contributors, one SMS-EMOA-style truncation query.
+void BM_moshape_smallest_contributors(benchmark::State& state) {
+  const Input& data = input(state.range(0), state.range(1));
+  const auto k = static_cast<std::size_t>(state.range(0) / 10);
+  for (auto _ : state) {
+    auto smallest = moshape::smallest_contributors(data.points, data.reference, k);
+    benchmark::DoNotOptimize(smallest.data());
+  }
+  set_counters(state, static_cast<double>(k));
+}
+
 #ifdef MOSHAPE_HAVE_PAGMO
 void BM_pagmo2(benchmark::State& state) {
   const Input& data = input(state.range(0), state.range(1));
@@ -91,9 +117,20 @@ void table(benchmark::internal::Benchmark* bench) {
     bench->Args({n, m});
 }
 
+// The contributions' table (the issue's): (n, m).
+void contribution_table(benchmark::internal::Benchmark* bench) {
+  const std::vector<std::pair<std::int64_t, std::int64_t>> cells = {
+      {10000, 2}, {100000, 2}, {10000, 3}, {1000, 4}, {300, 5}};
+  bench->ArgNames({"n", "m"})->Unit(benchmark::kMillisecond);
+  for (const auto& [n, m] : cells)
+    bench->Args({n, m});
+}
+
 }  // namespace
 
 BENCHMARK(BM_moshape)->Apply(table);
+BENCHMARK(BM_moshape_contributions)->Apply(contribution_table);
+BENCHMARK(BM_moshape_smallest_contributors)->Apply(contribution_table);
 #ifdef MOSHAPE_HAVE_PAGMO
 BENCHMARK(BM_pagmo2)->Apply(table);
 #endif

@@ -164,9 +164,12 @@ std::vector<Eigen::Index> smallest_contributors(const ObjectiveMatrix& points,
   for (std::size_t i = 0; i < order.size(); ++i)
     order[i] = static_cast<Eigen::Index>(i);
   const auto middle = order.begin() + static_cast<std::ptrdiff_t>(std::min(k, order.size()));
-  std::partial_sort(order.begin(), middle, order.end(), [&](Eigen::Index a, Eigen::Index b) {
+  const auto smaller = [&](Eigen::Index a, Eigen::Index b) {
     return contributions[a] < contributions[b] || (contributions[a] == contributions[b] && a < b);
-  });
+  };
+  // O(n + k log k): select, then sort only the k selected.
+  if (middle != order.end()) std::nth_element(order.begin(), middle, order.end(), smaller);
+  std::sort(order.begin(), middle, smaller);
   order.erase(middle, order.end());
   return order;
 }
