@@ -58,6 +58,59 @@ void OrderedSet3d::reserve(std::size_t n) {
   by_z.reserve(n);
 }
 
+// The staircase operations shared with contributions_3d (see hypervolume_detail.hpp).
+double staircase_lower_ylim(std::vector<ContributionWorkspace::Step>& steps, std::size_t& head,
+                            double px, double xlim, double ylim, double y) {
+  double lost = ((head < steps.size() ? steps[head].x : xlim) - px) * (ylim - y);
+  while (head < steps.size() && steps[head].y >= y) {
+    const double right = head + 1 < steps.size() ? steps[head + 1].x : xlim;
+    lost += (right - steps[head].x) * (steps[head].y - y);
+    ++head;
+  }
+  return lost;
+}
+
+double staircase_lower_xlim(std::vector<ContributionWorkspace::Step>& steps, std::size_t head,
+                            double py, double xlim, double ylim, double x) {
+  double right = xlim;
+  double lost = 0.0;
+  while (steps.size() > head && steps.back().x >= x) {
+    lost += (right - steps.back().x) * (steps.back().y - py);
+    right = steps.back().x;
+    steps.pop_back();
+  }
+  const double height = steps.size() > head ? steps.back().y : ylim;
+  return lost + (right - x) * (height - py);
+}
+
+double staircase_insert(std::vector<ContributionWorkspace::Step>& steps, std::size_t head,
+                        double xlim, double ylim, double x, double y) {
+  using Step = ContributionWorkspace::Step;
+  const auto first = steps.begin() + static_cast<std::ptrdiff_t>(head);
+  auto at = std::lower_bound(first, steps.end(), x,
+                             [](const Step& s, double value) { return s.x < value; });
+  if (at != first && std::prev(at)->y <= y) return 0.0;  // already covered
+  if (at != steps.end() && at->x == x && at->y <= y) return 0.0;
+  double left = x;
+  double height = at != first ? std::prev(at)->y : ylim;
+  double covered = 0.0;
+  auto end = at;
+  while (end != steps.end() && end->y >= y) {
+    covered += (end->x - left) * (height - y);
+    left = end->x;
+    height = end->y;
+    ++end;
+  }
+  covered += ((end != steps.end() ? end->x : xlim) - left) * (height - y);
+  if (end != at) {
+    *at = {x, y};
+    steps.erase(at + 1, end);
+  } else {
+    steps.insert(at, {x, y});
+  }
+  return covered;
+}
+
 namespace {
 
 using Step = ContributionWorkspace::Step;
@@ -93,61 +146,20 @@ class Section {
 
   // A point left of p (x <= px) covers everything at or above y.
   void lower_ylim(double y) {
-    double lost = (first_x() - px_) * (ylim_ - y);
-    while (head_ < steps_.size() && steps_[head_].y >= y) {
-      const double right = head_ + 1 < steps_.size() ? steps_[head_ + 1].x : xlim_;
-      lost += (right - steps_[head_].x) * (steps_[head_].y - y);
-      ++head_;
-    }
+    area_ -= staircase_lower_ylim(steps_, head_, px_, xlim_, ylim_, y);
     ylim_ = y;
-    area_ -= lost;
   }
 
   // A point below p (y <= py) covers everything at or right of x.
   void lower_xlim(double x) {
-    double right = xlim_;
-    double lost = 0.0;
-    while (steps_.size() > head_ && steps_.back().x >= x) {
-      lost += (right - steps_.back().x) * (steps_.back().y - py_);
-      right = steps_.back().x;
-      steps_.pop_back();
-    }
-    const double height = steps_.size() > head_ ? steps_.back().y : ylim_;
-    lost += (right - x) * (height - py_);
+    area_ -= staircase_lower_xlim(steps_, head_, py_, xlim_, ylim_, x);
     xlim_ = x;
-    area_ -= lost;
   }
 
   // A point strictly inside the section (px < x < xlim, py < y < ylim).
-  void insert(double x, double y) {
-    const auto first = steps_.begin() + static_cast<std::ptrdiff_t>(head_);
-    auto at = std::lower_bound(first, steps_.end(), x,
-                               [](const Step& s, double value) { return s.x < value; });
-    if (at != first && std::prev(at)->y <= y) return;  // already covered
-    if (at != steps_.end() && at->x == x && at->y <= y) return;
-    double left = x;
-    double height = at != first ? std::prev(at)->y : ylim_;
-    double covered = 0.0;
-    auto end = at;
-    while (end != steps_.end() && end->y >= y) {
-      covered += (end->x - left) * (height - y);
-      left = end->x;
-      height = end->y;
-      ++end;
-    }
-    covered += ((end != steps_.end() ? end->x : xlim_) - left) * (height - y);
-    area_ -= covered;
-    if (end != at) {
-      *at = {x, y};
-      steps_.erase(at + 1, end);
-    } else {
-      steps_.insert(at, {x, y});
-    }
-  }
+  void insert(double x, double y) { area_ -= staircase_insert(steps_, head_, xlim_, ylim_, x, y); }
 
  private:
-  double first_x() const { return head_ < steps_.size() ? steps_[head_].x : xlim_; }
-
   double px_, py_, xlim_, ylim_;
   std::vector<Step>& steps_;
   std::size_t head_ = 0;  // steps before head_ were dropped from the front

@@ -45,12 +45,7 @@ void lower_ylim(Cell& c, std::vector<Step>& steps, double px, double py, double 
     return;
   }
   std::size_t head = c.head;
-  double lost = ((head < steps.size() ? steps[head].x : c.xlim) - px) * (c.ylim - y);
-  while (head < steps.size() && steps[head].y >= y) {
-    const double right = head + 1 < steps.size() ? steps[head + 1].x : c.xlim;
-    lost += (right - steps[head].x) * (steps[head].y - y);
-    ++head;
-  }
+  const double lost = staircase_lower_ylim(steps, head, px, c.xlim, c.ylim, y);
   c.head = static_cast<std::uint32_t>(head);
   c.ylim = y;
   c.area = std::max(0.0, c.area - lost);
@@ -63,45 +58,14 @@ void lower_xlim(Cell& c, std::vector<Step>& steps, double px, double py, double 
     c.area = 0.0;
     return;
   }
-  double right = c.xlim;
-  double lost = 0.0;
-  while (steps.size() > c.head && steps.back().x >= x) {
-    lost += (right - steps.back().x) * (steps.back().y - py);
-    right = steps.back().x;
-    steps.pop_back();
-  }
-  const double height = steps.size() > c.head ? steps.back().y : c.ylim;
-  lost += (right - x) * (height - py);
+  const double lost = staircase_lower_xlim(steps, c.head, py, c.xlim, c.ylim, x);
   c.xlim = x;
   c.area = std::max(0.0, c.area - lost);
 }
 
 // A point strictly inside the region's bounds (px < x < xlim, py < y < ylim).
-void insert_step(Cell& c, std::vector<Step>& steps, double py, double x, double y) {
-  const auto first = steps.begin() + static_cast<std::ptrdiff_t>(c.head);
-  auto at = std::lower_bound(first, steps.end(), x,
-                             [](const Step& s, double value) { return s.x < value; });
-  if (at != first && std::prev(at)->y <= y) return;  // already covered
-  if (at != steps.end() && at->x == x && at->y <= y) return;
-  double left = x;
-  double height = at != first ? std::prev(at)->y : c.ylim;
-  double covered = 0.0;
-  auto end = at;
-  while (end != steps.end() && end->y >= y) {
-    covered += (end->x - left) * (height - y);
-    left = end->x;
-    height = end->y;
-    ++end;
-  }
-  covered += ((end != steps.end() ? end->x : c.xlim) - left) * (height - y);
-  c.area = std::max(0.0, c.area - covered);
-  static_cast<void>(py);
-  if (end != at) {
-    *at = {x, y};
-    steps.erase(at + 1, end);
-  } else {
-    steps.insert(at, {x, y});
-  }
+void insert_step(Cell& c, std::vector<Step>& steps, double x, double y) {
+  c.area = std::max(0.0, c.area - staircase_insert(steps, c.head, c.xlim, c.ylim, x, y));
 }
 
 double region_area(const Cell& c, const std::vector<Step>& steps, double px, double py) {
@@ -219,7 +183,7 @@ Vector contributions_3d(PointsView points, const double* reference) {
         } else if (uy == py) {
           lower_xlim(c, steps, px, py, ux);
         } else {
-          insert_step(c, steps, py, ux, uy);
+          insert_step(c, steps, ux, uy);
         }
       }
       continue;

@@ -183,6 +183,17 @@ struct ContributionWorkspace {
   std::size_t x_rank = 0, z_rank = 0;
 };
 
+// A staircase of steps (from `head` on: x increasing, y decreasing) inside the region
+// [px, xlim) x [py, ylim), its points' boxes cut out. Each operation returns the uncovered area
+// it removes. lower_ylim: a point at y with x <= px (drops steps from the front); lower_xlim:
+// a point at x with y <= py (pops from the back); insert: a point strictly inside the bounds.
+double staircase_lower_ylim(std::vector<ContributionWorkspace::Step>& steps, std::size_t& head,
+                            double px, double xlim, double ylim, double y);
+double staircase_lower_xlim(std::vector<ContributionWorkspace::Step>& steps, std::size_t head,
+                            double py, double xlim, double ylim, double x);
+double staircase_insert(std::vector<ContributionWorkspace::Step>& steps, std::size_t head,
+                        double xlim, double ylim, double x, double y);
+
 struct Contribution3d {
   double volume = 0.0;
   bool dominated = false;  // some point of the set weakly dominates p (volume is then 0)
