@@ -9,6 +9,14 @@ foreach(source ${MOSHAPE_DOC_EXAMPLES})
   set_tests_properties(example_${name} PROPERTIES LABELS docs)
 endforeach()
 
+# The downstream project's run-API program, also built in the tree (a quick check before the
+# install test below).
+add_executable(example_downstream_run_api ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run_api.cpp)
+target_link_libraries(example_downstream_run_api PRIVATE moshape::studies)
+moshape_set_warnings(example_downstream_run_api)
+add_test(NAME example_downstream_run_api COMMAND example_downstream_run_api)
+set_tests_properties(example_downstream_run_api PROPERTIES LABELS docs)
+
 # The downstream project: find_package(moshape) from a temporary install of this build.
 add_test(NAME downstream_find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}

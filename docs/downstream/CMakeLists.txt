@@ -7,6 +7,10 @@ find_package(moshape 0.1 REQUIRED)
 add_executable(downstream main.cpp)
 target_link_libraries(downstream PRIVATE moshape::core)
 # [tutorial:find-package]
+# [tutorial:run-target]
+add_executable(downstream_run run_api.cpp)
+target_link_libraries(downstream_run PRIVATE moshape::studies)
+# [tutorial:run-target]
 # The plug-in links the installed shared moshape::shaping, the very library the host has loaded.
 if(NOT moshape_SHARED_LIBS)
   message(FATAL_ERROR "a shaping plug-in needs moshape built with MOSHAPE_SHARED_LIBS=ON")

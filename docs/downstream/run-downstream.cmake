@@ -14,6 +14,7 @@ run_step(${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}/build"
          -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
 run_step(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
 run_step("${WORK_DIR}/build/downstream")
+run_step("${WORK_DIR}/build/downstream_run")
 # The installed moshape runs a rule from the plug-in built against the installed package.
 run_step("${WORK_DIR}/prefix/bin/moshape" run --plugin "${WORK_DIR}/build/libmy_rules.so"
          --shaping inverted --problem zdt1 --population 8 --generations 3
