@@ -15,6 +15,7 @@
 #include <moshape/core/benchmark_sets.hpp>
 #include <moshape/core/errors.hpp>
 #include <moshape/core/random.hpp>
+#include <moshape/core/thread_caches.hpp>
 
 namespace moshape {
 namespace {
@@ -212,6 +213,22 @@ TEST(HypervolumeContributions, SmallestContributorsAgreeWithAFullSort) {
   }
   EXPECT_THROW(smallest_contributors(ObjectiveMatrix::Zero(2, 3), Vector::Constant(2, 1.0), 1),
                InvalidArgument);
+}
+
+// The 2-D and 3-D sweeps keep per-thread buffers: a call after a larger one, or after the
+// buffers were released, gives exactly the values of the first call.
+TEST(HypervolumeContributions, ReusedAndReleasedBuffersChangeNothing) {
+  Engine engine = make_engine(12);
+  for (Eigen::Index m = 2; m <= 3; ++m) {
+    const ObjectiveMatrix small = grid_points(engine, 40, m);
+    const ObjectiveMatrix large = sphere_front_sample(3000, m, engine);
+    const Vector reference = Vector::Constant(m, 1.0);
+    const Vector first = hypervolume_contributions(small, reference);
+    hypervolume_contributions(large, Vector::Constant(m, 1.1));
+    EXPECT_EQ(hypervolume_contributions(small, reference), first) << "m=" << m;
+    release_thread_caches();
+    EXPECT_EQ(hypervolume_contributions(small, reference), first) << "m=" << m;
+  }
 }
 
 TEST(HypervolumeContributions, RejectsBadInput) {
