@@ -7,6 +7,8 @@ option(MOSHAPE_BUILD_DOCS "Build and test the documentation examples and downstr
 set(MOSHAPE_WITH_MPI AUTO CACHE STRING "MPI support for studies: ON, OFF, or AUTO (on when found)")
 option(MOSHAPE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(MOSHAPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MOSHAPE_BUILD_FUZZERS
+  "Build the libFuzzer targets of tests/fuzz (clang; everything with ASan + UBSan)" OFF)
 # Shared libraries, so a run-time shaping plug-in links the very moshape (and Eigen code) the
 # host runs instead of carrying its own copy.
 option(MOSHAPE_SHARED_LIBS "Build the moshape libraries as shared libraries" ON)
@@ -38,6 +40,16 @@ if(MOSHAPE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(MOSHAPE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MOSHAPE_BUILD_FUZZERS needs clang (libFuzzer): configure with "
+      "CC=clang CXX=clang++, as scripts/run-fuzz.sh does")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(shaping)
 add_subdirectory(problems)
@@ -51,6 +63,9 @@ if(MOSHAPE_BUILD_TESTS OR MOSHAPE_BUILD_BENCHMARKS OR MOSHAPE_BUILD_DOCS)
 endif()
 if(MOSHAPE_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(MOSHAPE_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 if(MOSHAPE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

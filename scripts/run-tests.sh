@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds moshape and runs every test: the Release suite (unit tests, benchmark smoke tests,
 # documentation examples, the downstream find_package project) with warnings as errors, then
-# the unit tests once more under AddressSanitizer + UndefinedBehaviorSanitizer.
+# the unit tests once more under AddressSanitizer + UndefinedBehaviorSanitizer, then every fuzz
+# target for MOSHAPE_FUZZ_SECONDS (default 5) seconds.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib/setup.sh"
 moshape_ensure_packages
@@ -15,4 +16,7 @@ moshape_build "$sanitized" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMOSHAPE_SANITIZE=
   -DMOSHAPE_WARNINGS_AS_ERRORS=ON -DMOSHAPE_BUILD_BENCHMARKS=OFF -DMOSHAPE_BUILD_DOCS=OFF
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$sanitized" --output-on-failure -j "$MOSHAPE_JOBS" -L unit
-echo "moshape: all tests passed (Release and ASan+UBSan)"
+
+# Every libFuzzer target for a few seconds on its corpus (clang, ASan + UBSan, build/fuzz).
+MOSHAPE_BUILD_LOCK=none "$MOSHAPE_ROOT/scripts/run-fuzz.sh" "${MOSHAPE_FUZZ_SECONDS:-5}"
+echo "moshape: all tests passed (Release, ASan+UBSan, fuzz targets)"

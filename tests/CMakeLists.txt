@@ -48,6 +48,12 @@ moshape_add_test_plugin(test_plugin_unaligned example_rules.cpp EIGEN_MAX_ALIGN_
 moshape_add_test_plugin(test_plugin_old_layout old_layout.cpp)
 moshape_add_test_plugin(test_plugin_invalid_second failing_rules.cpp)
 moshape_add_test_plugin(test_plugin_clashing_second failing_rules.cpp MOSHAPE_TEST_CLASHING_RULE)
+moshape_add_test_plugin(test_plugin_faulty faulty_rules.cpp)
+if(TARGET test_study_faults)
+  add_dependencies(test_study_faults test_plugin_faulty)
+  target_compile_definitions(test_study_faults PRIVATE
+    MOSHAPE_TEST_PLUGIN_FAULTY="$<TARGET_FILE:test_plugin_faulty>")
+endif()
 if(TARGET test_plugin)
   set(plugins rules foreign_abi unaligned old_layout invalid_second clashing_second)
   foreach(plugin ${plugins})

@@ -197,8 +197,16 @@ double RunContext::progress(std::size_t generation) const {
 ObjectiveMatrix RunContext::shape(const Population& population, std::size_t generation) {
   const PopulationView view{population.raw, population.behaviours, problem_.senses(), generation,
                             progress(generation)};
-  ObjectiveMatrix shaped = shaper_->shape(view);
   const std::string who = "shaper '" + shaper_->spec() + "'";
+  ObjectiveMatrix shaped;
+  try {
+    shaped = shaper_->shape(view);
+  } catch (const InvalidArgument& error) {
+    throw InvalidArgument(who + ": generation " + std::to_string(generation) + ": " + error.what());
+  } catch (const std::exception& error) {
+    // A rule (perhaps a plug-in's) that throws stops the run; the message says which and when.
+    throw Error(who + ": generation " + std::to_string(generation) + ": " + error.what());
+  }
   if (shaped.rows() != population.raw.rows()) {
     throw InvalidArgument(who + ": returned " + std::to_string(shaped.rows()) + " rows for " +
                           std::to_string(population.raw.rows()) + " individuals");

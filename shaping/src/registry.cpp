@@ -200,8 +200,9 @@ ShaperParameters ShaperRegistry::parse(const std::string& spec) const {
   for (const ParameterSpec& parameter : found.parameters)
     values[parameter.name] = parameter.default_value;
   for (const auto& [key, value] : parsed.parameters) {
+    const std::string& wanted = key;  // clang < 16 cannot capture a structured binding
     const auto parameter = std::find_if(found.parameters.begin(), found.parameters.end(),
-                                        [&](const ParameterSpec& p) { return p.name == key; });
+                                        [&](const ParameterSpec& p) { return p.name == wanted; });
     if (parameter == found.parameters.end()) {
       std::vector<std::string> known;
       for (const ParameterSpec& p : found.parameters)

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 #include <iterator>
+#include <type_traits>
 
 #include <moshape/problems/rover/policy.hpp>
 
@@ -26,7 +27,31 @@ using I32x8 = int __attribute__((vector_size(32)));
 using F4 = float __attribute__((vector_size(16)));
 using D4 = double __attribute__((vector_size(32)));
 using I4 = std::int64_t __attribute__((vector_size(32)));  // masks of D4 comparisons (0 / -1)
-inline constexpr std::size_t H = 4;                        // lanes of a D4
+
+// Lane shuffles with constant indices into the two operands' concatenation: GCC's
+// __builtin_shuffle (whose mask is an integer vector of the operands' shape), clang's
+// __builtin_shufflevector (clang builds the fuzz targets).
+template <class V>
+struct ShuffleMask;
+template <>
+struct ShuffleMask<F8> {
+  using type = I32x8;
+};
+template <>
+struct ShuffleMask<F4> {
+  using type = int __attribute__((vector_size(16)));
+};
+template <>
+struct ShuffleMask<D4> {
+  using type = I4;
+};
+#if defined(__clang__)
+#define MOSHAPE_SHUFFLE(a, b, ...) __builtin_shufflevector(a, b, __VA_ARGS__)
+#else
+#define MOSHAPE_SHUFFLE(a, b, ...) \
+  __builtin_shuffle(a, b, typename ShuffleMask<std::remove_cvref_t<decltype(a)>>::type{__VA_ARGS__})
+#endif
+inline constexpr std::size_t H = 4;  // lanes of a D4
 
 // Vectors never cross a function boundary by value (helpers take references), so no calling
 // convention depends on the target (GCC's -Wpsabi).
@@ -39,10 +64,11 @@ template <class V, class T>
   std::memcpy(p, &v, sizeof v);
 }
 [[gnu::always_inline]] inline void splat(F8& v, float x) {
-  v = __builtin_shuffle(F8{x}, I32x8{});  // x in every lane (not F8{} + x, which turns -0 into +0)
+  // x in every lane (not F8{} + x, which turns -0 into +0)
+  v = MOSHAPE_SHUFFLE(F8{x}, F8{x}, 0, 0, 0, 0, 0, 0, 0, 0);
 }
 [[gnu::always_inline]] inline void splat(D4& v, double x) {
-  v = __builtin_shuffle(D4{x}, I4{});
+  v = MOSHAPE_SHUFFLE(D4{x}, D4{x}, 0, 0, 0, 0);
 }
 [[gnu::always_inline]] inline void narrow(F4& out, const D4& in) {
   out = __builtin_convertvector(in, F4);
@@ -121,7 +147,6 @@ template <bool Fma>
 // shuffles instead of 32 scattered stores.
 [[gnu::always_inline]] inline void load_genomes(const double* const (&genomes)[L], std::size_t size,
                                                 float* storage) {
-  using I32x4 = int __attribute__((vector_size(16)));
   std::size_t k = 0;
   for (; k + 4 <= size; k += 4) {
     for (std::size_t group = 0; group < L; group += 8) {
@@ -137,8 +162,8 @@ template <bool Fma>
       F4 highs[4];
 #pragma GCC unroll 4
       for (std::size_t p = 0; p < 4; ++p) {
-        lows[p] = __builtin_shuffle(c[2 * p], c[2 * p + 1], I32x4{0, 4, 1, 5});
-        highs[p] = __builtin_shuffle(c[2 * p], c[2 * p + 1], I32x4{2, 6, 3, 7});
+        lows[p] = MOSHAPE_SHUFFLE(c[2 * p], c[2 * p + 1], 0, 4, 1, 5);
+        highs[p] = MOSHAPE_SHUFFLE(c[2 * p], c[2 * p + 1], 2, 6, 3, 7);
       }
       float* out = storage + k * L + group;
 #pragma GCC unroll 2
@@ -147,10 +172,10 @@ template <bool Fma>
         const F4& l23 = lows[2 * q + 1];
         const F4& h01 = highs[2 * q];
         const F4& h23 = highs[2 * q + 1];
-        store(out + 0 * L + 4 * q, F4(__builtin_shuffle(l01, l23, I32x4{0, 1, 4, 5})));
-        store(out + 1 * L + 4 * q, F4(__builtin_shuffle(l01, l23, I32x4{2, 3, 6, 7})));
-        store(out + 2 * L + 4 * q, F4(__builtin_shuffle(h01, h23, I32x4{0, 1, 4, 5})));
-        store(out + 3 * L + 4 * q, F4(__builtin_shuffle(h01, h23, I32x4{2, 3, 6, 7})));
+        store(out + 0 * L + 4 * q, F4(MOSHAPE_SHUFFLE(l01, l23, 0, 1, 4, 5)));
+        store(out + 1 * L + 4 * q, F4(MOSHAPE_SHUFFLE(l01, l23, 2, 3, 6, 7)));
+        store(out + 2 * L + 4 * q, F4(MOSHAPE_SHUFFLE(h01, h23, 0, 1, 4, 5)));
+        store(out + 3 * L + 4 * q, F4(MOSHAPE_SHUFFLE(h01, h23, 2, 3, 6, 7)));
       }
     }
   }

@@ -156,8 +156,11 @@ struct ProblemModel final : ProblemInterface {
 // Value-semantic holder of any ProblemType. Caches the shape facts checked at construction.
 class Problem {
  public:
-  template <ProblemType T>
-  requires(!std::same_as<std::remove_cvref_t<T>, Problem>)
+  // "Not a Problem" is checked first: checking ProblemType<Problem> would ask whether Problem is
+  // copy constructible, which considers this constructor again (clang stops the recursion with
+  // an error; the conjunction short-circuits before it).
+  template <class T>
+  requires(!std::same_as<std::remove_cvref_t<T>, Problem> && ProblemType<T>)
       Problem(T problem)  // NOLINT(google-explicit-constructor): implicit like pagmo::problem
       : impl_(std::make_unique<detail::ProblemModel<T>>(std::move(problem))) {
     cache_and_validate();

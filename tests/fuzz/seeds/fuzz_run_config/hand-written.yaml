@@ -1,0 +1,3 @@
+problem: zdt1
+population: 10
+shaping: entropy-bonus:beta=0.1

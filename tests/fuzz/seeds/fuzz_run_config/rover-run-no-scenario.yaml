@@ -1,0 +1,25 @@
+moshape_version: 0.1.0
+identity: bdbb7dc2f60954e1
+problem: rover
+objectives: 0
+variables: 0
+algorithm: nsga2
+population: 75
+archive: 0
+survival: crowding
+generations: 3
+evaluations: 0
+crossover: none
+crossover_probability: 0.9
+crossover_eta: 20
+mutation: policy
+mutation_probability: 0
+mutation_eta: 20
+mutation_rate: 0.75
+mutation_scale: 0.5
+shaping: none
+refine: ""
+plugins: []
+seed: 1
+threads: 1
+reference_point: [0, 0]
