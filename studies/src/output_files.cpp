@@ -85,7 +85,7 @@ void OutputFile::close() {
   if (::fsync(fd) != 0) {
     const int error = errno;
     ::close(fd);
-    throw Error(path_.string() + ": write failed: " + reason(error));
+    throw Error(path_.string() + ": cannot sync to disk: " + reason(error));
   }
   if (::close(fd) != 0) throw Error(path_.string() + ": write failed: " + reason(errno));
 }
@@ -94,6 +94,39 @@ void write_whole_file(const fs::path& path, std::string_view content) {
   OutputFile file(path);
   file.write(content);
   file.close();
+}
+
+void replace_whole_file(const fs::path& path, std::string_view content) {
+  std::string pattern =
+      (path.parent_path() / ("." + path.filename().string() + ".tmp-XXXXXX")).string();
+  std::vector<char> name(pattern.begin(), pattern.end());
+  name.push_back('\0');
+  const int fd = ::mkstemp(name.data());
+  if (fd < 0) throw Error(path.string() + ": cannot create a temporary file: " + reason(errno));
+  ::close(fd);
+  const fs::path temporary(name.data());
+  try {
+    fs::remove(temporary);
+    write_whole_file(temporary, content);
+    fs::rename(temporary, path);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw;
+  }
+}
+
+void remove_stale_temporaries(const fs::path& directory) {
+  std::error_code error;
+  if (!fs::is_directory(directory, error)) return;
+  for (const auto& entry : fs::directory_iterator(directory, error)) {
+    const std::string name = entry.path().filename().string();
+    const auto mark = name.rfind(".tmp-");
+    if (name.size() > 1 && name[0] == '.' && mark != std::string::npos &&
+        name.size() - mark == 11 && entry.is_regular_file(error)) {
+      fs::remove(entry.path(), error);
+    }
+  }
 }
 
 bool holds_anything(const fs::path& path) {

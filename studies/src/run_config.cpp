@@ -279,7 +279,7 @@ std::string scalar_text(const YAML::Node& node, const std::string& source, const
 // A relative path in a file is relative to that file's folder.
 std::string relative_to(const std::string& path, const std::string& file) {
   if (path.empty() || fs::path(path).is_absolute()) return path;
-  return (fs::path(file).parent_path() / path).lexically_normal().string();
+  return fs::absolute(fs::path(file).parent_path() / path).lexically_normal().string();
 }
 
 std::string uuid_hex(const std::string& bytes) {

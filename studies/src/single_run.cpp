@@ -1,5 +1,7 @@
 #include <moshape/studies/single_run.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <chrono>
 #include <filesystem>
@@ -105,8 +107,11 @@ class ThinnedLog {
     if (pending_ && pending_->generation % every_ == 0) file_.write(generation_row(*pending_));
     pending_ = stats;
   }
-  void finish(const GenerationStats& last) {
-    if (pending_ && pending_->generation != last.generation && pending_->generation % every_ == 0) {
+  // `refined`: `last` is the after-run refinement's row, so the pending row is the algorithm's
+  // last generation and is logged too.
+  void finish(const GenerationStats& last, bool refined) {
+    if (pending_ && pending_->generation != last.generation &&
+        (refined || pending_->generation % every_ == 0)) {
       file_.write(generation_row(*pending_));
     }
     file_.write(generation_row(last));
@@ -178,6 +183,19 @@ std::size_t checked_product(std::size_t a, std::size_t b, const std::string& wha
   return a * b;
 }
 
+// Settings whose 0 means "the problem's or the algorithm's default" get that default written out,
+// and the problem's name its canonical case, so equal runs have equal identities.
+void canonicalise_defaults(RunConfig& config, const Problem& problem) {
+  if (config.scenario.empty()) {
+    std::transform(config.problem.begin(), config.problem.end(), config.problem.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    config.objectives = problem.objective_count();
+    config.variables = static_cast<std::size_t>(problem.dimension());
+  }
+  if (config.algorithm == "spea2" && config.archive == 0) config.archive = config.population;
+  if (config.algorithm != "spea2") config.archive = 0;  // not a setting of nsga2
+}
+
 }  // namespace
 
 void load_run_plugins(const RunConfig& config, ShaperRegistry& registry) {
@@ -209,6 +227,9 @@ ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& registry)
   config.validate();
   ResolvedRun run;
   run.config = config;
+  // Where a plug-in lies is recorded absolute, so run.yaml and study.yaml find it from anywhere.
+  for (std::string& plugin : run.config.plugins)
+    plugin = std::filesystem::absolute(plugin).lexically_normal().string();
   if (!config.scenario.empty()) {
     run.scenario_text = detail::read_text_file(config.scenario);
     run.scenario_digest = detail::text_digest(run.scenario_text);
@@ -235,6 +256,7 @@ ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& registry)
     refinement = parse_refinement_spec(config.refine);
     run.config.refine = refinement->to_spec();
   }
+  canonicalise_defaults(run.config, problem);
   run.algorithm = make_run_algorithm(run.config, problem);
 
   run.limits.generations = config.generations;
@@ -276,11 +298,12 @@ SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress,
   outcome.scenario_digest = run.scenario_digest;
   outcome.objective_names = run.objective_names;
   outcome.senses = run.senses;
-  // Each execution shapes with its own copy: a stateful rule (a novelty archive) starts afresh.
-  const std::unique_ptr<Shaper> shaper = run.shaper->clone();
+  // The algorithm and refine_result shape with clones of their own, so every execution starts
+  // from the prototype's state.
+  const Shaper& shaper = *run.shaper;
   RunLimits limits = run.limits;
   limits.behaviour_entropy = entropy_every;
-  outcome.result = run.algorithm->run(*run.problem, *shaper, limits, run.config.seed,
+  outcome.result = run.algorithm->run(*run.problem, shaper, limits, run.config.seed,
                                       [&](const GenerationStats& stats) {
                                         outcome.generations.push_back(stats);
                                         if (progress) progress(stats);
@@ -290,9 +313,8 @@ SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress,
     const std::optional<std::size_t> budget =
         evaluations > 0 ? std::optional<std::size_t>(evaluations - outcome.result.evaluations)
                         : std::nullopt;
-    outcome.result =
-        refine_result(*run.problem, std::move(outcome.result), *run.after_run_refinement,
-                      run.config.seed, shaper.get(), budget);
+    outcome.result = refine_result(*run.problem, std::move(outcome.result),
+                                   *run.after_run_refinement, run.config.seed, &shaper, budget);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     outcome.generations.push_back(refined_row(outcome.generations.back(), outcome.result,
@@ -337,7 +359,7 @@ SingleRunOutcome run_into_directory(const ResolvedRun& run, const std::string& d
         if (progress) progress(stats);
       },
       log_every);
-  thinned.finish(outcome.generations.back());
+  thinned.finish(outcome.generations.back(), run.after_run_refinement.has_value());
   log.close();
   write_result_files(staged.path(), outcome);
   staged.commit();

@@ -1,6 +1,7 @@
 // Handing trials to workers: threads of this process, and under MPI the ranks of the job, rank 0
 // handing out trial indices one at a time as workers ask (dynamic load balancing). Only each
 // process's main thread calls MPI (MPI_THREAD_FUNNELED).
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -62,6 +63,28 @@ struct Mailbox {
   }
 };
 
+// Joins the workers however the dispatcher's loop ends: `stop` makes them take no new trial, so
+// an exception on the dispatching thread waits only for the trials already running.
+class WorkerGroup {
+ public:
+  WorkerGroup(std::vector<std::thread> workers, std::atomic<bool>& stop)
+      : workers_(std::move(workers)), stop_(stop) {}
+  ~WorkerGroup() {
+    stop_ = true;
+    join();
+  }
+  void join() {
+    for (std::thread& worker : workers_)
+      if (worker.joinable()) worker.join();
+  }
+  WorkerGroup(const WorkerGroup&) = delete;
+  WorkerGroup& operator=(const WorkerGroup&) = delete;
+
+ private:
+  std::vector<std::thread> workers_;
+  std::atomic<bool>& stop_;
+};
+
 // Local workers that take trial indices from `next` (a source that may block) until it says no.
 std::vector<std::thread> start_workers(std::size_t jobs, Mailbox& mailbox,
                                        const std::function<std::optional<std::size_t>()>& next,
@@ -98,12 +121,13 @@ void dispatch_here(std::size_t count, std::size_t jobs,
   Mailbox mailbox;
   std::mutex counter;
   std::size_t next_index = 0;
+  std::atomic<bool> stop = false;
   const std::function<std::optional<std::size_t>()> next = [&]() -> std::optional<std::size_t> {
     std::lock_guard lock(counter);
-    if (next_index >= count) return std::nullopt;
+    if (stop || next_index >= count) return std::nullopt;
     return next_index++;
   };
-  std::vector<std::thread> workers = start_workers(jobs, mailbox, next, run);
+  WorkerGroup workers(start_workers(jobs, mailbox, next, run), stop);
   auto last_tick = std::chrono::steady_clock::now();
   for (;;) {
     {
@@ -119,8 +143,7 @@ void dispatch_here(std::size_t count, std::size_t jobs,
     std::lock_guard lock(mailbox.mutex);
     if (mailbox.workers_left == 0 && mailbox.started.empty() && mailbox.finished.empty()) break;
   }
-  for (std::thread& worker : workers)
-    worker.join();
+  workers.join();
 }
 
 #if MOSHAPE_WITH_MPI
@@ -201,12 +224,13 @@ void dispatch_root(std::size_t count, std::size_t jobs,
   Mailbox mailbox;
   std::mutex counter;
   std::size_t next_index = 0;
+  std::atomic<bool> stop = false;
   const std::function<std::optional<std::size_t>()> next = [&]() -> std::optional<std::size_t> {
     std::lock_guard lock(counter);
-    if (next_index >= count) return std::nullopt;
+    if (stop || next_index >= count) return std::nullopt;
     return next_index++;
   };
-  std::vector<std::thread> workers = start_workers(jobs, mailbox, next, run);
+  WorkerGroup workers(start_workers(jobs, mailbox, next, run), stop);
   int ranks_done = 0;
   auto last_tick = std::chrono::steady_clock::now();
   for (;;) {
@@ -253,8 +277,7 @@ void dispatch_root(std::size_t count, std::size_t jobs,
       break;
     }
   }
-  for (std::thread& worker : workers)
-    worker.join();
+  workers.join();
 }
 
 // Started by mpirun: OpenMPI, or any launcher of the PMI family.
@@ -266,6 +289,7 @@ bool launched_by_mpirun() {
 struct MpiSession {
   MpiWorld world;
   bool initialised_here = false;
+  bool threads_supported = true;
   MpiSession() {
     int initialised = 0;
     MPI_Initialized(&initialised);
@@ -274,6 +298,7 @@ struct MpiSession {
       int provided = 0;
       MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
       initialised_here = true;
+      threads_supported = provided >= MPI_THREAD_FUNNELED;
     }
     MPI_Comm_rank(MPI_COMM_WORLD, &world.rank);
     MPI_Comm_size(MPI_COMM_WORLD, &world.size);
@@ -294,6 +319,14 @@ const MpiSession& session() {
 
 }  // namespace
 
+bool mpi_threads_supported() {
+#if MOSHAPE_WITH_MPI
+  return session().threads_supported;
+#else
+  return true;
+#endif
+}
+
 const MpiWorld& mpi_world() {
 #if MOSHAPE_WITH_MPI
   return session().world;
@@ -303,17 +336,40 @@ const MpiWorld& mpi_world() {
 #endif
 }
 
-std::string broadcast_text(const std::string& text) {
+std::string agree_on_failure(const std::string& local) {
+#if MOSHAPE_WITH_MPI
+  const MpiWorld& world = mpi_world();
+  if (world.size > 1) {
+    // The lowest failing rank speaks for all.
+    int mine = local.empty() ? world.size : world.rank;
+    int first = world.size;
+    MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    if (first == world.size) return "";
+    std::uint64_t size = local.size();
+    MPI_Bcast(&size, 1, MPI_UINT64_T, first, MPI_COMM_WORLD);
+    std::string message = world.rank == first ? local : std::string(size, '\0');
+    if (size > 0)
+      MPI_Bcast(message.data(), static_cast<int>(size), MPI_CHAR, first, MPI_COMM_WORLD);
+    return world.rank == first ? message : "rank " + std::to_string(first) + ": " + message;
+  }
+#endif
+  return local;
+}
+
+std::vector<std::uint64_t> broadcast_values(const std::vector<std::uint64_t>& values) {
 #if MOSHAPE_WITH_MPI
   if (mpi_world().size > 1) {
-    std::uint64_t size = text.size();
+    std::uint64_t size = values.size();
     MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
-    std::string received = mpi_world().rank == 0 ? text : std::string(size, '\0');
-    if (size > 0) MPI_Bcast(received.data(), static_cast<int>(size), MPI_CHAR, 0, MPI_COMM_WORLD);
+    std::vector<std::uint64_t> received =
+        mpi_world().rank == 0 ? values : std::vector<std::uint64_t>(size);
+    if (size > 0) {
+      MPI_Bcast(received.data(), static_cast<int>(size), MPI_UINT64_T, 0, MPI_COMM_WORLD);
+    }
     return received;
   }
 #endif
-  return text;
+  return values;
 }
 
 std::size_t sum_over_ranks(std::size_t value) {

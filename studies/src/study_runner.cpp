@@ -5,11 +5,15 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <ostream>
 #include <set>
@@ -18,6 +22,7 @@
 
 #include <moshape/core/errors.hpp>
 #include <moshape/core/text.hpp>
+#include <moshape/core/version.hpp>
 #include <moshape/studies/output_files.hpp>
 #include <moshape/studies/single_run.hpp>
 #include <moshape/studies/study.hpp>
@@ -37,7 +42,9 @@ class DirectoryLock {
   explicit DirectoryLock(const fs::path& directory) {
     const fs::path path = directory / ".lock";
     fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw Error(path.string() + ": cannot open the study's lock file");
+    if (fd_ < 0) {
+      throw Error(path.string() + ": cannot open the study's lock file: " + std::strerror(errno));
+    }
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
       ::close(fd_);
       throw Error("study directory '" + directory.string() +
@@ -126,34 +133,29 @@ std::string check_against(const Study& before, const Study& now, bool extend) {
   return join(added);
 }
 
-// Copies every scenario into DIR/scenarios/; returns original path -> path relative to DIR.
-std::map<std::string, std::string> copy_scenarios(const Study& study, const fs::path& directory) {
+// Copies every scenario (the text the configurations were resolved from) into DIR/scenarios/
+// as <stem>-<digest>.yaml; returns original path -> path relative to DIR. A copy of a copy keeps
+// its name, so rerunning DIR/study.yaml into DIR adds nothing.
+std::map<std::string, std::string> copy_scenarios(const Study& study,
+                                                  const std::vector<ResolvedRun>& resolved,
+                                                  const fs::path& directory) {
   std::map<std::string, std::string> copies;
-  for (const StudyConfiguration& c : study.configurations) {
-    const std::string& scenario = c.settings.scenario;
+  for (std::size_t i = 0; i < study.configurations.size(); ++i) {
+    const std::string& scenario = study.configurations[i].settings.scenario;
     if (scenario.empty() || copies.count(scenario)) continue;
-    const std::string content = detail::read_text_file(scenario);
-    const std::string digest = detail::text_digest(content);
-    const std::string name =
-        "scenarios/" + fs::path(scenario).stem().string() + "-" + digest.substr(0, 8) + ".yaml";
-    const fs::path target = directory / name;
-    if (!fs::exists(target)) {
-      fs::create_directories(target.parent_path());
-      const fs::path temporary = target.string() + ".tmp-" + std::to_string(::getpid());
-      write_whole_file(temporary, content);
-      fs::rename(temporary, target);
+    const std::string tag = "-" + resolved[i].scenario_digest.substr(0, 8);
+    std::string stem = fs::path(scenario).stem().string();
+    if (stem.size() > tag.size() && stem.compare(stem.size() - tag.size(), tag.size(), tag) == 0) {
+      stem.resize(stem.size() - tag.size());
+    }
+    const std::string name = "scenarios/" + stem + tag + ".yaml";
+    if (!fs::exists(directory / name)) {
+      fs::create_directories(directory / "scenarios");
+      replace_whole_file(directory / name, resolved[i].scenario_text);
     }
     copies[scenario] = name;
   }
   return copies;
-}
-
-void replace_file(const fs::path& path, const std::string& content) {
-  const fs::path temporary = path.string() + ".tmp-" + std::to_string(::getpid());
-  std::error_code ignored;
-  fs::remove(temporary, ignored);
-  write_whole_file(temporary, content);
-  fs::rename(temporary, path);
 }
 
 // Staging directories that a killed invocation left (the lock says no one else is writing).
@@ -250,7 +252,7 @@ void write_failures(const fs::path& directory, const Study& study, const std::ve
     text += c.id + ',' + csv_field(c.problem) + ',' + csv_field(c.variant) + ',' +
             std::to_string(todo[index].seed) + ',' + csv_field(message) + '\n';
   }
-  replace_file(path, text);
+  replace_whole_file(path, text);
 }
 
 void print_dry_run(std::ostream& out, const Study& study, const std::vector<Trial>& todo,
@@ -291,87 +293,174 @@ void print_dry_run(std::ostream& out, const Study& study, const std::vector<Tria
 
 }  // namespace
 
+namespace {
+
+// A study read and checked: its configurations resolved once (every rank builds the same).
+struct PreparedStudy {
+  Study study;
+  std::vector<ResolvedRun> resolved;
+};
+
+// Rank 0's work before any trial: under the lock, check DIR against its study.yaml, copy the
+// scenarios, write study.yaml and remove what a killed invocation left. Returns the lock.
+std::unique_ptr<DirectoryLock> prepare_directory(const PreparedStudy& prepared, const fs::path& dir,
+                                                 const StudyOptions& options) {
+  fs::create_directories(dir);
+  auto lock = std::make_unique<DirectoryLock>(dir);
+  if (fs::exists(dir / "study.yaml")) {
+    const Study before = read_study(dir.string());
+    check_against(before, prepared.study, options.extend);
+    if (before.moshape_version != version_string && options.progress != nullptr) {
+      *options.progress << "moshape study: warning: the study's trials so far were run by moshape "
+                        << before.moshape_version << ", this is " << version_string
+                        << "; results of the two may differ\n";
+    }
+  }
+  const std::map<std::string, std::string> copies =
+      copy_scenarios(prepared.study, prepared.resolved, dir);
+  std::ostringstream yaml;
+  detail::write_study_yaml(yaml, prepared.study, copies);
+  replace_whole_file(dir / "study.yaml", yaml.str());
+  remove_stale_temporaries(dir);
+  remove_stale_temporaries(dir / "scenarios");
+  remove_stale_staging(dir / "trials");
+  return lock;
+}
+
+// The trials not finished yet, seed by seed (a partial study then has every variant for its
+// first seeds, as paired comparisons need), each encoded as seed index x configurations +
+// configuration index.
+std::vector<std::uint64_t> unfinished_trials(const Study& study, const fs::path& dir) {
+  std::vector<std::uint64_t> todo;
+  for (std::size_t s = 0; s < study.seeds.size(); ++s) {
+    for (std::size_t c = 0; c < study.configurations.size(); ++c) {
+      if (!fs::exists(dir / trial_path(study.configurations[c].id, study.seeds[s]))) {
+        todo.push_back(s * study.configurations.size() + c);
+      }
+    }
+  }
+  return todo;
+}
+
+std::vector<Trial> decode_trials(const Study& study, const std::vector<std::uint64_t>& codes) {
+  std::vector<Trial> trials;
+  for (std::uint64_t code : codes) {
+    trials.push_back({static_cast<std::size_t>(code % study.configurations.size()),
+                      study.seeds[code / study.configurations.size()]});
+  }
+  return trials;
+}
+
+// The ids and seeds in one number: two ranks that read different studies differ here.
+std::uint64_t fingerprint(const Study& study) {
+  std::string text;
+  for (const StudyConfiguration& c : study.configurations)
+    text += c.id + ";";
+  for (std::uint64_t seed : study.seeds)
+    text += std::to_string(seed) + ";";
+  return std::hash<std::string>{}(text);
+}
+
+// Runs `step` and returns its failure's message ("" when it succeeded).
+template <class Step>
+std::string failure_of(Step&& step) {
+  try {
+    step();
+  } catch (const std::exception& error) {
+    return error.what();
+  }
+  return "";
+}
+
+void throw_if_failed(const std::string& local) {
+  const std::string failure = detail::agree_on_failure(local);
+  if (!failure.empty()) throw InvalidArgument(failure);
+}
+
+std::size_t default_jobs(const StudyOptions& options, const detail::MpiWorld& world) {
+  if (options.jobs != 0) return options.jobs;
+  return world.size > 1 ? 1 : std::max(1u, std::thread::hardware_concurrency());
+}
+
+// Trials side by side must not each take every core: "all threads" means one when several run.
+void serialise_parallel_trials(std::vector<ResolvedRun>& resolved, const ShaperRegistry& registry) {
+  for (ResolvedRun& run : resolved) {
+    if (run.config.threads != 0) continue;
+    RunConfig serial = run.config;
+    serial.threads = 1;
+    run = resolve_run(serial, registry);
+  }
+}
+
+StudyOutcome dry_run(const PreparedStudy& prepared, const fs::path& dir, std::size_t workers,
+                     std::ostream& out) {
+  const Study& study = prepared.study;
+  StudyOutcome outcome;
+  outcome.trials = study.configurations.size() * study.seeds.size();
+  const bool exists = fs::exists(dir / "study.yaml");
+  if (exists) check_against(read_study(dir.string()), study, true);
+  const std::vector<Trial> todo = decode_trials(study, unfinished_trials(study, dir));
+  const std::vector<TrialSummary> done =
+      exists ? read_trial_summaries(dir.string(), study) : std::vector<TrialSummary>{};
+  outcome.finished = done.size();
+  print_dry_run(out, study, todo, done, workers);
+  return outcome;
+}
+
+}  // namespace
+
 StudyOutcome run_study(const std::string& spec, const std::string& directory,
                        const StudyOptions& options, std::ostream& out) {
   const detail::MpiWorld& world = detail::mpi_world();
   const bool root = world.rank == 0;
-  ShaperRegistry registry = builtin_shaper_registry();
-  // Every rank reads the spec (so every rank has the same trial list); rank 0 alone checks the
-  // directory and tells the others whether to go on.
-  std::string problem;
-  Study study;
-  try {
-    study = read_study_spec(spec, registry);
-  } catch (const Error& error) {
-    problem = error.what();
-  }
   const fs::path dir(directory);
-  std::optional<DirectoryLock> lock;
-  std::vector<Trial> todo;
-  std::vector<TrialSummary> done;
-  std::size_t jobs = options.jobs != 0 ? options.jobs
-                     : world.size > 1  ? 1
-                                       : std::max(1u, std::thread::hardware_concurrency());
-  if (root && problem.empty()) {
-    try {
-      const bool exists = fs::exists(dir / "study.yaml");
-      if (exists) check_against(read_study(directory), study, options.extend);
-      if (!options.dry_run) {
-        fs::create_directories(dir);
-        lock.emplace(dir);
-        const std::map<std::string, std::string> copies = copy_scenarios(study, dir);
-        const fs::path temporary = dir / ("study.yaml.tmp-" + std::to_string(::getpid()));
-        detail::write_study_yaml(temporary, study, copies);
-        fs::rename(temporary, dir / "study.yaml");
-        remove_stale_staging(dir / "trials");
-      }
-    } catch (const std::exception& error) {
-      problem = error.what();
+  ShaperRegistry registry = builtin_shaper_registry();
+  PreparedStudy prepared;
+  // Every step that can fail is agreed on by all ranks before the next, so that a rank that
+  // cannot read the spec (or rank 0 refusing the directory) stops every rank with its message.
+  throw_if_failed(failure_of([&] {
+    if (!detail::mpi_threads_supported()) {
+      throw Error("the MPI library lacks MPI_THREAD_FUNNELED, which moshape study needs");
     }
+    prepared.study = detail::read_study_spec(spec, registry, prepared.resolved);
+  }));
+  const Study& study = prepared.study;
+  const std::size_t jobs = default_jobs(options, world);
+  if (options.dry_run) {
+    StudyOutcome outcome;
+    if (root) outcome = dry_run(prepared, dir, jobs * static_cast<std::size_t>(world.size), out);
+    outcome.rank = world.rank;
+    return outcome;
   }
-  problem = detail::broadcast_text(problem);
-  if (!problem.empty()) throw InvalidArgument(problem);
+  std::unique_ptr<DirectoryLock> lock;
+  std::vector<std::uint64_t> codes;
+  throw_if_failed(failure_of([&] {
+    if (root) {
+      lock = prepare_directory(prepared, dir, options);
+      codes = unfinished_trials(study, dir);
+    }
+    if (jobs > 1 || world.size > 1) serialise_parallel_trials(prepared.resolved, registry);
+  }));
+  // Every rank works on rank 0's list, after checking that it read the same study.
+  const std::uint64_t mine = fingerprint(study);
+  throw_if_failed(detail::broadcast_values({mine})[0] != mine
+                      ? "this rank read another study from '" + spec + "' than rank 0"
+                      : "");
+  const std::vector<Trial> todo = decode_trials(study, detail::broadcast_values(codes));
 
-  // The trials not finished yet, seed by seed, so a partial study has every variant for its
-  // first seeds (paired comparisons need them).
-  std::size_t finished_before = 0;
-  for (std::uint64_t seed : study.seeds) {
-    for (std::size_t c = 0; c < study.configurations.size(); ++c) {
-      if (fs::exists(dir / trial_path(study.configurations[c].id, seed))) {
-        ++finished_before;
-      } else {
-        todo.push_back({c, seed});
-      }
-    }
-  }
   StudyOutcome outcome;
   outcome.rank = world.rank;
   outcome.trials = study.configurations.size() * study.seeds.size();
-  outcome.finished = finished_before;
-  if (options.dry_run) {
-    if (root) {
-      if (fs::exists(dir / "study.yaml")) done = read_trial_summaries(directory, study);
-      print_dry_run(out, study, todo, done, jobs);
-    }
-    return outcome;
-  }
-
-  // Each configuration is resolved once; a trial is it with its seed.
-  std::vector<ResolvedRun> resolved;
-  for (const StudyConfiguration& c : study.configurations) {
-    RunConfig config = c.settings;
-    config.seed = study.seeds.front();
-    resolved.push_back(resolve_run(config, registry));
-  }
+  outcome.finished = outcome.trials - todo.size();
   const auto run_trial = [&](std::size_t index) -> std::string {
     const Trial& trial = todo[index];
     const StudyConfiguration& c = study.configurations[trial.configuration];
-    const ResolvedRun run = with_seed(resolved[trial.configuration], trial.seed);
+    const ResolvedRun run = with_seed(prepared.resolved[trial.configuration], trial.seed);
     run_into_directory(run, (dir / trial_path(c.id, trial.seed)).string(), {}, study.log_every);
     return "";
   };
   Progress progress(root ? options.progress : nullptr, options.interactive, outcome.trials,
-                    finished_before);
+                    outcome.finished);
   std::map<std::size_t, std::string> failures;
   std::size_t ran = 0;
   detail::TrialEvents events;
@@ -379,28 +468,33 @@ StudyOutcome run_study(const std::string& spec, const std::string& directory,
   events.finished = [&](std::size_t index, const std::string& failure) {
     progress.finished(!failure.empty());
     ++ran;
-    if (!failure.empty()) {
-      if (options.progress != nullptr) {
-        const Trial& trial = todo[index];
-        *options.progress << (options.interactive ? "\n" : "") << "trial "
-                          << trial_path(study.configurations[trial.configuration].id, trial.seed)
-                          << " (" << labels(study.configurations[trial.configuration])
-                          << ") failed: " << failure << '\n';
-      }
-      failures[index] = failure;
-      write_failures(dir, study, todo, failures);
+    if (failure.empty()) return;
+    if (options.progress != nullptr) {
+      const Trial& trial = todo[index];
+      *options.progress << (options.interactive ? "\n" : "") << "trial "
+                        << trial_path(study.configurations[trial.configuration].id, trial.seed)
+                        << " (" << labels(study.configurations[trial.configuration])
+                        << ") failed: " << failure << '\n';
     }
+    failures[index] = failure;
+    // Written as failures come, so a study killed later still shows them; a write error waits
+    // for the end (the dispatcher's thread must not unwind past its workers).
+    failure_of([&] { write_failures(dir, study, todo, failures); });
   };
   events.tick = [&] { progress.tick(); };
   progress.tick();
   detail::dispatch_trials(todo.size(), jobs, run_trial, events);
   outcome.failed = detail::sum_over_ranks(root ? failures.size() : 0);
   outcome.ran = detail::sum_over_ranks(root ? ran : 0);
+  std::string finish_problem;
   if (root) {
     progress.tick(true);
-    write_failures(dir, study, todo, failures);
-    outcome.summary = rebuild_summary(directory, study);
+    finish_problem = failure_of([&] {
+      write_failures(dir, study, todo, failures);
+      outcome.summary = rebuild_summary(directory, study);
+    });
   }
+  throw_if_failed(finish_problem);
   return outcome;
 }
 

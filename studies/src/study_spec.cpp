@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <ostream>
 #include <set>
 #include <sstream>
 
@@ -39,6 +40,13 @@ std::string scalar(const YAML::Node& node, const std::string& source, const std:
     throw ParseError(source, line_of(node), "key '" + key + "': expected a single value");
   }
   return node.Scalar();
+}
+
+// `map[key]`, which must be there (a const node's missing key is an unusable zombie node).
+YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& source) {
+  const YAML::Node value = map[key];
+  if (!value) throw ParseError(source, line_of(map), "missing key '" + key + "'");
+  return value;
 }
 
 std::uint64_t unsigned_number(const std::string& text, const YAML::Node& node,
@@ -139,8 +147,12 @@ std::vector<Entry> entries(const YAML::Node& list, const std::string& source,
     Entry entry;
     entry.line = line_of(item);
     entry.settings = YAML::Node(YAML::NodeType::Map);
+    std::set<std::string> seen;
     for (const auto& pair : item) {
       const std::string name = detail::yaml_key(pair.first, source);
+      if (!seen.insert(name).second) {
+        throw ParseError(source, line_of(pair.first), key + ": key '" + name + "' is given twice");
+      }
       if (name == "name") {
         entry.label = scalar(pair.second, source, "name");
       } else {
@@ -222,7 +234,7 @@ std::vector<std::string> expand_grid(const std::string& spec) {
   return expanded;
 }
 
-void write_study_yaml(const fs::path& path, const Study& study,
+void write_study_yaml(std::ostream& out, const Study& study,
                       const std::map<std::string, std::string>& scenario_copies) {
   YAML::Emitter yaml;
   yaml << YAML::Comment(
@@ -259,10 +271,7 @@ void write_study_yaml(const fs::path& path, const Study& study,
     yaml << YAML::EndMap << YAML::EndMap;
   }
   yaml << YAML::EndSeq << YAML::EndMap;
-  std::ofstream out(path);
   out << yaml.c_str() << '\n';
-  out.close();
-  if (!out) throw Error(path.string() + ": write failed");
 }
 
 }  // namespace detail
@@ -282,7 +291,8 @@ const StudyConfiguration& Study::configuration(const std::string& id) const {
 
 namespace {
 
-Study read_loaded_spec(const YAML::Node& root, const std::string& path, ShaperRegistry& registry) {
+Study read_loaded_spec(const YAML::Node& root, const std::string& path, ShaperRegistry& registry,
+                       std::vector<ResolvedRun>& resolved_runs) {
   check_keys(root, spec_keys, path, "study spec");
   Study study;
   study.name = root["name"] ? scalar(root["name"], path, "name") : fs::path(path).stem().string();
@@ -347,13 +357,17 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, ShaperRe
     }
   }
   const YAML::Node settings = root["settings"];
+  if (settings) check_keys(settings, run_field_keys(), path, "settings");
 
   std::set<std::string> ids;
   for (const Entry& problem : problems) {
     for (const Entry& algorithm : algorithms) {
       for (const std::string& shaping_spec : shaping) {
         for (const std::string& refine_spec : refine) {
-          const std::string scenario = setting(problem.settings, "scenario");
+          // A scenario (given by the problem or for all) starts from the paper's Table 1.
+          const std::string scenario = !setting(problem.settings, "scenario").empty()
+                                           ? setting(problem.settings, "scenario")
+                                           : (settings ? setting(settings, "scenario") : "");
           RunConfig config = scenario.empty() ? RunConfig{} : RunConfig::rover_defaults("");
           if (settings) apply_map(config, settings, path);
           apply_map(config, problem.settings, path);
@@ -375,8 +389,9 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, ShaperRe
           StudyConfiguration c;
           c.problem = problem_label(problem);
           c.algorithm = algorithm_label(algorithm);
+          ResolvedRun resolved;
           try {
-            const ResolvedRun resolved = resolve_run(config, registry);
+            resolved = resolve_run(config, registry);
             c.settings = resolved.config;
           } catch (const Error& error) {
             throw InvalidArgument(
@@ -389,13 +404,14 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, ShaperRe
           c.variant =
               (algorithms.size() > 1 ? c.algorithm + " " : "") + shaping_spec +
               (refine.size() > 1 ? " + " + (refine_spec.empty() ? "no refine" : refine_spec) : "");
-          c.id = config_identity(c.settings);
+          c.id = detail::config_identity(c.settings, resolved.scenario_digest);
           if (!ids.insert(c.id).second) {
             throw InvalidArgument(path + ": configuration " + c.problem + " / " + c.variant +
                                   " is the same as an earlier one (id " + c.id +
                                   "); expected distinct variants");
           }
           study.configurations.push_back(std::move(c));
+          resolved_runs.push_back(std::move(resolved));
         }
       }
     }
@@ -421,11 +437,15 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, ShaperRe
 Study read_resolved(const YAML::Node& root, const std::string& path) {
   check_keys(root, resolved_keys, path, "study.yaml");
   Study study;
-  study.name = scalar(root["name"], path, "name");
-  study.seeds = parse_seeds(root["seeds"], path);
+  study.name = scalar(required(root, "name", path), path, "name");
+  study.seeds = parse_seeds(required(root, "seeds", path), path);
   study.baseline = root["baseline"] ? scalar(root["baseline"], path, "baseline") : "";
-  study.log_every = unsigned_number(scalar(root["log_every"], path, "log_every"), root["log_every"],
-                                    path, "log_every");
+  const YAML::Node log_every = required(root, "log_every", path);
+  study.log_every =
+      unsigned_number(scalar(log_every, path, "log_every"), log_every, path, "log_every");
+  if (root["moshape_version"]) {
+    study.moshape_version = scalar(root["moshape_version"], path, "moshape_version");
+  }
   if (root["plugins"]) {
     for (const std::string& plugin : string_list(root["plugins"], path, "plugins"))
       study.plugins.push_back(relative_to_file(plugin, path));
@@ -437,18 +457,21 @@ Study read_resolved(const YAML::Node& root, const std::string& path) {
   for (const YAML::Node& item : list) {
     check_keys(item, {"id", "problem", "algorithm", "variant", "settings"}, path, "configuration");
     StudyConfiguration c;
-    c.problem = scalar(item["problem"], path, "problem");
-    c.algorithm = scalar(item["algorithm"], path, "algorithm");
-    c.variant = scalar(item["variant"], path, "variant");
-    const std::string recorded_id = scalar(item["id"], path, "id");
-    check_keys(item["settings"], run_field_keys(), path, "settings");
-    apply_map(c.settings, item["settings"], path);
+    c.problem = scalar(required(item, "problem", path), path, "problem");
+    c.algorithm = scalar(required(item, "algorithm", path), path, "algorithm");
+    c.variant = scalar(required(item, "variant", path), path, "variant");
+    const std::string recorded_id = scalar(required(item, "id", path), path, "id");
+    const YAML::Node settings = required(item, "settings", path);
+    check_keys(settings, run_field_keys(), path, "settings");
+    apply_map(c.settings, settings, path);
     c.settings.scenario = relative_to_file(c.settings.scenario, path);
     for (std::string& plugin : c.settings.plugins)
       plugin = relative_to_file(plugin, path);
     c.shaping = c.settings.shaping;
     c.refine = c.settings.refine;
-    c.id = config_identity(c.settings);
+    // A deleted copy of a scenario is trusted by its recorded id (run_study writes it anew).
+    const bool scenario_missing = !c.settings.scenario.empty() && !fs::exists(c.settings.scenario);
+    c.id = scenario_missing ? recorded_id : config_identity(c.settings);
     if (c.id != recorded_id) {
       throw ParseError(path, line_of(item),
                        "configuration " + c.problem + " / " + c.variant + ": id " + recorded_id +
@@ -472,7 +495,17 @@ YAML::Node load(const std::string& path) {
 
 }  // namespace
 
-Study read_study_spec(const std::string& path, ShaperRegistry& registry) {
+namespace detail {
+
+std::string config_identity(const RunConfig& settings, const std::string& scenario_digest) {
+  RunConfig without_seed = settings;
+  without_seed.seed = 0;
+  return run_identity(without_seed, scenario_digest);
+}
+
+Study read_study_spec(const std::string& path, ShaperRegistry& registry,
+                      std::vector<ResolvedRun>& resolved) {
+  resolved.clear();
   const YAML::Node root = load(path);
   if (!root.IsMap()) throw ParseError(path, 1, "expected a study spec (a map of keys)");
   if (root["configurations"]) {
@@ -483,11 +516,18 @@ Study read_study_spec(const std::string& path, ShaperRegistry& registry) {
     for (const StudyConfiguration& c : study.configurations) {
       RunConfig check = c.settings;
       check.seed = study.seeds.front();
-      resolve_run(check, registry);
+      resolved.push_back(resolve_run(check, registry));
     }
     return study;
   }
-  return read_loaded_spec(root, path, registry);
+  return read_loaded_spec(root, path, registry, resolved);
+}
+
+}  // namespace detail
+
+Study read_study_spec(const std::string& path, ShaperRegistry& registry) {
+  std::vector<ResolvedRun> resolved;
+  return detail::read_study_spec(path, registry, resolved);
 }
 
 Study read_study(const std::string& directory) {

@@ -13,8 +13,7 @@
 #include <set>
 #include <sstream>
 
-#include <unistd.h>
-
+#include <moshape/algorithms/refinement.hpp>
 #include <moshape/core/errors.hpp>
 #include <moshape/core/spec.hpp>
 #include <moshape/core/text.hpp>
@@ -114,7 +113,7 @@ std::vector<std::string> summary_columns(const Study& study) {
 }
 
 TrialSummary summarise_trial(const std::string& trial_directory, const std::string& config,
-                             std::uint64_t seed) {
+                             std::uint64_t seed, bool refined_after) {
   const fs::path dir(trial_directory);
   const std::vector<GenerationStats> log = read_generations((dir / "generations.csv").string());
   if (log.empty()) {
@@ -126,7 +125,9 @@ TrialSummary summarise_trial(const std::string& trial_directory, const std::stri
   summary.seed = seed;
   summary.hypervolume = last.hypervolume;
   summary.evaluations = last.evaluations;
-  summary.generations = last.generation;
+  // An after-run refinement's row comes after the algorithm's last generation.
+  summary.generations =
+      refined_after && last.generation > 0 ? last.generation - 1 : last.generation;
   summary.seconds = last.seconds;
   summary.front_size = distinct_front_points(dir / "front.csv");
   summary.entropy = last.entropy;
@@ -138,7 +139,10 @@ std::vector<TrialSummary> read_trial_summaries(const std::string& directory, con
   for (const StudyConfiguration& c : study.configurations) {
     for (std::uint64_t seed : study.seeds) {
       const fs::path trial = fs::path(directory) / trial_path(c.id, seed);
-      if (fs::exists(trial)) rows.push_back(summarise_trial(trial.string(), c.id, seed));
+      if (fs::exists(trial)) {
+        const bool refined_after = !c.refine.empty() && parse_refinement_spec(c.refine).every == 0;
+        rows.push_back(summarise_trial(trial.string(), c.id, seed, refined_after));
+      }
     }
   }
   return rows;
@@ -161,12 +165,7 @@ std::vector<TrialSummary> rebuild_summary(const std::string& directory, const St
         << row.generations << ',' << number(row.seconds) << ',' << row.front_size << ','
         << number(row.entropy) << '\n';
   }
-  const fs::path path = fs::path(directory) / "summary.csv";
-  const fs::path temporary = path.string() + ".tmp-" + std::to_string(::getpid());
-  std::error_code ignored;
-  fs::remove(temporary, ignored);
-  write_whole_file(temporary, out.str());
-  fs::rename(temporary, path);
+  replace_whole_file(fs::path(directory) / "summary.csv", out.str());
   return rows;
 }
 

@@ -247,5 +247,41 @@ TEST_F(StudyRunner, AKilledStudyResumesToTheSameResult) {
   EXPECT_EQ(contents(root_ / "killed"), contents(root_ / "clean"));
 }
 
+TEST_F(StudyRunner, ItsResolvedStudyYamlRerunsTheStudyIntoItsOwnDirectory) {
+  const std::string path = spec("kill.yaml",
+                                "problems:\n"
+                                "  - scenario: " MOSHAPE_ROVER_SCENARIOS
+                                "/exp1-wall.yaml\n"
+                                "shaping: [none]\n"
+                                "budget: {generations: 5}\n"
+                                "settings: {population: 8, threads: 0}\n"
+                                "seeds: 1..2\n");
+  run(path, "dir", StudyOptions{.jobs = 2});
+  const auto before = contents(root_ / "dir");
+  // The resolved file as the spec: nothing to run, no second copy of the scenario.
+  const StudyOutcome again = run((root_ / "dir/study.yaml").string(), "dir");
+  EXPECT_EQ(again.ran, 0u);
+  EXPECT_EQ(contents(root_ / "dir"), before);
+  std::size_t copies = 0;
+  for (const auto& entry : fs::directory_iterator(root_ / "dir/scenarios"))
+    copies += entry.is_regular_file();
+  EXPECT_EQ(copies, 1u);
+  // Deleting the copies is allowed too: they are written anew from the spec.
+  fs::remove_all(root_ / "dir/scenarios");
+  EXPECT_EQ(run(path, "dir").ran, 0u);
+  EXPECT_EQ(contents(root_ / "dir"), before);
+}
+
+TEST_F(StudyRunner, EqualRunsWrittenDifferentlyHaveOneIdentity) {
+  ShaperRegistry registry = builtin_shaper_registry();
+  const Study lower = read_study_spec(
+      spec("lower.yaml", "problems: [{problem: dtlz2}]\nshaping: [none]\n"), registry);
+  const Study upper = read_study_spec(
+      spec("upper.yaml", "problems: [{problem: DTLZ2, objectives: 3}]\nshaping: [none]\n"),
+      registry);
+  EXPECT_EQ(lower.configurations[0].id, upper.configurations[0].id);
+  EXPECT_EQ(lower.configurations[0].settings.objectives, 3u);
+}
+
 }  // namespace
 }  // namespace moshape

@@ -36,6 +36,15 @@ class OutputFile {
 // Writes `content` as the whole of the new file `path` (synced), or throws naming the file.
 void write_whole_file(const std::filesystem::path& path, std::string_view content);
 
+// Creates or replaces `path` with `content` all at once: written to a unique temporary file
+// beside it (".<name>.tmp-XXXXXX", mkstemp), synced, renamed over it. Readers see the old file
+// or the new one, never a part.
+void replace_whole_file(const std::filesystem::path& path, std::string_view content);
+
+// Removes the temporary files replace_whole_file left in `directory` when a process was killed
+// (call it only when no other process may be writing there).
+void remove_stale_temporaries(const std::filesystem::path& directory);
+
 class StagedDirectory {
  public:
   // Claims the staging directory for `target`, which must not exist or be an empty directory;

@@ -31,7 +31,8 @@
 //   trials/<id>/seed-<r>/ one finished trial: the files of `moshape run` (single_run.hpp),
 //                         each directory appearing atomically when complete
 //   summary.csv           one row per finished trial (summary_columns()), rebuilt from trials/
-//   failures.csv          config,seed,message of the trials that threw in the last invocation
+//   failures.csv          config,problem,variant,seed,message of the trials that threw in the
+//                         last invocation (absent when none did)
 // Everything but trials/ can be deleted and is recomputed; nothing is ever half-written.
 
 #include <cstdint>
@@ -53,7 +54,8 @@ struct StudyConfiguration {
   std::string shaping;    // canonical shaping spec
   std::string refine;     // canonical refinement spec, "" = none
   std::string variant;    // label of (algorithm, shaping, refine) as the report names it
-  RunConfig settings;     // seed = 0 (each trial sets its own); scenario: an absolute path
+  RunConfig settings;     // seed = 0 (each trial sets its own); paths relative to the folder
+                          // of the file they were read from resolved, made absolute
 };
 
 struct Study {
@@ -63,6 +65,7 @@ struct Study {
   std::string baseline;                            // a variant label
   std::size_t log_every = 1;
   std::vector<std::string> plugins;  // absolute paths
+  std::string moshape_version;       // of the moshape that wrote study.yaml (read_study)
 
   const StudyConfiguration& configuration(const std::string& id) const;  // throws when unknown
 };
@@ -96,9 +99,10 @@ struct TrialSummary {
   double entropy = 0.0;
 };
 
-// Reads one trial directory's summary row.
+// Reads one trial directory's summary row; `refined_after`: the configuration refines its final
+// front after the run (its log's last row is the refinement's, not a generation).
 TrialSummary summarise_trial(const std::string& trial_directory, const std::string& config,
-                             std::uint64_t seed);
+                             std::uint64_t seed, bool refined_after = false);
 
 // The summary rows of every finished trial of `study` in `directory` (configuration order, then
 // seed order), read from the trial directories; nothing is written.
@@ -131,8 +135,11 @@ struct StudyOutcome {
 std::string study_overview(const Study& study, const std::vector<TrialSummary>& summary);
 
 // Runs (or resumes, or extends) the study of `spec` in `directory`. Under MPI, every rank calls
-// it; rank 0 hands out the trials. Throws when the spec changed configurations that already
-// have trials (the message names what changed) or adds to the study without options.extend.
+// it; rank 0 checks the directory, lists the trials and hands them out; a failure on any rank
+// before the trials start stops every rank with its message. Throws when the spec changed
+// configurations that already have trials (the message names what changed) or adds to the
+// study without options.extend. With jobs > 1 or several ranks, threads = 0 (all cores) runs a
+// trial on one thread.
 StudyOutcome run_study(const std::string& spec, const std::string& directory,
                        const StudyOptions& options, std::ostream& out);
 
