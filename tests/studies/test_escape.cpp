@@ -13,6 +13,8 @@
 
 #include <moshape/core/errors.hpp>
 #include <moshape/problems/rover/rover.hpp>
+#include <moshape/studies/report.hpp>
+#include <moshape/studies/study.hpp>
 
 #include "rover/scripted.hpp"
 
@@ -160,6 +162,59 @@ TEST(Escape, MalformedTrajectoriesNameTheFileAndLine) {
                   ::testing::HasSubstr("member 0 has 1 steps; expected 26")));
   EXPECT_THAT([&] { read_trajectories((dir / "none.csv").string(), 2); },
               ::testing::ThrowsMessage<InvalidArgument>(::testing::HasSubstr("cannot open")));
+  fs::remove_all(dir);
+}
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(Escape, TheReportHasAnEscapeTableForScenariosWithFarPoisOnly) {
+  const fs::path dir = trial_directory("report");
+  const fs::path spec = dir / "spec.yaml";
+  std::ofstream(spec) << "name: escape\n"
+                         "problems:\n"
+                         "  - name: wall\n"
+                         "    scenario: " << scenario_path("exp1-wall-short.yaml") << "\n"
+                         "  - name: temporal\n"
+                         "    scenario: " << scenario_path("exp2-temporal.yaml") << "\n"
+                         "algorithms:\n"
+                         "  - {algorithm: nsga2, name: keep}\n"
+                         "  - {algorithm: nsga2, name: last, duplicates: last}\n"
+                         "budget: {generations: 3}\n"
+                         "seeds: 1..3\n"
+                         "settings: {population: 8}\n";
+  StudyOptions options;
+  options.jobs = 2;
+  std::ostringstream ignored;
+  run_study(spec.string(), (dir / "study").string(), options, ignored);
+  const ReportOutcome outcome = write_report((dir / "study").string());
+  const std::string md = slurp(outcome.report);
+  // One table: the wall scenario has far POIs, exp2-temporal has none.
+  const auto first = md.find("### Escape from the local optimum");
+  ASSERT_NE(first, std::string::npos);
+  EXPECT_EQ(md.find("### Escape from the local optimum", first + 1), std::string::npos);
+  EXPECT_LT(first, md.find("## temporal"));
+  EXPECT_THAT(md, ::testing::HasSubstr("(far-a, far-b: the POIs whose name starts with `far`)"));
+  // After 3 generations from a random start nobody is behind the wall: 0 of 3, [0, 0.561].
+  EXPECT_THAT(md, ::testing::HasSubstr("| keep none | 3 | 0 | 0 | [0, 0.561] | 0 of "));
+  EXPECT_THAT(md, ::testing::HasSubstr("| last none | 3 | 0 | 0 | [0, 0.561] | 0 of "));
+  const std::string stats = slurp(outcome.stats);
+  EXPECT_THAT(stats, ::testing::HasSubstr("\nwall,keep none,,escape_trials,3,\n"));
+  EXPECT_THAT(stats, ::testing::HasSubstr("\nwall,last none,,escape_rate,0,\n"));
+  EXPECT_THAT(stats, ::testing::HasSubstr(
+                         "\nwall,keep none,,escape_wilson_low,0,\"Wilson score, 95 %\"\n"));
+  EXPECT_EQ(stats.find("temporal,keep none,,escape"), std::string::npos);
+  // The run setting reached the trials: their run.yaml says so.
+  const Study study = read_study((dir / "study").string());
+  for (const StudyConfiguration& c : study.configurations) {
+    EXPECT_EQ(c.settings.duplicates,
+              c.algorithm == "last" ? Nsga2Duplicates::last : Nsga2Duplicates::keep)
+        << c.variant;
+  }
   fs::remove_all(dir);
 }
 
