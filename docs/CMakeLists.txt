@@ -35,6 +35,13 @@ if(MOSHAPE_DOCS_PYTHON)
     COMMAND ${MOSHAPE_DOCS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/check_snippets.py
             ${PROJECT_SOURCE_DIR} ${MOSHAPE_TUTORIALS})
   set_tests_properties(tutorial_snippets PROPERTIES LABELS docs)
+  # The checker itself: a drifted block and a block without its source are refused.
+  add_test(NAME tutorial_snippets_detects_drift
+    COMMAND ${MOSHAPE_DOCS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/check_snippets.py
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/tests/drifted.md)
+  set_tests_properties(tutorial_snippets_detects_drift PROPERTIES LABELS docs
+    PASS_REGULAR_EXPRESSION
+    "drifted.md:3: the block differs from docs/examples/add_a_problem.cpp region=run.*drifted.md:7: a yaml block must name its source")
 endif()
 
 # Tutorial "write your own shaping rule": the coverage-bonus plug-in, its conformance check and
@@ -75,4 +82,10 @@ if(TARGET moshape AND TARGET bench_hypervolume AND TARGET bench_entropy AND MOSH
             $<TARGET_FILE:moshape> $<TARGET_FILE_DIR:bench_hypervolume>
             ${CMAKE_CURRENT_BINARY_DIR}/tutorial-microbenchmark)
   set_tests_properties(tutorial_microbenchmark PROPERTIES LABELS docs ENVIRONMENT MIN_TIME=0.01)
+endif()
+
+# Tutorial "add a problem": the example reads its scenario from the source tree.
+if(TARGET example_add_a_problem)
+  target_compile_definitions(example_add_a_problem PRIVATE
+    MOSHAPE_DOCS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()

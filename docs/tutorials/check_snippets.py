@@ -18,7 +18,7 @@ import os
 import re
 import sys
 
-FENCE = re.compile(r"^```(\S*)(.*)$")
+FENCE = re.compile(r"^```(?!`)(\S*)(.*)$")
 MUST_NAME_A_FILE = {"cpp", "c++", "cmake", "yaml", "python", "py"}
 
 
