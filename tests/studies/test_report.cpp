@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -52,7 +54,9 @@ class Report : public ::testing::Test {
  protected:
   // studies/specs/smoke.yaml, run once for every test of the suite.
   static void SetUpTestSuite() {
-    smoke_ = new fs::path(fs::temp_directory_path() / "moshape_report_smoke");
+    // One per process: ctest runs the tests of this suite side by side.
+    smoke_ = new fs::path(fs::temp_directory_path() /
+                          ("moshape_report_smoke_" + std::to_string(::getpid())));
     fs::remove_all(*smoke_);
     StudyOptions options;
     options.jobs = 2;
