@@ -9,9 +9,13 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <ostream>
+#include <set>
+#include <sstream>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/core/text.hpp>
 #include <moshape/problems/rover/rover.hpp>
 
 #include "options.hpp"
@@ -100,6 +104,25 @@ class TemporaryFile {
   std::string path_;
 };
 
+std::string file_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InvalidArgument(path.string() + ": cannot open file for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The member column of a trajectories.csv (member,step,rover,x,y), as written.
+std::set<std::string> trajectory_members(const fs::path& path) {
+  std::ifstream in(path);
+  std::set<std::string> members;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line))
+    members.insert(line.substr(0, line.find(',')));
+  return members;
+}
+
 // "0,3,7": front member indices for --members.
 bool member_list(const std::string& text) {
   if (text.empty()) return false;
@@ -139,8 +162,16 @@ int run_render(const std::vector<std::string>& args, Streams streams) {
   if (values.count("input")) throw Error("render takes no positional arguments (see --help)");
   if (!values.count("scenario")) throw Error("missing --scenario FILE");
   if (!values.count("out")) throw Error("missing --out PNG");
-  const rover::RoverScenario scenario =
-      rover::load_rover_scenario(values["scenario"].as<std::string>());
+  // Everything the script would stumble on is checked here, so its errors are the rare ones.
+  const std::string out = values["out"].as<std::string>();
+  const fs::path out_folder = fs::path(out).parent_path();
+  if (!out_folder.empty() && !fs::is_directory(out_folder)) {
+    throw InvalidArgument(invalid_option(
+        "out", out,
+        "a PNG file in an existing directory ('" + out_folder.string() + "' is not one)"));
+  }
+  const std::string scenario_path = values["scenario"].as<std::string>();
+  const rover::RoverScenario scenario = rover::load_rover_scenario(scenario_path);
   std::vector<std::string> command = {python(), render_script().string()};
   if (values.count("run")) {
     const std::string run = values["run"].as<std::string>();
@@ -149,6 +180,31 @@ int run_render(const std::vector<std::string>& args, Streams streams) {
       throw InvalidArgument(invalid_option(
           "run", run,
           "the directory of a rover run (" + trajectories.string() + " does not exist)"));
+    }
+    // The run keeps a copy of its scenario: another scenario would draw paths in the wrong world.
+    const fs::path copy = fs::path(run) / "scenario.yaml";
+    if (fs::exists(copy) && file_text(copy) != file_text(scenario_path)) {
+      throw InvalidArgument(invalid_option(
+          "scenario", scenario_path,
+          "the scenario of run '" + run + "' (it differs from " + copy.string() + ")"));
+    }
+    if (values.count("members") && member_list(values["members"].as<std::string>())) {
+      const std::set<std::string> members = trajectory_members(trajectories);
+      const std::string text = values["members"].as<std::string>();
+      std::size_t begin = 0;
+      while (begin <= text.size()) {
+        const std::size_t end = std::min(text.find(',', begin), text.size());
+        const std::string digits = text.substr(begin, end - begin);
+        const std::size_t first = std::min(digits.find_first_not_of('0'), digits.size() - 1);
+        const std::string member = digits.substr(first);  // "007" is member 7
+        if (members.count(member) == 0) {
+          throw InvalidArgument(
+              invalid_option("members", text,
+                             "members of the run's front: " +
+                                 join(std::vector<std::string>(members.begin(), members.end()))));
+        }
+        begin = end + 1;
+      }
     }
   }
   if (values.count("members") && !member_list(values["members"].as<std::string>())) {
@@ -166,7 +222,7 @@ int run_render(const std::vector<std::string>& args, Streams streams) {
     command.insert(command.end(), {"--members", values["members"].as<std::string>()});
   if (values.count("title"))
     command.insert(command.end(), {"--title", values["title"].as<std::string>()});
-  command.insert(command.end(), {"--out", values["out"].as<std::string>()});
+  command.insert(command.end(), {"--out", out});
   const int status = run_process(command);
   if (status != 0)
     throw Error("render-rover.py failed (exit status " + std::to_string(status) + ")");

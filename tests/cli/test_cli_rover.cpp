@@ -145,6 +145,20 @@ TEST_F(CliRover, RenderDrawsTheScenarioAndARunsPaths) {
   EXPECT_EQ(run({"render", "--scenario", exp1, "--members", "1,x", "--out", "x.png"}).err,
             "moshape render: --members = '1,x' is invalid; expected comma-separated front member "
             "indices, e.g. 0,3,7\n");
+  // Members the run's front does not hold, and a scenario that is not the run's, are refused
+  // before the script runs.
+  const std::string a = (dir_ / "a").string();
+  const auto members = run({"render", "--scenario", exp1, "--run", a, "--members", "9999", "--out",
+                            (dir_ / "m.png").string()});
+  EXPECT_EQ(members.status, 1);
+  EXPECT_THAT(members.err, ::testing::StartsWith("moshape render: --members = '9999' is invalid; "
+                                                 "expected members of the run's front: "));
+  const std::string exp2 = std::string(MOSHAPE_ROVER_SCENARIOS) + "/exp2-temporal.yaml";
+  EXPECT_EQ(run({"render", "--scenario", exp2, "--run", a, "--out", (dir_ / "m.png").string()}).err,
+            "moshape render: --scenario = '" + exp2 +
+                "' is invalid; expected the scenario of run '" + a + "' (it differs from " +
+                (dir_ / "a" / "scenario.yaml").string() + ")\n");
+  EXPECT_FALSE(fs::exists(dir_ / "m.png"));
 }
 
 // The geometry file gets a fresh name (mkstemps) and is removed on every path: a link planted at
@@ -169,7 +183,9 @@ TEST_F(CliRover, RenderWritesAFreshTemporaryFileAndRemovesIt) {
   }
   EXPECT_EQ(drawn.status, 0) << drawn.err;
   EXPECT_EQ(failed.status, 1);
-  EXPECT_THAT(failed.err, HasSubstr("render-rover.py failed"));
+  EXPECT_EQ(failed.err, "moshape render: --out = '" + (dir_ / "no-such-dir" / "map.png").string() +
+                            "' is invalid; expected a PNG file in an existing directory ('" +
+                            (dir_ / "no-such-dir").string() + "' is not one)\n");
   EXPECT_EQ(slurp(victim), "keep");
   std::vector<fs::path> left;
   for (const auto& entry : fs::directory_iterator(tmp))

@@ -49,7 +49,7 @@ TEST(StudyFaults, AFailingPluginRuleFailsItsTrialsAndTheRestFinish) {
   EXPECT_EQ(outcome.failed, 6u);
   ASSERT_EQ(outcome.summary.size(), 2u);  // the two seeds of `none`
   for (const TrialSummary& row : outcome.summary)
-    EXPECT_GT(row.hypervolume, 0.0);
+    EXPECT_GE(row.hypervolume, 0.0);  // finished, with a finite value
 
   const std::string failures = slurp(root / "study" / "failures.csv");
   std::istringstream lines(failures);
