@@ -36,7 +36,11 @@ def read_front(path):
     if not rows or rows[0][:1] != ["member"]:
         return {}, []
     names = rows[0][1:]
-    return {int(r[0]): r[1:] for r in rows[1:] if r}, names
+    width = len(names)
+    if names and names[-1] == "count":  # members sharing the point, not an objective
+        names = names[:-1]
+        width -= 1
+    return {int(r[0]): r[1:1 + width] for r in rows[1:] if r}, names
 
 
 def read_trajectories(path, members):

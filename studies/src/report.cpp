@@ -88,10 +88,13 @@ ObjectiveMatrix read_front(const fs::path& path, std::size_t objectives) {
   if (!in) throw InvalidArgument(path.string() + ": cannot open file for reading");
   std::string line;
   std::getline(in, line);
+  // The last column is `count` (members sharing the point) in runs that record it.
+  const bool has_count = line.size() >= 6 && line.compare(line.size() - 6, 6, ",count") == 0;
   std::vector<double> values;
   std::size_t number = 1;
   while (std::getline(in, line)) {
     ++number;
+    if (has_count) line.erase(std::min(line.rfind(','), line.size()));
     std::istringstream fields(line);
     std::string field;
     std::getline(fields, field, ',');  // member
@@ -501,8 +504,8 @@ std::string escape_section(const ReportProblem& problem, StatsTable& stats) {
       }
     }
     if (!failure.empty()) {
-      md << "| " << cell(label) << " | " << variant.trials.size() << " | not computed: "
-         << cell(failure) << " | | | |\n";
+      md << "| " << cell(label) << " | " << variant.trials.size()
+         << " | not computed: " << cell(failure) << " | | | |\n";
       continue;
     }
     const Proportion rate = wilson_interval(escaped, variant.trials.size());

@@ -46,20 +46,23 @@ std::string number(double value) {
   return out.str();
 }
 
-std::string front_csv(const SingleRunOutcome& outcome, const std::vector<std::size_t>& front) {
+// One row per distinct non-dominated objective vector: its lowest member, its objectives and
+// `count`, the number of members of the final population that share it.
+std::string front_csv(const SingleRunOutcome& outcome, const DistinctFront& front) {
   std::ostringstream out;
   out << std::setprecision(17) << "member";
   for (const std::string& name : outcome.objective_names)
     out << ',' << csv_field(name);
-  out << '\n';
-  for (std::size_t member : front) {
+  out << ",count\n";
+  for (std::size_t i = 0; i < front.members.size(); ++i) {
+    const std::size_t member = front.members[i];
     out << member;
     for (std::size_t j = 0; j < outcome.senses.size(); ++j) {
       const double internal = outcome.result.objectives(static_cast<Eigen::Index>(member),
                                                         static_cast<Eigen::Index>(j));
       out << ',' << (outcome.senses[j] == Sense::maximise ? -internal : internal);
     }
-    out << '\n';
+    out << ',' << front.counts[i] << '\n';
   }
   return out.str();
 }
@@ -164,8 +167,9 @@ std::string run_yaml(const SingleRunOutcome& outcome) {
 // Every file but generations.csv.
 void write_result_files(const fs::path& dir, const SingleRunOutcome& outcome) {
   // One row per distinct non-dominated objective vector (the lowest-index member holding it).
-  const std::vector<std::size_t> front = distinct_non_dominated(outcome.result.objectives).members;
-  write_whole_file(dir / "front.csv", front_csv(outcome, front));
+  const DistinctFront distinct = distinct_non_dominated(outcome.result.objectives);
+  const std::vector<std::size_t>& front = distinct.members;
+  write_whole_file(dir / "front.csv", front_csv(outcome, distinct));
   write_whole_file(dir / "genomes.csv", genomes_csv(outcome, front));
   for (const RunFile& file : outcome.extra_files)
     write_whole_file(dir / file.name, file.content);

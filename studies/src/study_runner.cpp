@@ -426,6 +426,14 @@ StudyOutcome run_study(const std::string& spec, const std::string& directory,
   }));
   const Study& study = prepared.study;
   const std::size_t jobs = default_jobs(options, world);
+  if (root && options.progress != nullptr) {
+    for (std::size_t c = 0; c < study.configurations.size(); ++c) {
+      for (const std::string& warning : prepared.resolved[c].warnings) {
+        *options.progress << "moshape study: warning: " << labels(study.configurations[c]) << ": "
+                          << warning << '\n';
+      }
+    }
+  }
   if (options.dry_run) {
     StudyOutcome outcome;
     if (root) outcome = dry_run(prepared, dir, jobs * static_cast<std::size_t>(world.size), out);

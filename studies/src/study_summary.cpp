@@ -85,8 +85,12 @@ std::size_t distinct_front_points(const fs::path& front) {
   if (!in) throw InvalidArgument(front.string() + ": cannot open file for reading");
   std::string line;
   std::getline(in, line);  // header
+  // The objectives are the columns between `member` and a last `count` column (older runs:
+  // everything after `member`, possibly with repeated points).
+  const bool has_count = line.size() >= 6 && line.compare(line.size() - 6, 6, ",count") == 0;
   std::set<std::string> points;
   while (std::getline(in, line)) {
+    if (has_count) line.erase(std::min(line.rfind(','), line.size()));
     const auto comma = line.find(',');
     if (comma != std::string::npos) points.insert(line.substr(comma + 1));
   }

@@ -39,7 +39,7 @@ TEST_F(CliRun, WritesTheFourFilesWithHeaders) {
                            "--seed", "1", "--out", (dir_ / "a").string()});
   ASSERT_EQ(result.status, 0) << result.err;
   EXPECT_THAT(result.out, HasSubstr("hypervolume "));
-  EXPECT_THAT(slurp(dir_ / "a/front.csv"), ::testing::StartsWith("member,f1,f2\n"));
+  EXPECT_THAT(slurp(dir_ / "a/front.csv"), ::testing::StartsWith("member,f1,f2,count\n"));
   EXPECT_THAT(slurp(dir_ / "a/generations.csv"),
               HasSubstr("generation,evaluations,hypervolume,front_size,seconds,"
                         "refinement_evaluations,refinement_nonfinite,entropy\n0,20,"));

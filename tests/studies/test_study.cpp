@@ -283,5 +283,18 @@ TEST_F(StudyRunner, EqualRunsWrittenDifferentlyHaveOneIdentity) {
   EXPECT_EQ(lower.configurations[0].settings.objectives, 3u);
 }
 
+TEST_F(StudyRunner, WarnsOnceForAConfigurationWhoseRuleChangesNothing) {
+  std::ostringstream progress;
+  std::ostringstream out;
+  run_study(spec("warn.yaml",
+                 "problems: [{problem: zdt1}]\nshaping: ['entropy-bonus:beta=0.05']\n"
+                 "settings: {population: 8}\nbudget: {generations: 2}\nseeds: 1..2\n"),
+            (root_ / "dir").string(), StudyOptions{.jobs = 1, .progress = &progress}, out);
+  EXPECT_THAT(progress.str(),
+              HasSubstr("moshape study: warning: zdt1 / entropy-bonus:beta=0.05: shaping '"));
+  const std::string text = progress.str();
+  EXPECT_EQ(text.find("moshape study: warning:"), text.rfind("moshape study: warning:"));
+}
+
 }  // namespace
 }  // namespace moshape
