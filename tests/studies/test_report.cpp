@@ -9,7 +9,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include <moshape/core/errors.hpp>
@@ -40,13 +39,18 @@ ReportOptions with_figures() {
   return options;
 }
 
-// The files report.md links as images: ![title](file).
+// The files report.md links as images: ![title](file). (Scanned by hand: GCC 12's
+// -Wmaybe-uninitialized misfires inside <regex> in sanitizer builds.)
 std::vector<std::string> linked_files(const std::string& markdown) {
   std::vector<std::string> files;
-  const std::regex image(R"(!\[[^\]]*\]\(([^)]+)\))");
-  for (auto it = std::sregex_iterator(markdown.begin(), markdown.end(), image);
-       it != std::sregex_iterator(); ++it)
-    files.push_back((*it)[1]);
+  for (std::size_t at = markdown.find("!["); at != std::string::npos;
+       at = markdown.find("![", at + 2)) {
+    const std::size_t close = markdown.find("](", at);
+    if (close == std::string::npos) break;
+    const std::size_t end = markdown.find(')', close + 2);
+    if (end == std::string::npos) break;
+    files.push_back(markdown.substr(close + 2, end - close - 2));
+  }
   return files;
 }
 
