@@ -67,21 +67,25 @@ std::string front_csv(const SingleRunOutcome& outcome, const DistinctFront& fron
   return out.str();
 }
 
+// Genomes are long (a rover policy has ~1000 weights per member): each number is written as
+// the shortest text that reads back to the same double (std::to_chars), several times faster
+// than a stream at 17 digits, which kept a study's per-trial writing above 2 % of a trial.
 std::string genomes_csv(const SingleRunOutcome& outcome, const std::vector<std::size_t>& front) {
-  std::ostringstream out;
-  out << std::setprecision(17) << "member";
+  std::string out = "member";
   const Eigen::Index dimension = front.empty() ? 0 : outcome.result.genomes[front[0]].size();
   for (Eigen::Index i = 0; i < dimension; ++i)
-    out << ",x" << i;
-  out << '\n';
+    out += ",x" + std::to_string(i);
+  out += '\n';
   for (std::size_t member : front) {
-    out << member;
+    out += std::to_string(member);
     const Vector& genome = outcome.result.genomes[member];
-    for (Eigen::Index i = 0; i < genome.size(); ++i)
-      out << ',' << genome[i];
-    out << '\n';
+    for (Eigen::Index i = 0; i < genome.size(); ++i) {
+      out += ',';
+      out += shortest_text(genome[i]);
+    }
+    out += '\n';
   }
-  return out.str();
+  return out;
 }
 
 constexpr const char* generations_header =
