@@ -116,18 +116,30 @@ std::vector<std::thread> start_workers(std::size_t jobs, Mailbox& mailbox,
   return workers;
 }
 
+// The trial indices 0..count-1, handed out once each to whoever asks first (this process's
+// workers and, on rank 0, the other ranks); none after `stop`.
+class TrialCounter {
+ public:
+  explicit TrialCounter(std::size_t count) : count_(count) {}
+  std::optional<std::size_t> take() {
+    std::lock_guard lock(mutex_);
+    if (stop || next_ >= count_) return std::nullopt;
+    return next_++;
+  }
+  std::atomic<bool> stop = false;
+
+ private:
+  std::mutex mutex_;
+  std::size_t next_ = 0;
+  std::size_t count_;
+};
+
 void dispatch_here(std::size_t count, std::size_t jobs,
                    const std::function<std::string(std::size_t)>& run, const TrialEvents& events) {
   Mailbox mailbox;
-  std::mutex counter;
-  std::size_t next_index = 0;
-  std::atomic<bool> stop = false;
-  const std::function<std::optional<std::size_t>()> next = [&]() -> std::optional<std::size_t> {
-    std::lock_guard lock(counter);
-    if (stop || next_index >= count) return std::nullopt;
-    return next_index++;
-  };
-  WorkerGroup workers(start_workers(jobs, mailbox, next, run), stop);
+  TrialCounter counter(count);
+  const std::function<std::optional<std::size_t>()> next = [&] { return counter.take(); };
+  WorkerGroup workers(start_workers(jobs, mailbox, next, run), counter.stop);
   auto last_tick = std::chrono::steady_clock::now();
   for (;;) {
     {
@@ -222,15 +234,9 @@ void dispatch_root(std::size_t count, std::size_t jobs,
                    const std::function<std::string(std::size_t)>& run, const TrialEvents& events,
                    int ranks) {
   Mailbox mailbox;
-  std::mutex counter;
-  std::size_t next_index = 0;
-  std::atomic<bool> stop = false;
-  const std::function<std::optional<std::size_t>()> next = [&]() -> std::optional<std::size_t> {
-    std::lock_guard lock(counter);
-    if (stop || next_index >= count) return std::nullopt;
-    return next_index++;
-  };
-  WorkerGroup workers(start_workers(jobs, mailbox, next, run), stop);
+  TrialCounter counter(count);
+  const std::function<std::optional<std::size_t>()> next = [&] { return counter.take(); };
+  WorkerGroup workers(start_workers(jobs, mailbox, next, run), counter.stop);
   int ranks_done = 0;
   auto last_tick = std::chrono::steady_clock::now();
   for (;;) {
@@ -254,7 +260,7 @@ void dispatch_root(std::size_t count, std::size_t jobs,
         std::lock_guard lock(mailbox.mutex);
         mailbox.finished.emplace_back(header[0], std::move(failure));
       }
-      const std::optional<std::size_t> index = next();
+      const std::optional<std::size_t> index = counter.take();
       const std::uint64_t answer = index ? *index : no_trial;
       if (index) {
         std::lock_guard lock(mailbox.mutex);
