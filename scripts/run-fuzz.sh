@@ -18,7 +18,9 @@ if [ "${#targets[@]}" -eq 0 ]; then
   targets=(fuzz_point_sets fuzz_rover_scenario fuzz_run_config fuzz_study_spec fuzz_specs)
 fi
 
-MOSHAPE_PACKAGES+=(clang)
+# libFuzzer and the sanitizer runtimes are only "recommended" by clang, and the set-up installs
+# without recommendations.
+MOSHAPE_PACKAGES+=(clang libclang-rt-dev)
 moshape_ensure_packages
 
 fuzz="$MOSHAPE_ROOT/build/fuzz"
