@@ -242,7 +242,8 @@ RunResult Nsga2::run(const Problem& problem, const Shaper& prototype, const RunL
       merged = detail::concatenate(std::move(merged), std::move(refined));
     }
     const ObjectiveMatrix shaped = context.shape(merged, generation);
-    const std::vector<std::size_t> survivors = nsga2_survivors(shaped, size, settings_.survival, settings_.duplicates);
+    const std::vector<std::size_t> survivors =
+        nsga2_survivors(shaped, size, settings_.survival, settings_.duplicates);
     population = detail::select(std::move(merged), survivors);
     // Crowding recomputed on the survivors: after pruning, the distances among those left, as
     // in pymoo's pruning survival.

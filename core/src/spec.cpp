@@ -12,7 +12,8 @@ ParsedSpec parse_spec(const std::string& spec, const std::string& what) {
   const auto colon = spec.find(':');
   parsed.name = trim(spec.substr(0, colon));
   if (parsed.name.empty()) {
-    throw InvalidArgument(what + " '" + spec + "' has no name; expected name or name:key=value,...");
+    throw InvalidArgument(what + " '" + spec +
+                          "' has no name; expected name or name:key=value,...");
   }
   if (colon == std::string::npos) return parsed;
   const std::string list = spec.substr(colon + 1);

@@ -49,9 +49,9 @@ class PoiPayments {
       double total = 0.0;
       for (std::size_t t = 0; t < steps_; ++t) {
         for (std::size_t r = 0; r < rovers_; ++r) {
-          at[r] = {positions(static_cast<Eigen::Index>(t + 1), static_cast<Eigen::Index>(2 * r)),
-                   positions(static_cast<Eigen::Index>(t + 1),
-                             static_cast<Eigen::Index>(2 * r + 1))};
+          at[r] = {
+              positions(static_cast<Eigen::Index>(t + 1), static_cast<Eigen::Index>(2 * r)),
+              positions(static_cast<Eigen::Index>(t + 1), static_cast<Eigen::Index>(2 * r + 1))};
         }
         worlds_[p].reward(at, t, paid.data(), &total);
       }
@@ -131,14 +131,15 @@ std::vector<MemberPath> read_trajectories(const std::string& path, std::size_t r
       paths.push_back({member, {}});
     }
     if (rover >= rovers) {
-      throw ParseError(path, number,
-                       "rover " + std::to_string(rover) + " of a " + std::to_string(rovers) +
-                           "-rover scenario");
+      throw ParseError(
+          path, number,
+          "rover " + std::to_string(rover) + " of a " + std::to_string(rovers) + "-rover scenario");
     }
     if (step == rows.size() && rover == 0) rows.emplace_back(2 * rovers, 0.0);
     if (step + 1 != rows.size()) {
-      throw ParseError(path, number, "steps of member " + std::to_string(member) +
-                                         " are not listed in order 0, 1, ...");
+      throw ParseError(
+          path, number,
+          "steps of member " + std::to_string(member) + " are not listed in order 0, 1, ...");
     }
     rows[step][2 * rover] = values[3];
     rows[step][2 * rover + 1] = values[4];

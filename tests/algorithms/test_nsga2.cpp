@@ -369,7 +369,6 @@ TEST(Nsga2, ConvergesOnDtlz2WithThreeObjectives) {
   EXPECT_LT(distance, 0.08);
 }
 
-
 // ZDT1 with objectives rounded to a grid of 0.25: many members share an objective vector, as the
 // rover scenarios' integer rewards make them do.
 struct CoarseZdt1 {

@@ -55,7 +55,8 @@ TEST_F(CliRover, ScenarioRunUsesTable1DefaultsAndWritesTrajectories) {
   EXPECT_THAT(yaml, HasSubstr("mutation: policy"));
   EXPECT_THAT(yaml, HasSubstr("crossover: none"));
   EXPECT_THAT(yaml, HasSubstr("reference_point: [0, 0]"));
-  EXPECT_THAT(slurp(dir_ / "a/front.csv"), ::testing::StartsWith("member,reward-a,reward-b,count\n"));
+  EXPECT_THAT(slurp(dir_ / "a/front.csv"),
+              ::testing::StartsWith("member,reward-a,reward-b,count\n"));
   const std::string trajectories = slurp(dir_ / "a/trajectories.csv");
   ASSERT_THAT(trajectories, ::testing::StartsWith("member,step,rover,x,y\n"));
   // 26 positions (25 steps + the final one) x 2 rovers per front member.

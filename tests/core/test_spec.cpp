@@ -36,7 +36,8 @@ TEST(Spec, ParametersKeepTheirOrderAndAreTrimmed) {
 TEST(Spec, RefusesRepeatedKeysMissingNamesAndBareItems) {
   EXPECT_EQ(error_of("bobyqa:budget=10,budget=20"),
             "shaping spec 'bobyqa:budget=10,budget=20' gives 'budget' twice");
-  EXPECT_EQ(error_of(":k=5"), "shaping spec ':k=5' has no name; expected name or name:key=value,...");
+  EXPECT_EQ(error_of(":k=5"),
+            "shaping spec ':k=5' has no name; expected name or name:key=value,...");
   EXPECT_EQ(error_of("rule:k"), "shaping spec 'rule:k': 'k' is not of the form key=value");
   EXPECT_EQ(error_of("rule:k=1,"), "shaping spec 'rule:k=1,': '' is not of the form key=value");
   EXPECT_EQ(error_of("rule:=3"), "shaping spec 'rule:=3': '=3' is not of the form key=value");

@@ -87,8 +87,8 @@ TEST_P(WallSweep, NearPoisAreExclusiveGoingAroundBeatsStayingAndTheWallBlocks) {
   const Vector far_b = run(team(under_bottom()));
   const Vector straight = run(team(Route{{{15, 12.5}}}));
   std::cout << GetParam().file << ": near-a " << a.transpose() << ", near-b " << b.transpose()
-            << ", far-a " << far_a.transpose() << ", far-b " << far_b.transpose()
-            << ", straight " << straight.transpose() << "\n";
+            << ", far-a " << far_a.transpose() << ", far-b " << far_b.transpose() << ", straight "
+            << straight.transpose() << "\n";
   EXPECT_GT(a[0], 0.0);
   EXPECT_EQ(a[1], 0.0);
   EXPECT_GT(b[1], 0.0);

@@ -73,8 +73,8 @@ TEST(Escape, PoiPayoutsAddUpToTheEpisodesObjectives) {
       EXPECT_EQ(paid[p] > 0, positive[p]) << "POI " << p;
   }
   // A one-rover visit pays nothing: coupling 2.
-  const rover::Rollout alone = rover::simulate(
-      world, rover::testing::follow({Route{{{3, 12.5}}}, Route{{{3, 7.5}}}}));
+  const rover::Rollout alone =
+      rover::simulate(world, rover::testing::follow({Route{{{3, 12.5}}}, Route{{{3, 7.5}}}}));
   EXPECT_EQ(poi_payouts(scenario, alone.positions), std::vector<double>(4, 0.0));
   EXPECT_THAT([&] { poi_payouts(scenario, SampleMatrix::Zero(3, 4)); },
               ::testing::ThrowsMessage<InvalidArgument>(::testing::HasSubstr("expected 26 x 4")));
@@ -178,9 +178,13 @@ TEST(Escape, TheReportHasAnEscapeTableForScenariosWithFarPoisOnly) {
   std::ofstream(spec) << "name: escape\n"
                          "problems:\n"
                          "  - name: wall\n"
-                         "    scenario: " << scenario_path("exp1-wall-short.yaml") << "\n"
+                         "    scenario: "
+                      << scenario_path("exp1-wall-short.yaml")
+                      << "\n"
                          "  - name: temporal\n"
-                         "    scenario: " << scenario_path("exp2-temporal.yaml") << "\n"
+                         "    scenario: "
+                      << scenario_path("exp2-temporal.yaml")
+                      << "\n"
                          "algorithms:\n"
                          "  - {algorithm: nsga2, name: keep}\n"
                          "  - {algorithm: nsga2, name: last, duplicates: last}\n"

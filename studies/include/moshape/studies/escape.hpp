@@ -43,8 +43,8 @@ std::vector<MemberPath> read_trajectories(const std::string& path, std::size_t r
 
 // One trial's final front against the far POIs of its scenario.
 struct TrialEscape {
-  std::size_t members = 0;           // paths in trajectories.csv
-  std::size_t escaped_members = 0;   // paid by at least one far POI
+  std::size_t members = 0;          // paths in trajectories.csv
+  std::size_t escaped_members = 0;  // paid by at least one far POI
   bool escaped() const { return escaped_members > 0; }
 };
 // Reads DIRECTORY/trajectories.csv.

@@ -53,8 +53,9 @@ struct ReportOutcome {
 
 // Writes the report of the study in `directory` (rebuilding its summary.csv first). Throws
 // InvalidArgument when `directory` has no study.yaml or the baseline is not a variant of the
-// study (naming the variants), and what read_study throws for a damaged study.yaml. A failing drawing script does not
-// stop the report: its tables are written and report.md says which figures are missing and why.
+// study (naming the variants), and what read_study throws for a damaged study.yaml. A failing
+// drawing script does not stop the report: its tables are written and report.md says which figures
+// are missing and why.
 ReportOutcome write_report(const std::string& directory, const ReportOptions& options = {});
 
 }  // namespace moshape
