@@ -61,6 +61,19 @@ struct Mailbox {
       lock.lock();
     }
   }
+
+  // Delivers what the workers reported, ticks at most twice a second, and says whether this
+  // process's workers are all done with nothing left to deliver.
+  bool drain(const TrialEvents& events, std::chrono::steady_clock::time_point& last_tick) {
+    deliver(events);
+    const auto now = std::chrono::steady_clock::now();
+    if (events.tick && now - last_tick >= std::chrono::milliseconds(500)) {
+      events.tick();
+      last_tick = now;
+    }
+    std::lock_guard lock(mutex);
+    return workers_left == 0 && started.empty() && finished.empty();
+  }
 };
 
 // Joins the workers however the dispatcher's loop ends: `stop` makes them take no new trial, so
@@ -146,14 +159,7 @@ void dispatch_here(std::size_t count, std::size_t jobs,
       std::unique_lock lock(mailbox.mutex);
       mailbox.changed.wait_for(lock, std::chrono::milliseconds(500));
     }
-    mailbox.deliver(events);
-    const auto now = std::chrono::steady_clock::now();
-    if (events.tick && now - last_tick >= std::chrono::milliseconds(500)) {
-      events.tick();
-      last_tick = now;
-    }
-    std::lock_guard lock(mailbox.mutex);
-    if (mailbox.workers_left == 0 && mailbox.started.empty() && mailbox.finished.empty()) break;
+    if (mailbox.drain(events, last_tick)) break;
   }
   workers.join();
 }
@@ -271,17 +277,7 @@ void dispatch_root(std::size_t count, std::size_t jobs,
       std::unique_lock lock(mailbox.mutex);
       mailbox.changed.wait_for(lock, std::chrono::milliseconds(2));
     }
-    mailbox.deliver(events);
-    const auto now = std::chrono::steady_clock::now();
-    if (events.tick && now - last_tick >= std::chrono::milliseconds(500)) {
-      events.tick();
-      last_tick = now;
-    }
-    std::lock_guard lock(mailbox.mutex);
-    if (ranks_done == ranks - 1 && mailbox.workers_left == 0 && mailbox.started.empty() &&
-        mailbox.finished.empty()) {
-      break;
-    }
+    if (mailbox.drain(events, last_tick) && ranks_done == ranks - 1) break;
   }
   workers.join();
 }
