@@ -48,14 +48,6 @@ const ReportTrial* ReportVariant::median_trial() const {
   return sorted[(sorted.size() - 1) / 2];
 }
 
-void replace_report_file(const fs::path& path, const std::string& content) {
-  const fs::path temporary = path.string() + ".tmp-" + std::to_string(::getpid());
-  std::error_code ignored;
-  fs::remove(temporary, ignored);
-  write_whole_file(temporary, content);
-  fs::rename(temporary, path);
-}
-
 std::string file_slug(const std::string& label) {
   std::string slug;
   for (char c : label) {
@@ -666,8 +658,8 @@ ReportOutcome write_report(const std::string& directory, const ReportOptions& op
     }
   }
   if (!methods.notes().empty()) md << "## Methods\n\n" << methods.notes();
-  detail::replace_report_file(outcome.stats, stats.text());
-  detail::replace_report_file(report, md.str());  // last: everything it links exists
+  replace_whole_file(outcome.stats, stats.text());
+  replace_whole_file(report, md.str());  // last: everything it links exists
   for (const auto& list : figures.per_problem) {
     for (const detail::ReportFigure& figure : list)
       outcome.figures.push_back((folder / figure.file).string());

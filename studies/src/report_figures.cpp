@@ -16,6 +16,7 @@
 #include <moshape/core/text.hpp>
 #include <moshape/problems/rover/scenario.hpp>
 #include <moshape/studies/eaf.hpp>
+#include <moshape/studies/output_files.hpp>
 #include <moshape/studies/statistics.hpp>
 
 #include "report_model.hpp"
@@ -376,7 +377,7 @@ DrawnFigures draw_report_figures(const std::vector<ReportProblem>& problems, con
     for (const ReportFigure& figure : p.figures)
       fs::remove(folder / figure.file, ignored);
   }
-  replace_report_file(folder / "figures.json", "{\"figures\": " + json_list(all_json) + "}\n");
+  replace_whole_file(folder / "figures.json", "{\"figures\": " + json_list(all_json) + "}\n");
   const int status = run_logged({options.python, options.figures_script,
                                  (folder / "figures.json").string(), "--out-dir", folder.string()},
                                 log);
@@ -392,7 +393,7 @@ DrawnFigures draw_report_figures(const std::vector<ReportProblem>& problems, con
     }
     if (problem.scenario.empty() || options.render_script.empty()) continue;
     const fs::path geometry = folder / (problem.slug + "-geometry.json");
-    replace_report_file(
+    replace_whole_file(
         geometry, rover::scenario_geometry_json(rover::load_rover_scenario(problem.scenario)));
     std::set<std::string> used;
     for (const ReportVariant& variant : problem.variants) {

@@ -61,9 +61,6 @@ struct DrawnFigures {
 DrawnFigures draw_report_figures(const std::vector<ReportProblem>& problems,
                                  const std::filesystem::path& folder, const ReportOptions& options);
 
-// `content` as the whole of `path`, written under a temporary name and renamed into place.
-void replace_report_file(const std::filesystem::path& path, const std::string& content);
-
 // Lower-case letters, digits, '.', '_' and '-'; every other run of characters becomes one '-'.
 std::string file_slug(const std::string& label);
 
