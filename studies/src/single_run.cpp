@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -329,8 +330,12 @@ SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress,
                                               run.limits.reference_point, seconds));
     if (progress) progress(outcome.generations.back());
   }
-  // The final population's diversity, whatever generations the log computed it for.
-  outcome.generations.back().entropy = mean_knn_entropy(outcome.result.behaviours);
+  // The final population's diversity, whatever generations the log computed it for (the last
+  // observed generation already has it when it was due and nothing refined the result since).
+  GenerationStats& last = outcome.generations.back();
+  if (run.after_run_refinement || std::isnan(last.entropy)) {
+    last.entropy = mean_knn_entropy(outcome.result.behaviours);
+  }
   outcome.extra_files =
       detail::run_domain_of(run.config)
           .extra_outputs(*run.problem, outcome.result,
