@@ -4,6 +4,8 @@
 # seconds on its corpus (build/fuzz/corpus/<target>, started from tests/fuzz/seeds/<target> and
 # kept between runs). Exits non-zero when any target finds a crash, leak or hang (an input
 # slower than 10 s), naming the reproducer; rerun it with build/fuzz/tests/fuzz/<target> FILE.
+# MOSHAPE_FUZZ_RUNS=N also stops each target after N executions (a campaign: "10 million
+# executions or 30 minutes, whichever comes first" is MOSHAPE_FUZZ_RUNS=10000000 ... 1800).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib/setup.sh"
 
@@ -42,6 +44,15 @@ locked env CC=clang CXX=clang++ cmake -S "$MOSHAPE_ROOT" -B "$fuzz" \
 locked cmake --build "$fuzz" -j "$MOSHAPE_JOBS" --target "${targets[@]}"
 echo "moshape: fuzz targets built in $(($(date +%s) - start)) s"
 
+runs_limit=()
+if [ -n "${MOSHAPE_FUZZ_RUNS:-}" ]; then
+  if ! [[ "$MOSHAPE_FUZZ_RUNS" =~ ^[1-9][0-9]*$ ]]; then
+    echo "$0: MOSHAPE_FUZZ_RUNS = '$MOSHAPE_FUZZ_RUNS' is invalid; expected a whole number >= 1" >&2
+    exit 2
+  fi
+  runs_limit=(-runs="$MOSHAPE_FUZZ_RUNS")
+fi
+
 failed=0
 for target in "${targets[@]}"; do
   corpus="$fuzz/corpus/$target"
@@ -57,7 +68,7 @@ for target in "${targets[@]}"; do
   # detect_leaks: a leak is a failure; -timeout: an input slower than 10 s is a hang.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     "$fuzz/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-    -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" >"$log" 2>&1 || status=$?
+    "${runs_limit[@]}" -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" >"$log" 2>&1 || status=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
   coverage=$(grep -o 'cov: [0-9]*' "$log" | tail -n 1 | sed 's/cov: //')
   if [ "$status" -ne 0 ]; then
@@ -67,7 +78,7 @@ for target in "${targets[@]}"; do
     grep -E "ERROR|SUMMARY|terminate|what\(\)" "$log" | head -n 5 >&2 || true
     failed=1
   else
-    echo "moshape: $target: ${runs:-?} executions in $seconds s, coverage ${coverage:-?} edges, no crash, leak or hang"
+    echo "moshape: $target: ${runs:-?} executions in at most $seconds s, coverage ${coverage:-?} edges, no crash, leak or hang"
   fi
 done
 if [ "$failed" -ne 0 ]; then
