@@ -3,12 +3,13 @@
 # sometimes escapes to the far POIs) and wall-16 (exp1-wall.yaml, the paper's: it never does),
 # and on exp2-temporal.yaml: the paper's entropy bonus (beta 0.05, k = 5, proxy estimator)
 # against the same bonus with the Kozachenko-Leonenko estimator, with beta decaying linearly to
-# 0, the entropy as an extra objective, and a novelty bonus on the flattened joint trajectory
-# (its defaults: k = 15, weight 0.1, archive 500; not tuned), each under plain NSGA-II and
-# under NSGA-II with duplicates: last (the control without behaviour information).
-# Design fixed before the run; the floor-1e-3 variant is in wall-sweep.yaml.
+# 0 and the entropy as an extra objective, each under plain NSGA-II and under NSGA-II with
+# duplicates: last (the control without behaviour information). The novelty bonus on the
+# trajectory is in novelty-trajectory.yaml (a trial of it costs about 7 of these, so it was split
+# off, before any result was seen, to fit the 2-core machine); the floor-1e-3 variant is in
+# wall-sweep.yaml. Design fixed before the run.
 # Table 1 settings (population 75, policy mutation 0.75 / 0.5, no crossover), reference (-1, -1).
-# Run here: seeds 1..20, 5000 generations (720 trials). A cluster should use
+# Run here: seeds 1..20, 5000 generations (600 trials, about 25 minutes on 2 idle cores). A cluster should use
 #   seeds: 1..30
 #   budget: {generations: 10000}
 name: shaping-rules
@@ -34,7 +35,6 @@ shaping:
   - entropy-bonus:beta=0.05,k=5,estimator=kl
   - entropy-bonus:beta=0.05,k=5,schedule=linear
   - entropy-objective:k=5
-  - novelty-bonus:k=15,weight=0.1
 budget: {generations: 5000}
 seeds: 1..20
 baseline: nsga2 none
