@@ -81,8 +81,8 @@ double sum_of_logs_of_normals(std::span<const double> values) {
 double sum_of_logs(std::span<const double> values) {
   bool all_normal_positive = true;
   for (const double value : values) {
-    all_normal_positive &= (value >= std::numeric_limits<double>::min()) &
-                           (value <= std::numeric_limits<double>::max());
+    all_normal_positive &= value >= std::numeric_limits<double>::min();
+    all_normal_positive &= value <= std::numeric_limits<double>::max();
   }
   if (all_normal_positive) return sum_of_logs_of_normals(values);
   double total = 0.0;
