@@ -25,15 +25,15 @@ add_test(NAME downstream_find_package
           -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run-downstream.cmake)
 set_tests_properties(downstream_find_package PROPERTIES LABELS docs)
 
-# Tutorials (docs/tutorials/*.md): every code block that names a file must equal its region of
-# that file, and the files they show are built and run here.
+# Tutorials (docs/tutorials/*.md) and the README: every code block that names a file must equal
+# its region of that file, and the files they show are built and run here.
 find_program(MOSHAPE_DOCS_PYTHON NAMES python3)
 find_program(MOSHAPE_DOCS_SH NAMES sh)
 if(MOSHAPE_DOCS_PYTHON)
   file(GLOB MOSHAPE_TUTORIALS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/*.md)
   add_test(NAME tutorial_snippets
     COMMAND ${MOSHAPE_DOCS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/check_snippets.py
-            ${PROJECT_SOURCE_DIR} ${MOSHAPE_TUTORIALS})
+            ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/README.md ${MOSHAPE_TUTORIALS})
   set_tests_properties(tutorial_snippets PROPERTIES LABELS docs)
   # The checker itself: a drifted block and a block without its source are refused.
   add_test(NAME tutorial_snippets_detects_drift
@@ -84,8 +84,37 @@ if(TARGET moshape AND TARGET bench_hypervolume AND TARGET bench_entropy AND MOSH
   set_tests_properties(tutorial_microbenchmark PROPERTIES LABELS docs ENVIRONMENT MIN_TIME=0.01)
 endif()
 
+# The README's library example runs Experiment 1's scenario from the source tree.
+if(TARGET example_readme_example)
+  target_compile_definitions(example_readme_example PRIVATE
+    MOSHAPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
 # Tutorial "add a problem": the example reads its scenario from the source tree.
 if(TARGET example_add_a_problem)
   target_compile_definitions(example_add_a_problem PRIVATE
     MOSHAPE_DOCS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+endif()
+
+# API reference: Doxygen over the public headers (docs/Doxyfile.in) into build/.../docs/api.
+# Every public entity must carry a doc comment; a warning fails both the `docs-api` target and
+# the `docs_api` test, so the test command keeps the headers documented.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(MOSHAPE_API_HEADER_DIRS core shaping problems algorithms studies)
+  set(MOSHAPE_API_INPUT "")
+  foreach(folder ${MOSHAPE_API_HEADER_DIRS})
+    string(APPEND MOSHAPE_API_INPUT " \"${PROJECT_SOURCE_DIR}/${folder}/include\"")
+  endforeach()
+  set(MOSHAPE_API_STRIP "${MOSHAPE_API_INPUT}")
+  set(MOSHAPE_API_OUTPUT "\"${CMAKE_CURRENT_BINARY_DIR}/api\"")
+  configure_file(Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(docs-api
+    COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+    COMMENT "API reference: ${CMAKE_CURRENT_BINARY_DIR}/api/html/index.html"
+    VERBATIM)
+  add_test(NAME docs_api COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile)
+  set_tests_properties(docs_api PROPERTIES LABELS docs)
+else()
+  message(STATUS "doxygen not found: no docs-api target or docs_api test")
 endif()

@@ -1,7 +1,8 @@
 #pragma once
-// Exact hypervolume of a point set (all objectives minimised) with respect to a reference
-// point, choosing the fastest algorithm per dimension. Points that do not strictly dominate the
-// reference point contribute nothing; dominated and duplicate points are handled.
+/// \file
+/// Exact hypervolume of a point set (all objectives minimised) with respect to a reference
+/// point, choosing the fastest algorithm per dimension. Points that do not strictly dominate the
+/// reference point contribute nothing; dominated and duplicate points are handled.
 
 #include <cstddef>
 #include <string>
@@ -11,30 +12,31 @@
 
 namespace moshape {
 
+/// Which exact hypervolume algorithm runs; all give the same value up to rounding.
 enum class HypervolumeAlgorithm {
-  automatic,   // pick per dimension (the default)
-  sweep_2d,    // O(n log n)
-  sweep_3d,    // O(n log n), in the manner of Beume et al. / HV3D
-  hv4d,        // O(n^2), HV4D+-style incremental 3-D contributions
-  wfg,         // WFG recursion (any dimension >= 2), with the fast 3-D/4-D cases as base
-  brute_force  // inclusion-exclusion over boxes; tiny inputs only, for tests
+  automatic,   ///< pick per dimension (the default)
+  sweep_2d,    ///< O(n log n)
+  sweep_3d,    ///< O(n log n), in the manner of Beume et al. / HV3D
+  hv4d,        ///< O(n^2), HV4D+-style incremental 3-D contributions
+  wfg,         ///< WFG recursion (any dimension >= 2), with the fast 3-D/4-D cases as base
+  brute_force  ///< inclusion-exclusion over boxes; tiny inputs only, for tests
 };
 
-std::string to_string(HypervolumeAlgorithm algorithm);
+std::string to_string(HypervolumeAlgorithm algorithm);  ///< the enumerator's name, e.g. "hv4d"
 
-// Hypervolume of `points` (rows) w.r.t. `reference`. Throws InvalidArgument when the
-// dimensions disagree or a value is NaN.
+/// Hypervolume of `points` (rows) w.r.t. `reference`. Throws InvalidArgument when the
+/// dimensions disagree or a value is NaN.
 double hypervolume(const ObjectiveMatrix& points, const Vector& reference,
                    HypervolumeAlgorithm algorithm = HypervolumeAlgorithm::automatic);
 
-// Exclusive contribution of every point: HV(all) - HV(all but that point). Exact for any
-// dimension; fast dedicated algorithms in 2-D and 3-D. Duplicated points contribute 0.
-// O(n log n) in 2-D and 3-D.
+/// Exclusive contribution of every point: HV(all) - HV(all but that point). Exact for any
+/// dimension; fast dedicated algorithms in 2-D and 3-D. Duplicated points contribute 0.
+/// O(n log n) in 2-D and 3-D.
 Vector hypervolume_contributions(const ObjectiveMatrix& points, const Vector& reference);
 
-// Row indices of the min(k, rows) points with the smallest exclusive contributions, ascending
-// by contribution, ties by index (what an SMS-EMOA-style truncation step removes first).
-// Throws like hypervolume_contributions.
+/// Row indices of the min(k, rows) points with the smallest exclusive contributions, ascending
+/// by contribution, ties by index (what an SMS-EMOA-style truncation step removes first).
+/// Throws like hypervolume_contributions.
 std::vector<Eigen::Index> smallest_contributors(const ObjectiveMatrix& points,
                                                 const Vector& reference, std::size_t k);
 

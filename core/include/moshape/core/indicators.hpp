@@ -1,19 +1,20 @@
 #pragma once
-// Distance-based quality indicators against a reference set (all objectives minimised).
+/// \file
+/// Distance-based quality indicators against a reference set (all objectives minimised).
 
 #include <moshape/core/types.hpp>
 
 namespace moshape {
 
-// Inverted generational distance: mean over reference points of the Euclidean distance to
-// the nearest point of `approximation`.
+/// Inverted generational distance: mean over reference points of the Euclidean distance to
+/// the nearest point of `approximation`.
 double igd(const ObjectiveMatrix& approximation, const ObjectiveMatrix& reference_set);
 
-// IGD+ (Ishibuchi et al. 2015): as IGD with d+(z, a) = ||max(a - z, 0)||.
+/// IGD+ (Ishibuchi et al. 2015): as IGD with d+(z, a) = ||max(a - z, 0)||.
 double igd_plus(const ObjectiveMatrix& approximation, const ObjectiveMatrix& reference_set);
 
-// Additive epsilon indicator: the smallest eps such that every reference point is weakly
-// dominated by some approximation point translated by -eps.
+/// Additive epsilon indicator: the smallest eps such that every reference point is weakly
+/// dominated by some approximation point translated by -eps.
 double additive_epsilon(const ObjectiveMatrix& approximation, const ObjectiveMatrix& reference_set);
 
 }  // namespace moshape

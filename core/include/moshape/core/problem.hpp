@@ -1,22 +1,25 @@
 #pragma once
-// The Problem concept and its type-erased holder.
-//
-// A user problem is any copyable type with
-//   Bounds bounds() const;                          // box of the decision vector
-//   std::vector<Sense> senses() const;              // one entry per objective
-//   Evaluation evaluate(const Vector& x) const;     // objectives in the problem's own sense
-// and optionally
-//   std::string name() const;                       // default: "unnamed problem"
-//   std::vector<std::string> objective_names() const;  // default: f1, f2, ...
-//   bool thread_safe() const;                       // default: true
-//   Vector sample_initial(Engine& engine) const;    // default: uniform in the bounds
-//   std::vector<Evaluation> evaluate_batch(std::span<const Vector> xs) const;
-//   std::size_t batch_size() const;                 // genomes evaluate_batch prefers at once
-// A problem that evaluates several genomes faster together (the rover domain runs episodes side
-// by side in vector lanes) provides the last two; each result must equal what evaluate() gives
-// for that genome alone. Without them, a batch is evaluate() in a loop and batch_size() is 1.
-// Problem checks the shapes at construction and at every evaluate() call, so a faulty user type
-// fails early with a message naming it.
+/// \file
+/// The Problem concept and its type-erased holder.
+///
+/// A user problem is any copyable type with
+/// \code
+///   Bounds bounds() const;                          // box of the decision vector
+///   std::vector<Sense> senses() const;              // one entry per objective
+///   Evaluation evaluate(const Vector& x) const;     // objectives in the problem's own sense
+/// and optionally
+///   std::string name() const;                       // default: "unnamed problem"
+///   std::vector<std::string> objective_names() const;  // default: f1, f2, ...
+///   bool thread_safe() const;                       // default: true
+///   Vector sample_initial(Engine& engine) const;    // default: uniform in the bounds
+///   std::vector<Evaluation> evaluate_batch(std::span<const Vector> xs) const;
+///   std::size_t batch_size() const;                 // genomes evaluate_batch prefers at once
+/// \endcode
+/// A problem that evaluates several genomes faster together (the rover domain runs episodes side
+/// by side in vector lanes) provides the last two; each result must equal what evaluate() gives
+/// for that genome alone. Without them, a batch is evaluate() in a loop and batch_size() is 1.
+/// Problem checks the shapes at construction and at every evaluate() call, so a faulty user type
+/// fails early with a message naming it.
 
 #include <concepts>
 #include <memory>
@@ -32,16 +35,17 @@
 
 namespace moshape {
 
+/// The box of a problem's decision vectors.
 struct Bounds {
-  Vector lower;
-  Vector upper;
+  Vector lower;  ///< one entry per variable
+  Vector upper;  ///< one entry per variable, >= lower
 };
 
-// What one evaluation returns: objectives in the problem's own sense, and behaviour samples
-// (rows = samples) for shaping rules. Synthetic problems use one row; a rover policy T rows.
+/// What one evaluation returns: objectives in the problem's own sense, and behaviour samples
+/// (rows = samples) for shaping rules. Synthetic problems use one row; a rover policy T rows.
 struct Evaluation {
-  Vector objectives;
-  SampleMatrix behaviour;
+  Vector objectives;       ///< one entry per objective
+  SampleMatrix behaviour;  ///< rows = samples, for entropy and novelty rules
 };
 
 template <class T>
@@ -153,9 +157,10 @@ struct ProblemModel final : ProblemInterface {
 };
 }  // namespace detail
 
-// Value-semantic holder of any ProblemType. Caches the shape facts checked at construction.
+/// Value-semantic holder of any ProblemType. Caches the shape facts checked at construction.
 class Problem {
  public:
+  /// Wraps a copy of `problem` and checks its shapes; throws InvalidArgument naming the problem.
   // "Not a Problem" is checked first: checking ProblemType<Problem> would ask whether Problem is
   // copy constructible, which considers this constructor again (clang stops the recursion with
   // an error; the conjunction short-circuits before it).
@@ -165,32 +170,33 @@ class Problem {
       : impl_(std::make_unique<detail::ProblemModel<T>>(std::move(problem))) {
     cache_and_validate();
   }
-  Problem(const Problem& other);
-  Problem& operator=(const Problem& other);
-  Problem(Problem&&) noexcept = default;
-  Problem& operator=(Problem&&) noexcept = default;
+  Problem(const Problem& other);                     ///< copies the held problem
+  Problem& operator=(const Problem& other);          ///< copies the held problem
+  Problem(Problem&&) noexcept = default;             ///< leaves the source empty
+  Problem& operator=(Problem&&) noexcept = default;  ///< leaves the source empty
   ~Problem() = default;
 
-  const std::string& name() const { return name_; }
-  const Bounds& bounds() const { return bounds_; }
-  Eigen::Index dimension() const { return bounds_.lower.size(); }
-  const std::vector<Sense>& senses() const { return senses_; }
-  std::size_t objective_count() const { return senses_.size(); }
+  const std::string& name() const { return name_; }  ///< the problem's or "unnamed problem"
+  const Bounds& bounds() const { return bounds_; }   ///< checked: same sizes, lower <= upper
+  Eigen::Index dimension() const { return bounds_.lower.size(); }  ///< decision variables
+  const std::vector<Sense>& senses() const { return senses_; }     ///< one per objective
+  std::size_t objective_count() const { return senses_.size(); }   ///< senses().size()
+  /// The problem's or f1, f2, ...
   const std::vector<std::string>& objective_names() const { return objective_names_; }
-  bool thread_safe() const { return thread_safe_; }
-  // Genomes evaluate_batch() works on best at once (>= 1).
+  bool thread_safe() const { return thread_safe_; }  ///< may evaluate() run concurrently?
+  /// Genomes evaluate_batch() works on best at once (>= 1).
   std::size_t batch_size() const { return batch_size_; }
 
-  // Evaluates x (checked against the dimension) and checks the returned shapes.
+  /// Evaluates x (checked against the dimension) and checks the returned shapes.
   Evaluation evaluate(const Vector& x) const;
-  // Evaluates every x as evaluate() would, through the problem's batch path when it has one.
+  /// Evaluates every x as evaluate() would, through the problem's batch path when it has one.
   std::vector<Evaluation> evaluate_batch(std::span<const Vector> xs) const;
 
-  // A genome for an initial population: the problem's own sampler (e.g. a policy network's
-  // initialisation) or uniform in the bounds; checked against the dimension and the bounds.
+  /// A genome for an initial population: the problem's own sampler (e.g. a policy network's
+  /// initialisation) or uniform in the bounds; checked against the dimension and the bounds.
   Vector sample_initial(Engine& engine) const;
 
-  // The held object when it is of type T, else nullptr.
+  /// The held object when it is of type T, else nullptr.
   template <class T>
   const T* extract() const {
     auto* model = dynamic_cast<const detail::ProblemModel<T>*>(impl_.get());

@@ -1,5 +1,6 @@
 #pragma once
-// Basic value types shared by every moshape unit.
+/// \file
+/// Basic value types shared by every moshape unit.
 
 #include <Eigen/Core>
 #include <string>
@@ -7,25 +8,26 @@
 
 namespace moshape {
 
-// One row per individual (or point), one column per objective. Row-major so that a point's
-// coordinates are contiguous, which is what every indicator kernel walks over.
+/// One row per individual (or point), one column per objective. Row-major so that a point's
+/// coordinates are contiguous, which is what every indicator kernel walks over.
 using ObjectiveMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-// Behaviour samples of one individual: rows are samples (e.g. time steps), columns features.
+/// Behaviour samples of one individual: rows are samples (e.g. time steps), columns features.
 using SampleMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+/// A decision vector, an objective vector or a reference point.
 using Vector = Eigen::VectorXd;
 
-// Every objective is minimised internally; a problem states the sense in which its users read
-// each objective, and I/O converts at the boundary.
+/// Every objective is minimised internally; a problem states the sense in which its users read
+/// each objective, and I/O converts at the boundary.
 enum class Sense { minimise, maximise };
 
-std::string to_string(Sense sense);
-// Accepts "min", "minimise", "minimize", "max", "maximise", "maximize"; throws otherwise.
+std::string to_string(Sense sense);  ///< "minimise" or "maximise"
+/// Accepts "min", "minimise", "minimize", "max", "maximise", "maximize"; throws otherwise.
 Sense sense_from_string(const std::string& text);
 
-// Converts values between the problem's own sense and the internal (minimised) sense. The map
-// is its own inverse: negation for maximised objectives, identity otherwise.
+/// Converts values between the problem's own sense and the internal (minimised) sense. The map
+/// is its own inverse: negation for maximised objectives, identity otherwise.
 void flip_to_minimisation(ObjectiveMatrix& values, const std::vector<Sense>& senses);
 
 }  // namespace moshape

@@ -1,6 +1,7 @@
 #pragma once
-// Name-based access to the synthetic problems (ZDT, DTLZ): the factory the CLI and study specs
-// use, and the true front / reference point of a type-erased synthetic Problem.
+/// \file
+/// Name-based access to the synthetic problems (ZDT, DTLZ): the factory the CLI and study specs
+/// use, and the true front / reference point of a type-erased synthetic Problem.
 
 #include <cstddef>
 #include <string>
@@ -11,24 +12,27 @@
 
 namespace moshape {
 
+/// The sizes of a synthetic problem.
 struct SyntheticOptions {
-  std::size_t objectives = 0;  // 0 = standard (2 for ZDT, 3 for DTLZ); ZDT accepts only 2
-  std::size_t variables = 0;   // 0 = the problem's standard count
+  std::size_t objectives = 0;  ///< 0 = standard (2 for ZDT, 3 for DTLZ); ZDT accepts only 2
+  std::size_t variables = 0;   ///< 0 = the problem's standard count
 };
 
-// "zdt1", "zdt2", "zdt3", "zdt4", "zdt6", "dtlz1", ..., "dtlz7".
+/// "zdt1", "zdt2", "zdt3", "zdt4", "zdt6", "dtlz1", ..., "dtlz7".
 std::vector<std::string> synthetic_problem_names();
 
-// The problem called `name` (case-insensitive). Throws InvalidArgument for an unknown name
-// (the message lists the names that exist) or options the problem does not accept.
+/// The problem called `name` (case-insensitive). Throws InvalidArgument for an unknown name
+/// (the message lists the names that exist) or options the problem does not accept.
 Problem make_synthetic_problem(const std::string& name, const SyntheticOptions& options = {});
 
-// True when `problem` holds a ZdtProblem or a DtlzProblem.
+/// True when `problem` holds a ZdtProblem or a DtlzProblem.
 bool is_synthetic(const Problem& problem);
 
-// The true front and the default hypervolume reference point of a synthetic problem (see
-// ZdtProblem / DtlzProblem). Throw InvalidArgument when `problem` is not synthetic.
+/// About `points` points of the true front of a synthetic problem (ZdtProblem::pareto_front,
+/// DtlzProblem::pareto_front). Throws InvalidArgument when `problem` is not synthetic.
 ObjectiveMatrix synthetic_pareto_front(const Problem& problem, std::size_t points);
+/// The default hypervolume reference point of a synthetic problem (reference_point() of
+/// ZdtProblem / DtlzProblem). Throws InvalidArgument when `problem` is not synthetic.
 Vector synthetic_reference_point(const Problem& problem);
 
 }  // namespace moshape

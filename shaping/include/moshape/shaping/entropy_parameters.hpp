@@ -1,5 +1,6 @@
 #pragma once
-// The parameters shared by the entropy-based rules, and reading them from a spec.
+/// \file
+/// The parameters shared by the entropy-based rules, and reading them from a spec.
 
 #include <vector>
 
@@ -8,11 +9,12 @@
 
 namespace moshape {
 
-// k, estimator and floor, declared the same way by every rule that estimates entropy.
+/// k, estimator and floor, declared the same way by every rule that estimates entropy.
 std::vector<ParameterSpec> entropy_parameter_specs();
+/// The EntropySettings of a spec whose rule declared entropy_parameter_specs().
 EntropySettings entropy_settings_from(const ShaperParameters& parameters);
 
-// Entropy estimate of every individual's behaviour, in population order.
+/// Entropy estimate of every individual's behaviour, in population order.
 Vector behaviour_entropies(const std::vector<SampleMatrix>& behaviours,
                            const EntropySettings& settings, EntropyWorkspace& workspace);
 

@@ -1,7 +1,8 @@
 #pragma once
-// The shaping-rule registry: turns a spec string such as "entropy-bonus:beta=0.05,k=5" into a
-// Shaper. Each rule declares its typed parameters; the registry checks names, types and ranges
-// and reports what exists when a name or parameter is unknown.
+/// \file
+/// The shaping-rule registry: turns a spec string such as "entropy-bonus:beta=0.05,k=5" into a
+/// Shaper. Each rule declares its typed parameters; the registry checks names, types and ranges
+/// and reports what exists when a name or parameter is unknown.
 
 #include <functional>
 #include <limits>
@@ -14,44 +15,52 @@
 
 namespace moshape {
 
+/// The type of a rule parameter's values: a real number, an int, or one of listed words.
 enum class ParameterKind { real, integer, choice };
 
-// One typed parameter of a rule. Ranges are inclusive; `choices` applies to choice parameters.
-// An integer parameter's range is clamped to int's (the type ShaperParameters::integer returns),
-// and its values are read exactly as digits ("5", not "5.0" or "1e3").
+/// One typed parameter of a rule. Ranges are inclusive; `choices` applies to choice parameters.
+/// An integer parameter's range is clamped to int's (the type ShaperParameters::integer returns),
+/// and its values are read exactly as digits ("5", not "5.0" or "1e3").
 struct ParameterSpec {
-  std::string name;
-  ParameterKind kind = ParameterKind::real;
-  std::string default_value;
-  std::string help;
-  double minimum = -std::numeric_limits<double>::infinity();
-  double maximum = std::numeric_limits<double>::infinity();
-  std::vector<std::string> choices;
+  std::string name;                          ///< the key in specs: `rule:name=value`
+  ParameterKind kind = ParameterKind::real;  ///< how values are read and checked
+  std::string default_value;                 ///< as text, checked like a given value
+  std::string help;                          ///< one line for `moshape shapers`
+  double minimum = -std::numeric_limits<double>::infinity();  ///< smallest value allowed
+  double maximum = std::numeric_limits<double>::infinity();   ///< largest value allowed
+  std::vector<std::string> choices;                           ///< the allowed words
 };
 
-// Builders of parameter specs, so each rule's declaration reads as one line per parameter.
+/// Builders of parameter specs, so each rule's declaration reads as one line per parameter.
 ParameterSpec real_parameter(std::string name, std::string default_value, std::string help,
                              double minimum = -std::numeric_limits<double>::infinity(),
                              double maximum = std::numeric_limits<double>::infinity());
+/// See real_parameter().
 ParameterSpec integer_parameter(std::string name, std::string default_value, std::string help,
                                 double minimum = -std::numeric_limits<double>::infinity(),
                                 double maximum = std::numeric_limits<double>::infinity());
+/// See real_parameter().
 ParameterSpec choice_parameter(std::string name, std::string default_value, std::string help,
                                std::vector<std::string> choices);
 
-// The checked parameter values of one spec, every parameter present (defaults filled in).
+/// The checked parameter values of one spec, every parameter present (defaults filled in).
 class ShaperParameters {
  public:
+  /// Holds `values` (parameter name to text) of `rule` as given: ShaperRegistry::parse()
+  /// checks them against `specs` and fills in the defaults before it builds one.
   ShaperParameters(std::string rule, std::vector<ParameterSpec> specs,
                    std::map<std::string, std::string> values);
 
+  /// The value of real parameter `name`; throws InvalidArgument if there is no such one.
   double real(const std::string& name) const;
+  /// The value of integer parameter `name`; throws InvalidArgument if there is no such one.
   int integer(const std::string& name) const;
+  /// The value of choice parameter `name`; throws InvalidArgument if there is no such one.
   const std::string& choice(const std::string& name) const;
-  const std::string& rule_name() const { return rule_; }
+  const std::string& rule_name() const { return rule_; }  ///< the rule they belong to
 
-  // "rule:p1=v1,p2=v2" with every parameter in declaration order: parsing it gives the same
-  // parameters even if defaults change later, so run records stay exact.
+  /// "rule:p1=v1,p2=v2" with every parameter in declaration order: parsing it gives the same
+  /// parameters even if defaults change later, so run records stay exact.
   std::string canonical_spec() const;
 
  private:
@@ -62,42 +71,45 @@ class ShaperParameters {
   std::map<std::string, std::string> values_;
 };
 
+/// A named shaping rule: its parameters and how to build a shaper from checked values.
 struct ShapingRule {
-  std::string name;
-  std::string summary;
-  std::vector<ParameterSpec> parameters;
-  std::function<std::unique_ptr<Shaper>(const ShaperParameters&)> make;
+  std::string name;                       ///< the spec's name part; no ':' ',' '='
+  std::string summary;                    ///< one line for `moshape shapers`
+  std::vector<ParameterSpec> parameters;  ///< in the order canonical specs list them
+  std::function<std::unique_ptr<Shaper>(const ShaperParameters&)> make;  ///< the factory
 };
 
+/// Rules by name: builds shapers from spec strings, checking every parameter.
 class ShaperRegistry {
  public:
-  // An empty registry; see builtin_shaper_registry() for the one with moshape's rules.
+  /// An empty registry; see builtin_shaper_registry() for the one with moshape's rules.
   ShaperRegistry() = default;
 
-  // Adds a rule. Throws InvalidArgument when the name is taken, empty, or contains ':' ',' '='.
+  /// Adds a rule. Throws InvalidArgument when the name is taken, empty, or contains ':' ',' '='.
   void add(ShapingRule rule);
 
-  // Parses "name" or "name:key=value,key=value" (the grammar of core's parse_spec: blanks
-  // trimmed, a key given twice refused) and builds the shaper. Throws InvalidArgument
-  // listing the known rules (unknown name) or the rule's parameters (unknown parameter), or
-  // naming the parameter, the bad value and the rule it breaks.
+  /// Parses "name" or "name:key=value,key=value" (the grammar of core's parse_spec: blanks
+  /// trimmed, a key given twice refused) and builds the shaper. Throws InvalidArgument
+  /// listing the known rules (unknown name) or the rule's parameters (unknown parameter), or
+  /// naming the parameter, the bad value and the rule it breaks.
   std::unique_ptr<Shaper> make(const std::string& spec) const;
 
-  // Parses and checks a spec without building it.
+  /// Parses and checks a spec without building it.
   ShaperParameters parse(const std::string& spec) const;
 
-  bool contains(const std::string& name) const { return rules_.count(name) > 0; }
-  std::vector<std::string> names() const;
+  bool contains(const std::string& name) const { return rules_.count(name) > 0; }  ///< a rule
+  std::vector<std::string> names() const;  ///< the rules' names, sorted
+  /// The rule called `name`; throws InvalidArgument listing the known rules otherwise.
   const ShapingRule& rule(const std::string& name) const;
 
-  // Help text: every rule with its parameters, defaults and ranges.
+  /// Help text: every rule with its parameters, defaults and ranges.
   std::string describe() const;
 
  private:
   std::map<std::string, ShapingRule> rules_;
 };
 
-// A registry holding the built-in rules: none, entropy-bonus, entropy-objective, novelty-bonus.
+/// A registry holding the built-in rules: none, entropy-bonus, entropy-objective, novelty-bonus.
 ShaperRegistry builtin_shaper_registry();
 
 }  // namespace moshape

@@ -1,15 +1,16 @@
 #pragma once
-// Escape from the local optimum of a rover scenario: whether a trial's final front holds a
-// member that is paid by a "far" POI, and the rate of such trials over a configuration's seeds
-// with a Wilson score interval.
-//
-// The far POIs of a scenario are those whose name starts with "far" (exp1-wall.yaml and its
-// difficulty sweep name the POIs behind the wall far-a and far-b); a scenario without such POIs
-// has no escape rate. A member is paid by a POI when the POI pays at least once in the member's
-// episode: the POIs' payments are recomputed from the member's path in trajectories.csv by the
-// rover library's own reward rule (RoverWorld::reward, one POI at a time), so "paid" means
-// exactly what the objectives count: `coupling` rovers strictly within `radius` at a step of the
-// POI's window (one-time POIs: the first such step).
+/// \file
+/// Escape from the local optimum of a rover scenario: whether a trial's final front holds a
+/// member that is paid by a "far" POI, and the rate of such trials over a configuration's seeds
+/// with a Wilson score interval.
+///
+/// The far POIs of a scenario are those whose name starts with "far" (exp1-wall.yaml and its
+/// difficulty sweep name the POIs behind the wall far-a and far-b); a scenario without such POIs
+/// has no escape rate. A member is paid by a POI when the POI pays at least once in the member's
+/// episode: the POIs' payments are recomputed from the member's path in trajectories.csv by the
+/// rover library's own reward rule (RoverWorld::reward, one POI at a time), so "paid" means
+/// exactly what the objectives count: `coupling` rovers strictly within `radius` at a step of the
+/// POI's window (one-time POIs: the first such step).
 
 #include <cstddef>
 #include <string>
@@ -20,46 +21,48 @@
 
 namespace moshape {
 
-// Whether a POI counts as far: its name starts with "far".
+/// Whether a POI counts as far: its name starts with "far".
 bool is_far_poi(const rover::Poi& poi);
-// Indices of the far POIs of `scenario`, ascending.
+/// Indices of the far POIs of `scenario`, ascending.
 std::vector<std::size_t> far_pois(const rover::RoverScenario& scenario);
 
-// What each POI pays over one episode whose positions are `positions`: (steps + 1) x 2R, row t =
-// every rover's (x, y) before move t, row `steps` the final ones (RoverProblem::trajectory,
-// rover::simulate, trajectories.csv). POI payments at step t are for row t + 1. One value per
-// POI, in scenario order. Throws InvalidArgument when the matrix has the wrong shape.
+/// What each POI pays over one episode whose positions are `positions`: (steps + 1) x 2R, row t =
+/// every rover's (x, y) before move t, row `steps` the final ones (RoverProblem::trajectory,
+/// rover::simulate, trajectories.csv). POI payments at step t are for row t + 1. One value per
+/// POI, in scenario order. Throws InvalidArgument when the matrix has the wrong shape.
 std::vector<double> poi_payouts(const rover::RoverScenario& scenario,
                                 const SampleMatrix& positions);
 
-// The paths of trajectories.csv (member,step,rover,x,y; steps 0..T per member): one matrix per
-// member in file order, with the member's index. Throws ParseError naming the file and line on a
-// malformed file, InvalidArgument when it cannot be opened.
+/// The paths of trajectories.csv (member,step,rover,x,y; steps 0..T per member): one matrix per
+/// member in file order, with the member's index. Throws ParseError naming the file and line on a
+/// malformed file, InvalidArgument when it cannot be opened.
 struct MemberPath {
-  std::size_t member = 0;
-  SampleMatrix positions;
+  std::size_t member = 0;  ///< the member column
+  SampleMatrix positions;  ///< (T + 1) x 2R, as poi_payouts() takes it
 };
+/// Reads trajectories.csv of a team of `rovers` rovers (see MemberPath).
 std::vector<MemberPath> read_trajectories(const std::string& path, std::size_t rovers);
 
-// One trial's final front against the far POIs of its scenario.
+/// One trial's final front against the far POIs of its scenario.
 struct TrialEscape {
-  std::size_t members = 0;          // paths in trajectories.csv
-  std::size_t escaped_members = 0;  // paid by at least one far POI
-  bool escaped() const { return escaped_members > 0; }
+  std::size_t members = 0;                              ///< paths in trajectories.csv
+  std::size_t escaped_members = 0;                      ///< paid by at least one far POI
+  bool escaped() const { return escaped_members > 0; }  ///< some member was paid by a far POI
 };
-// Reads DIRECTORY/trajectories.csv.
+/// Reads DIRECTORY/trajectories.csv.
 TrialEscape trial_escape(const std::string& trial_directory, const rover::RoverScenario& scenario);
 
-// A binomial proportion with its Wilson score interval (Wilson 1927): centre and half-width
-// from z = the standard normal's (1 + confidence) / 2 quantile (boost::math::normal). With no
-// trials the rate and bounds are NaN.
+/// A binomial proportion with its Wilson score interval (Wilson 1927): centre and half-width
+/// from z = the standard normal's (1 + confidence) / 2 quantile (boost::math::normal). With no
+/// trials the rate and bounds are NaN.
 struct Proportion {
-  std::size_t successes = 0;
-  std::size_t trials = 0;
-  double rate = 0.0;
-  double low = 0.0;
-  double high = 0.0;
+  std::size_t successes = 0;  ///< trials that succeeded
+  std::size_t trials = 0;     ///< trials in all
+  double rate = 0.0;          ///< successes / trials
+  double low = 0.0;           ///< lower end of the interval
+  double high = 0.0;          ///< upper end of the interval
 };
+/// The proportion successes / trials with its Wilson interval at `confidence`.
 Proportion wilson_interval(std::size_t successes, std::size_t trials, double confidence = 0.95);
 
 }  // namespace moshape

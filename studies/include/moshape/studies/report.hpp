@@ -1,30 +1,33 @@
 #pragma once
-// The report of a study directory (study.hpp): tables, tests against a baseline variant,
-// effect sizes and figures, all numbers computed here in C++ (statistics.hpp, eaf.hpp); Python
-// only draws them.
-//
-// A report directory (default DIR/report/, else the folder of ReportOptions::out) holds:
-//   report.md      readable on its own: what was run (spec name, configurations, budgets, seeds,
-//                  reference points, moshape versions, wall time), "k of n trials finished"
-//                  when the study is partial, then per problem the final-hypervolume table, the
-//                  tests against the baseline, Friedman's test with three or more variants, and
-//                  the figures; written last, so every file it links exists
-//   stats.csv      every number of the tables, tidy: problem,variant,baseline,quantity,value,note
-//                  (note: the method of a p-value, the label of an effect size)
-//   figures.json   every number a figure plots, for scripts/report-figures.py
-//   <problem>-hypervolume.png  hypervolume over generations, mean +- standard error per variant
-//   <problem>-final.png        final hypervolume per variant, box and points
-//   <problem>-entropy.png      mean behaviour entropy over generations (when logged)
-//   <problem>-attainment.png   two objectives: each variant's median attainment surface
-//   <problem>-eafdiff.png      two objectives: EAF of the best variant minus the baseline's
-//   <problem>-<variant>-trajectories.png  rover problems: the median-hypervolume trial's front
-//   <problem>-geometry.json    rover problems: the scenario as scripts/render-rover.py reads it
-// Each file is written whole under a temporary name and renamed into place, so a reader never
-// sees half a file; files of an earlier report are replaced.
-//
-// Comparisons are per problem: each variant against the baseline, Mann-Whitney U over all their
-// trials and Wilcoxon signed-rank over the seeds both have; Holm's correction runs over every
-// comparison of the report, once for the Mann-Whitney and once for the Wilcoxon p-values.
+/// \file
+/// The report of a study directory (study.hpp): tables, tests against a baseline variant,
+/// effect sizes and figures, all numbers computed here in C++ (statistics.hpp, eaf.hpp); Python
+/// only draws them.
+///
+/// A report directory (default DIR/report/, else the folder of ReportOptions::out) holds:
+/// \verbatim
+///   report.md      readable on its own: what was run (spec name, configurations, budgets, seeds,
+///                  reference points, moshape versions, wall time), "k of n trials finished"
+///                  when the study is partial, then per problem the final-hypervolume table, the
+///                  tests against the baseline, Friedman's test with three or more variants, and
+///                  the figures; written last, so every file it links exists
+///   stats.csv      every number of the tables, tidy: problem,variant,baseline,quantity,value,note
+///                  (note: the method of a p-value, the label of an effect size)
+///   figures.json   every number a figure plots, for scripts/report-figures.py
+///   <problem>-hypervolume.png  hypervolume over generations, mean +- standard error per variant
+///   <problem>-final.png        final hypervolume per variant, box and points
+///   <problem>-entropy.png      mean behaviour entropy over generations (when logged)
+///   <problem>-attainment.png   two objectives: each variant's median attainment surface
+///   <problem>-eafdiff.png      two objectives: EAF of the best variant minus the baseline's
+///   <problem>-<variant>-trajectories.png  rover problems: the median-hypervolume trial's front
+///   <problem>-geometry.json    rover problems: the scenario as scripts/render-rover.py reads it
+/// \endverbatim
+/// Each file is written whole under a temporary name and renamed into place, so a reader never
+/// sees half a file; files of an earlier report are replaced.
+///
+/// Comparisons are per problem: each variant against the baseline, Mann-Whitney U over all their
+/// trials and Wilcoxon signed-rank over the seeds both have; Holm's correction runs over every
+/// comparison of the report, once for the Mann-Whitney and once for the Wilcoxon p-values.
 
 #include <cstddef>
 #include <string>
@@ -32,30 +35,32 @@
 
 namespace moshape {
 
+/// What write_report() compares against and how it draws figures.
 struct ReportOptions {
-  std::string baseline;  // a variant label; empty = the study's baseline
-  std::string out;       // path of report.md; empty = DIR/report/report.md
-  // Figures: the interpreter and the two drawing scripts. An empty figures_script draws no
-  // figures (the report says so); an empty render_script draws no rover trajectories.
+  std::string baseline;  ///< a variant label; empty = the study's baseline
+  std::string out;       ///< path of report.md; empty = DIR/report/report.md
+  /// Figures: the interpreter and the two drawing scripts. An empty figures_script draws no
+  /// figures (the report says so); an empty render_script draws no rover trajectories.
   std::string python = "/usr/bin/python3";
-  std::string figures_script;  // scripts/report-figures.py
-  std::string render_script;   // scripts/render-rover.py
+  std::string figures_script;  ///< scripts/report-figures.py
+  std::string render_script;   ///< scripts/render-rover.py
 };
 
+/// What write_report() wrote.
 struct ReportOutcome {
-  std::string report;  // path of report.md
-  std::string stats;   // path of stats.csv
-  std::size_t trials = 0;
-  std::size_t finished = 0;
-  std::vector<std::string> figures;  // the PNG files written, paths
-  std::string figure_problems;       // why figures are missing ("" when all were drawn)
+  std::string report;                ///< path of report.md
+  std::string stats;                 ///< path of stats.csv
+  std::size_t trials = 0;            ///< in the study
+  std::size_t finished = 0;          ///< of which have finished (the report covers these)
+  std::vector<std::string> figures;  ///< the PNG files written, paths
+  std::string figure_problems;       ///< why figures are missing ("" when all were drawn)
 };
 
-// Writes the report of the study in `directory` (rebuilding its summary.csv first). Throws
-// InvalidArgument when `directory` has no study.yaml or the baseline is not a variant of the
-// study (naming the variants), and what read_study throws for a damaged study.yaml. A failing
-// drawing script does not stop the report: its tables are written and report.md says which figures
-// are missing and why.
+/// Writes the report of the study in `directory` (rebuilding its summary.csv first). Throws
+/// InvalidArgument when `directory` has no study.yaml or the baseline is not a variant of the
+/// study (naming the variants), and what read_study throws for a damaged study.yaml. A failing
+/// drawing script does not stop the report: its tables are written and report.md says which figures
+/// are missing and why.
 ReportOutcome write_report(const std::string& directory, const ReportOptions& options = {});
 
 }  // namespace moshape

@@ -1,31 +1,32 @@
 #pragma once
-// One run, from a RunConfig to its output directory, in two steps a study runner can call
-// thousands of times:
-//   resolve_run  checks everything by building every component (problem, shaping rule,
-//                algorithm, refinement, limits) and fixes the run's identity; it only reads the
-//                registry, so plug-ins are loaded once, before (load_run_plugins);
-//   execute_run  runs a resolved run; it does not change it, so one ResolvedRun may be executed
-//                again, or from several threads at once, with identical results.
-//
-// A run directory holds:
-//   front.csv        final non-dominated set, raw objectives in the problem's own sense
-//                    (header: member and the objective names, quoted per RFC 4180)
-//   genomes.csv      the decision vectors of the front members
-//   generations.csv  one row per generation, written as the run goes (a killed run keeps its
-//                    log in the staging directory): generation,evaluations,hypervolume,
-//                    front_size,seconds,refinement_evaluations,refinement_nonfinite,entropy
-//                    (entropy: the population's mean kNN entropy, the paper's proxy with
-//                    k = 5, whatever the shaping rule; after-run refinement adds one last row,
-//                    generation = last + 1, with the refined front's statistics);
-//                    read_generations() reads it back
-//   trajectories.csv rover runs: every front member's path, member,step,rover,x,y
-//   scenario.yaml    rover runs: a copy of the scenario file, which run.yaml refers to, so the
-//                    directory repeats from anywhere
-//   run.yaml         the resolved configuration (enough to rerun the run), the moshape version,
-//                    the run's identity and the scenario's digest
-// The files are written into a staging directory (StagedDirectory) that is renamed into place
-// only when complete, so an interrupted or failed run leaves no half-written output, and an
-// existing run is never overwritten.
+/// \file
+/// One run, from a RunConfig to its output directory, in two steps a study runner can call
+/// thousands of times:
+///   resolve_run  checks everything by building every component (problem, shaping rule,
+///                algorithm, refinement, limits) and fixes the run's identity; it only reads the
+///                registry, so plug-ins are loaded once, before (load_run_plugins);
+///   execute_run  runs a resolved run; it does not change it, so one ResolvedRun may be executed
+///                again, or from several threads at once, with identical results.
+///
+/// A run directory holds:
+///   front.csv        final non-dominated set, raw objectives in the problem's own sense
+///                    (header: member and the objective names, quoted per RFC 4180)
+///   genomes.csv      the decision vectors of the front members
+///   generations.csv  one row per generation, written as the run goes (a killed run keeps its
+///                    log in the staging directory): generation,evaluations,hypervolume,
+///                    front_size,seconds,refinement_evaluations,refinement_nonfinite,entropy
+///                    (entropy: the population's mean kNN entropy, the paper's proxy with
+///                    k = 5, whatever the shaping rule; after-run refinement adds one last row,
+///                    generation = last + 1, with the refined front's statistics);
+///                    read_generations() reads it back
+///   trajectories.csv rover runs: every front member's path, member,step,rover,x,y
+///   scenario.yaml    rover runs: a copy of the scenario file, which run.yaml refers to, so the
+///                    directory repeats from anywhere
+///   run.yaml         the resolved configuration (enough to rerun the run), the moshape version,
+///                    the run's identity and the scenario's digest
+/// The files are written into a staging directory (StagedDirectory) that is renamed into place
+/// only when complete, so an interrupted or failed run leaves no half-written output, and an
+/// existing run is never overwritten.
 
 #include <memory>
 #include <optional>
@@ -38,77 +39,78 @@
 
 namespace moshape {
 
-// A run checked and built: everything execute_run needs, nothing it changes.
+/// A run checked and built: everything execute_run needs, nothing it changes.
 struct ResolvedRun {
-  RunConfig config;             // canonical shaping and refine specs, reference point filled in
-  std::string identity;         // run_identity(config)
-  std::string scenario_text;    // the scenario file's content as read (rover runs)
-  std::string scenario_digest;  // file_digest of it
-  std::shared_ptr<const Problem> problem;  // shared by every execution (evaluation is const)
-  std::vector<std::string> objective_names;
-  std::vector<Sense> senses;
-  std::shared_ptr<const Shaper> shaper;  // the prototype every execution clones
-  std::shared_ptr<const Algorithm> algorithm;
-  std::optional<RefinementSettings> after_run_refinement;  // every = 0: the final front
-  RunLimits limits;  // the algorithm's share of the budget; reference point minimised
-  // Things about the run that are legal but probably not meant, one sentence each, for the
-  // caller to show before the run starts (e.g. an entropy rule on one-sample behaviours).
+  RunConfig config;             ///< canonical shaping and refine specs, reference point filled in
+  std::string identity;         ///< run_identity(config)
+  std::string scenario_text;    ///< the scenario file's content as read (rover runs)
+  std::string scenario_digest;  ///< file_digest of it
+  std::shared_ptr<const Problem> problem;      ///< shared by every execution (evaluation is const)
+  std::vector<std::string> objective_names;    ///< the problem's, for front.csv's header
+  std::vector<Sense> senses;                   ///< the problem's objective senses
+  std::shared_ptr<const Shaper> shaper;        ///< the prototype every execution clones
+  std::shared_ptr<const Algorithm> algorithm;  ///< built from the config, shared (run is const)
+  std::optional<RefinementSettings> after_run_refinement;  ///< every = 0: the final front
+  RunLimits limits;  ///< the algorithm's share of the budget; reference point minimised
+  /// Things about the run that are legal but probably not meant, one sentence each, for the
+  /// caller to show before the run starts (e.g. an entropy rule on one-sample behaviours).
   std::vector<std::string> warnings;
 };
 
-// Loads the plug-ins of `config` into `registry` (a path loaded before is harmless), so that
-// resolve_run can find their rules. Call it once per process and configuration set, before any
-// run starts: afterwards the registry is only read.
+/// Loads the plug-ins of `config` into `registry` (a path loaded before is harmless), so that
+/// resolve_run can find their rules. Call it once per process and configuration set, before any
+/// run starts: afterwards the registry is only read.
 void load_run_plugins(const RunConfig& config, ShaperRegistry& registry);
 
-// Checks and builds the run. Throws InvalidArgument (or the scenario reader's ParseError) naming
-// the field, the bad value and the rule; nothing is written.
+/// Checks and builds the run. Throws InvalidArgument (or the scenario reader's ParseError) naming
+/// the field, the bad value and the rule; nothing is written.
 ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& registry);
 
-// The same run with another seed (and so another identity); nothing is rebuilt.
+/// The same run with another seed (and so another identity); nothing is rebuilt.
 ResolvedRun with_seed(ResolvedRun run, std::uint64_t seed);
 
-// One extra file of a run directory: its name there and its whole content.
+/// One extra file of a run directory: its name there and its whole content.
 struct RunFile {
-  std::string name;
-  std::string content;
+  std::string name;     ///< file name, no directory
+  std::string content;  ///< written as is
 };
 
+/// What execute_run() produced: everything write_run_outputs() puts in a run directory.
 struct SingleRunOutcome {
-  RunConfig resolved;  // canonical shaping spec, reference point filled in
-  std::string identity;
-  std::string scenario_text;  // rover runs: copied into the run directory
-  std::string scenario_digest;
-  std::vector<std::string> objective_names;
-  std::vector<Sense> senses;
-  RunResult result;
-  std::vector<GenerationStats> generations;
-  std::vector<RunFile> extra_files;  // written beside the standard ones (trajectories.csv)
+  RunConfig resolved;                        ///< canonical shaping spec, reference point filled in
+  std::string identity;                      ///< run_identity(resolved)
+  std::string scenario_text;                 ///< rover runs: copied into the run directory
+  std::string scenario_digest;               ///< file_digest of scenario_text (rover runs)
+  std::vector<std::string> objective_names;  ///< front.csv's objective columns
+  std::vector<Sense> senses;                 ///< the problem's objective senses
+  RunResult result;                          ///< the final population and front
+  std::vector<GenerationStats> generations;  ///< every generation's statistics, in order
+  std::vector<RunFile> extra_files;  ///< written beside the standard ones (trajectories.csv)
 };
 
-// Runs a resolved run; `progress` (may be empty) sees every generation's statistics as they
-// come, on the calling thread, with the behaviour entropy at every `entropy_every`-th generation
-// (0 = none); the outcome's last row always has it.
+/// Runs a resolved run; `progress` (may be empty) sees every generation's statistics as they
+/// come, on the calling thread, with the behaviour entropy at every `entropy_every`-th generation
+/// (0 = none); the outcome's last row always has it.
 SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress = {},
                              std::size_t entropy_every = 1);
 
-// load_run_plugins + resolve_run + execute_run, for one-off runs.
+/// load_run_plugins + resolve_run + execute_run, for one-off runs.
 SingleRunOutcome execute_run(const RunConfig& config, ShaperRegistry& registry,
                              const Observer& progress = {});
 
-// Writes the outcome into `directory` (which must not exist or be empty), all at once.
+/// Writes the outcome into `directory` (which must not exist or be empty), all at once.
 void write_run_outputs(const std::string& directory, const SingleRunOutcome& outcome);
 
-// Claims `directory` first (so a bad --out fails before the run), executes the run streaming
-// generations.csv into the staging directory, writes the other files and puts the directory in
-// place. Returns the outcome.
-// `log_every` thins generations.csv to every log_every-th generation (the last one always
-// logged); the outcome keeps every generation.
+/// Claims `directory` first (so a bad --out fails before the run), executes the run streaming
+/// generations.csv into the staging directory, writes the other files and puts the directory in
+/// place. Returns the outcome.
+/// `log_every` thins generations.csv to every log_every-th generation (the last one always
+/// logged); the outcome keeps every generation.
 SingleRunOutcome run_into_directory(const ResolvedRun& run, const std::string& directory,
                                     const Observer& progress = {}, std::size_t log_every = 1);
 
-// Reads a generations.csv back (as run_into_directory and write_run_outputs write it). Throws
-// ParseError naming the file and line of anything else.
+/// Reads a generations.csv back (as run_into_directory and write_run_outputs write it). Throws
+/// ParseError naming the file and line of anything else.
 std::vector<GenerationStats> read_generations(const std::string& path);
 
 }  // namespace moshape

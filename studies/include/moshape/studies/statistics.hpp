@@ -1,14 +1,15 @@
 #pragma once
-// The statistics of a study report: descriptive summaries of a sample, the rank tests that
-// compare two variants (Mann-Whitney U, Wilcoxon signed-rank), Friedman's test over several,
-// the Vargha-Delaney A12 effect size and Holm's correction of many p-values.
-//
-// The tests follow R's wilcox.test and friedman.test (R 4.x, default arguments) in every rule:
-// which cases use the exact distribution, the tie and continuity corrections, how the two-sided
-// p-value is formed, so a report's p-values can be checked against R. Every TestResult says in
-// `method` which test and which approximation produced its p-value.
-//
-// Every input value must be finite; InvalidArgument otherwise, naming the function and the rule.
+/// \file
+/// The statistics of a study report: descriptive summaries of a sample, the rank tests that
+/// compare two variants (Mann-Whitney U, Wilcoxon signed-rank), Friedman's test over several,
+/// the Vargha-Delaney A12 effect size and Holm's correction of many p-values.
+///
+/// The tests follow R's wilcox.test and friedman.test (R 4.x, default arguments) in every rule:
+/// which cases use the exact distribution, the tie and continuity corrections, how the two-sided
+/// p-value is formed, so a report's p-values can be checked against R. Every TestResult says in
+/// `method` which test and which approximation produced its p-value.
+///
+/// Every input value must be finite; InvalidArgument otherwise, naming the function and the rule.
 
 #include <cstddef>
 #include <span>
@@ -17,66 +18,67 @@
 
 namespace moshape {
 
-// Descriptive statistics of one sample. Mean and variance are Boost.Accumulators' running
-// statistics (the variance rescaled to the unbiased n - 1 form); median and interquartile
-// range are Boost.Math's (boost::math::statistics::median / interquartile_range: the quartiles
-// are the medians of the lower and upper halves, the median itself left out of both when n is
-// odd; q1 and q3 are those medians, by Boost's median). Undefined values (sd and se of one
-// value) are NaN.
+/// Descriptive statistics of one sample. Mean and variance are Boost.Accumulators' running
+/// statistics (the variance rescaled to the unbiased n - 1 form); median and interquartile
+/// range are Boost.Math's (boost::math::statistics::median / interquartile_range: the quartiles
+/// are the medians of the lower and upper halves, the median itself left out of both when n is
+/// odd; q1 and q3 are those medians, by Boost's median). Undefined values (sd and se of one
+/// value) are NaN.
 struct DescriptiveStatistics {
-  std::size_t n = 0;
-  double mean = 0.0;
-  double standard_deviation = 0.0;  // sample (n - 1) form
-  double standard_error = 0.0;      // standard_deviation / sqrt(n)
-  double median = 0.0;
-  double q1 = 0.0;   // median of the lower half (n = 1: the value)
-  double q3 = 0.0;   // median of the upper half
-  double iqr = 0.0;  // q3 - q1; n = 2: the difference of the two values (halves of one value)
-  double minimum = 0.0;
-  double maximum = 0.0;
+  std::size_t n = 0;                ///< sample size
+  double mean = 0.0;                ///< arithmetic mean
+  double standard_deviation = 0.0;  ///< sample (n - 1) form
+  double standard_error = 0.0;      ///< standard_deviation / sqrt(n)
+  double median = 0.0;              ///< middle value (mean of the two middle ones for even n)
+  double q1 = 0.0;                  ///< median of the lower half (n = 1: the value)
+  double q3 = 0.0;                  ///< median of the upper half
+  double iqr = 0.0;      ///< q3 - q1; n = 2: the difference of the two values (halves of one value)
+  double minimum = 0.0;  ///< smallest value
+  double maximum = 0.0;  ///< largest value
 };
 
-// Throws InvalidArgument for an empty sample.
+/// Throws InvalidArgument for an empty sample.
 DescriptiveStatistics describe(std::span<const double> values);
 
+/// The outcome of one rank test.
 struct TestResult {
-  double statistic = 0.0;  // W = U of the first sample; V = positive rank sum; Friedman chi^2
-  double p_value = 1.0;    // two-sided
-  std::size_t n = 0;       // pairs (Wilcoxon: after dropping zero differences) or blocks
-  std::string method;      // test, alternative and approximation, e.g. "..., exact"
+  double statistic = 0.0;  ///< W = U of the first sample; V = positive rank sum; Friedman chi^2
+  double p_value = 1.0;    ///< two-sided
+  std::size_t n = 0;       ///< pairs (Wilcoxon: after dropping zero differences) or blocks
+  std::string method;      ///< test, alternative and approximation, e.g. "..., exact"
 };
 
-// Two-sided Mann-Whitney U (Wilcoxon rank-sum) test of x against y. statistic = W = the number
-// of pairs (x_i, y_j) with x_i > y_j plus half the tied pairs. Exact distribution when both
-// samples have fewer than 50 values and no value is tied; otherwise the normal approximation
-// with tie correction of the variance and continuity correction of 1/2. Both samples must be
-// non-empty.
+/// Two-sided Mann-Whitney U (Wilcoxon rank-sum) test of x against y. statistic = W = the number
+/// of pairs (x_i, y_j) with x_i > y_j plus half the tied pairs. Exact distribution when both
+/// samples have fewer than 50 values and no value is tied; otherwise the normal approximation
+/// with tie correction of the variance and continuity correction of 1/2. Both samples must be
+/// non-empty.
 TestResult mann_whitney_u(std::span<const double> x, std::span<const double> y);
 
-// Two-sided Wilcoxon signed-rank test of the paired differences x_i - y_i (equal lengths).
-// Zero differences are dropped (Wilcoxon's original rule, R's default) and n counts the rest.
-// statistic = V = the sum of the ranks of |d| over positive d. Exact distribution when n < 50,
-// no |d| is tied and no difference was zero; otherwise the normal approximation with tie and
-// continuity corrections. When every difference is zero the p-value is 1.
+/// Two-sided Wilcoxon signed-rank test of the paired differences x_i - y_i (equal lengths).
+/// Zero differences are dropped (Wilcoxon's original rule, R's default) and n counts the rest.
+/// statistic = V = the sum of the ranks of |d| over positive d. Exact distribution when n < 50,
+/// no |d| is tied and no difference was zero; otherwise the normal approximation with tie and
+/// continuity corrections. When every difference is zero the p-value is 1.
 TestResult wilcoxon_signed_rank(std::span<const double> x, std::span<const double> y);
 
-// Friedman's rank test: blocks[b][t] is treatment t's value in block b (here: variant t's
-// value for seed b). Ranks within each block (ties averaged), chi-square with k - 1 degrees of
-// freedom (Boost.Math), tie-corrected as R does. At least 2 treatments and 1 block, every
-// block of the same size. When every block is wholly tied the p-value is 1.
+/// Friedman's rank test: blocks[b][t] is treatment t's value in block b (here: variant t's
+/// value for seed b). Ranks within each block (ties averaged), chi-square with k - 1 degrees of
+/// freedom (Boost.Math), tie-corrected as R does. At least 2 treatments and 1 block, every
+/// block of the same size. When every block is wholly tied the p-value is 1.
 TestResult friedman_test(const std::vector<std::vector<double>>& blocks);
 
-// Vargha and Delaney's A12: the probability that a value of x exceeds one of y, ties counted
-// one half; 0.5 = no difference. Both samples must be non-empty.
+/// Vargha and Delaney's A12: the probability that a value of x exceeds one of y, ties counted
+/// one half; 0.5 = no difference. Both samples must be non-empty.
 double vargha_delaney_a12(std::span<const double> x, std::span<const double> y);
 
-// Vargha and Delaney's (2000) magnitude of A12, from max(A, 1 - A): below 0.56 "negligible",
-// below 0.64 "small", below 0.71 "medium", else "large".
+/// Vargha and Delaney's (2000) magnitude of A12, from max(A, 1 - A): below 0.56 "negligible",
+/// below 0.64 "small", below 0.71 "medium", else "large".
 std::string a12_magnitude(double a12);
 
-// Holm's step-down adjustment (R's p.adjust(p, "holm")): the i-th smallest of m p-values
-// becomes max over j <= i of min(1, (m - j + 1) p_(j)). NaN entries stay NaN and do not count
-// in m. Values must lie in [0, 1].
+/// Holm's step-down adjustment (R's p.adjust(p, "holm")): the i-th smallest of m p-values
+/// becomes max over j <= i of min(1, (m - j + 1) p_(j)). NaN entries stay NaN and do not count
+/// in m. Values must lie in [0, 1].
 std::vector<double> holm_adjust(std::span<const double> p_values);
 
 }  // namespace moshape

@@ -1,5 +1,6 @@
 #pragma once
-// The multi-rover domain: everything a user of moshape::rover needs.
+/// \file
+/// The multi-rover domain: everything a user of moshape::rover needs.
 
 #include <moshape/problems/rover/geometry.hpp>
 #include <moshape/problems/rover/policy.hpp>
