@@ -2,9 +2,12 @@
 // (hand-written) team strategies and what they earn.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <moshape/problems/rover/rover.hpp>
 
@@ -57,10 +60,12 @@ TEST_F(Exp1, TheWallBlocksTheDirectRoute) {
 }
 
 // The difficulty sweep of Experiment 1 (studies/specs/science/wall-sweep.yaml): the same world
-// with walls of length 8, 12, 16 (exp1-wall.yaml itself) and 18. In every one, the near POIs
-// are mutually exclusive, going around either end of the wall to a far POI beats staying near
-// on its objective, and the straight route is blocked; the longer the wall, the less the detour
-// earns.
+// with walls of length 8, 12, 16 (exp1-wall.yaml itself) and 18; and the team-size versions of
+// exp1-wall.yaml (studies/specs/science/team-size.yaml), with 3 and 4 rovers and every POI
+// needing the whole team. In every one, the near POIs are mutually exclusive (a team split
+// between them earns nothing), going around either end of the wall to a far POI beats staying
+// near on its objective, and the straight route is blocked; the longer the wall, the less the
+// detour earns.
 struct WallSweepCase {
   const char* file;
   double gap_y;  // a y inside the top gap (the bottom gap is at 20 - gap_y)
@@ -69,7 +74,9 @@ struct WallSweepCase {
 class WallSweep : public ::testing::TestWithParam<WallSweepCase> {
  protected:
   RoverWorld world{load_rover_scenario(scenario_path(GetParam().file))};
-  Vector run(const Controller& c) { return simulate(world, c).objectives; }
+  std::size_t rovers() const { return world.scenario().rovers.size(); }
+  // Every rover on `route`.
+  Vector run(const Route& route) { return simulate(world, team(route, 0.6, rovers())).objectives; }
   Route over_top() const {
     const double y = GetParam().gap_y;
     return Route{{{9.5, y}, {10.5, y}, {15, 12.5}}};
@@ -81,11 +88,11 @@ class WallSweep : public ::testing::TestWithParam<WallSweepCase> {
 };
 
 TEST_P(WallSweep, NearPoisAreExclusiveGoingAroundBeatsStayingAndTheWallBlocks) {
-  const Vector a = run(team(Route{{{3, 12.5}}}));
-  const Vector b = run(team(Route{{{3, 7.5}}}));
-  const Vector far_a = run(team(over_top()));
-  const Vector far_b = run(team(under_bottom()));
-  const Vector straight = run(team(Route{{{15, 12.5}}}));
+  const Vector a = run(Route{{{3, 12.5}}});
+  const Vector b = run(Route{{{3, 7.5}}});
+  const Vector far_a = run(over_top());
+  const Vector far_b = run(under_bottom());
+  const Vector straight = run(Route{{{15, 12.5}}});
   std::cout << GetParam().file << ": near-a " << a.transpose() << ", near-b " << b.transpose()
             << ", far-a " << far_a.transpose() << ", far-b " << far_b.transpose() << ", straight "
             << straight.transpose() << "\n";
@@ -101,17 +108,35 @@ TEST_P(WallSweep, NearPoisAreExclusiveGoingAroundBeatsStayingAndTheWallBlocks) {
   EXPECT_EQ(straight[1], 0.0);
 }
 
+// The near POIs need the whole team at once: however the team is split between them (all but
+// one at one of them, the rest at the other), neither pays.
+TEST_P(WallSweep, ATeamSplitBetweenTheNearPoisEarnsNothing) {
+  for (std::size_t at_a = 1; at_a < rovers(); ++at_a) {
+    std::vector<Route> routes(rovers(), Route{{{3, 7.5}}});
+    std::fill_n(routes.begin(), at_a, Route{{{3, 12.5}}});
+    const Vector split = simulate(world, testing::follow(routes)).objectives;
+    EXPECT_EQ(split[0], 0.0) << at_a << " of " << rovers() << " rovers at near-a";
+    EXPECT_EQ(split[1], 0.0) << at_a << " of " << rovers() << " rovers at near-a";
+  }
+}
+
+std::string file_stem(const std::string& file) {
+  std::string name = file.substr(0, file.find('.'));
+  std::erase(name, '-');
+  return name;
+}
+
 INSTANTIATE_TEST_SUITE_P(Exp1, WallSweep,
                          ::testing::Values(WallSweepCase{"exp1-wall-short.yaml", 14.5},
                                            WallSweepCase{"exp1-wall-medium.yaml", 16.5},
                                            WallSweepCase{"exp1-wall.yaml", 18.5},
                                            WallSweepCase{"exp1-wall-long.yaml", 19.5}),
-                         [](const auto& info) {
-                           std::string name = info.param.file;
-                           name = name.substr(0, name.find('.'));
-                           std::erase(name, '-');
-                           return name;
-                         });
+                         [](const auto& info) { return file_stem(info.param.file); });
+
+INSTANTIATE_TEST_SUITE_P(TeamSize, WallSweep,
+                         ::testing::Values(WallSweepCase{"exp1-wall-3rovers.yaml", 18.5},
+                                           WallSweepCase{"exp1-wall-4rovers.yaml", 18.5}),
+                         [](const auto& info) { return file_stem(info.param.file); });
 
 TEST(WallSweepOrder, TheLongerTheWallTheLessGoingAroundEarns) {
   const char* files[] = {"exp1-wall-short.yaml", "exp1-wall-medium.yaml", "exp1-wall.yaml",
@@ -127,31 +152,84 @@ TEST(WallSweepOrder, TheLongerTheWallTheLessGoingAroundEarns) {
   }
 }
 
-struct Exp2 : ::testing::Test {
-  RoverWorld world{load_rover_scenario(scenario_path("exp2-temporal.yaml"))};
+// Experiment 2 and its team-size versions (studies/specs/science/team-size.yaml): the inner
+// ring is activated by one rover, the outer ring needs the whole team.
+struct TemporalCase {
+  const char* file;
+  std::vector<std::vector<std::string>> inner;  // the inner POIs each rover takes, in order
 };
 
-TEST_F(Exp2, RushingTheInnerRingWinsTheFirstHalfTheOuterRingTheWholeEpisode) {
-  const RoverScenario& s = world.scenario();
-  auto at = [&](const std::string& name) {
-    for (const Poi& poi : s.pois)
+class Exp2 : public ::testing::TestWithParam<TemporalCase> {
+ protected:
+  RoverWorld world{load_rover_scenario(scenario_path(GetParam().file))};
+  const RoverScenario& scenario() const { return world.scenario(); }
+  Vec2 at(const std::string& name) const {
+    for (const Poi& poi : scenario().pois)
       if (poi.name == name) return poi.location;
     throw std::runtime_error("no POI " + name);
-  };
-  // Inner: each rover takes two inner POIs, then both meet at the outer POI between them.
-  const Vector inner =
-      simulate(world, testing::follow({Route{{at("inner-0"), at("inner-1"), at("outer-3")}},
-                                       Route{{at("inner-3"), at("inner-2"), at("outer-3")}}}))
-          .objectives;
-  // Outer: both rovers sweep the outer ring together.
-  const Route sweep{{at("outer-0"), at("outer-1"), at("outer-2"), at("outer-3"), at("outer-4")}};
-  const Vector outer = simulate(world, team(sweep, 0.9)).objectives;
-  std::cout << "inner " << inner.transpose() << ", outer " << outer.transpose() << "\n";
+  }
+  // Inner: the rovers share out the inner ring, then the whole team meets at outer-3.
+  Vector rush_inner() const {
+    std::vector<Route> routes;
+    for (const auto& names : GetParam().inner) {
+      Route route;
+      for (const std::string& name : names)
+        route.points.push_back(at(name));
+      route.points.push_back(at("outer-3"));
+      routes.push_back(route);
+    }
+    return simulate(world, testing::follow(routes)).objectives;
+  }
+  // Outer: the whole team sweeps the outer ring together, as a convoy (every outer POI needs
+  // every rover at once).
+  Vector sweep_outer() const {
+    const Route sweep{{at("outer-0"), at("outer-1"), at("outer-2"), at("outer-3"), at("outer-4")}};
+    return simulate(world, testing::convoy(sweep, 0.9)).objectives;
+  }
+};
+
+TEST_P(Exp2, RushingTheInnerRingWinsTheFirstHalfTheOuterRingTheWholeEpisode) {
+  ASSERT_EQ(GetParam().inner.size(), scenario().rovers.size());
+  const Vector inner = rush_inner();
+  const Vector outer = sweep_outer();
+  std::cout << GetParam().file << ": inner " << inner.transpose() << ", outer " << outer.transpose()
+            << "\n";
   EXPECT_GT(inner[0], outer[0]);
   EXPECT_GT(outer[1], inner[1]);
-  // Nobody collects everything: 4 inner + 8 outer POIs.
+  // Nobody collects everything: 4 inner + 24 outer POIs.
   EXPECT_LT(std::max(inner[1], outer[1]), 4.0 + 24 * 3.0);
 }
+
+// No outer POI can be reached in the first half from any start, so the first half pays at most
+// the inner ring's 4 points, which rushing the inner ring collects: the best first half there
+// is, and it loses the whole episode to the outer sweep above.
+TEST_P(Exp2, TheOuterRingIsOutOfReachInTheFirstHalfAndRushingTheInnerRingTakesItAll) {
+  const std::size_t first_half_moves = scenario().objectives[0].last_step + 1;
+  double inner_total = 0.0;
+  for (const Poi& poi : scenario().pois) {
+    if (poi.name.starts_with("inner")) {
+      EXPECT_EQ(poi.coupling, 1u) << poi.name;
+      inner_total += poi.reward;
+      continue;
+    }
+    EXPECT_EQ(poi.coupling, scenario().rovers.size()) << poi.name;
+    for (const RoverSpec& rover : scenario().rovers)
+      EXPECT_GE(std::sqrt(squared_norm(poi.location - rover.start)) - poi.radius,
+                first_half_moves * rover.max_step)
+          << poi.name;
+  }
+  EXPECT_EQ(rush_inner()[0], inner_total);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    TeamSize, Exp2,
+    ::testing::Values(TemporalCase{"exp2-temporal.yaml",
+                                   {{"inner-0", "inner-1"}, {"inner-3", "inner-2"}}},
+                      TemporalCase{"exp2-temporal-3rovers.yaml",
+                                   {{"inner-0", "inner-1"}, {"inner-2"}, {"inner-3"}}},
+                      TemporalCase{"exp2-temporal-4rovers.yaml",
+                                   {{"inner-3"}, {"inner-1"}, {"inner-2"}, {"inner-0"}}}),
+    [](const auto& info) { return file_stem(info.param.file); });
 
 }  // namespace
 }  // namespace moshape::rover
