@@ -89,15 +89,18 @@ void insert_into_front(const double* p, std::uint32_t id, OrderedSet3d& set,
 
 }  // namespace
 
-double hv_4d_presorted(PointsView points, const double* reference, Hv4dWorkspace& work) {
-  const std::size_t n = points.size;
+namespace {
+
+// The sweep of hv_4d_presorted over n points given by point(k), k = 0..n-1.
+template <class PointAt>
+double sweep_4d(std::size_t n, PointAt point, const double* reference, Hv4dWorkspace& work) {
   OrderedSet3d& set = work.set;
   set.clear();
   set.reserve(n);
   double volume_3d = 0.0;
   double volume = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
-    const double* p = points[k];
+    const double* p = point(k);
     const Contribution3d c =
         contribution_3d(p, set, kNoId, reference, work.contribution, &work.removed);
     if (!c.dominated) {
@@ -105,10 +108,17 @@ double hv_4d_presorted(PointsView points, const double* reference, Hv4dWorkspace
       insert_into_front(p, static_cast<std::uint32_t>(k), set, work.removed, work.removed_x,
                         work.contribution.x_rank, work.contribution.z_rank);
     }
-    const double w_next = k + 1 < n ? points[k + 1][3] : reference[3];
+    const double w_next = k + 1 < n ? point(k + 1)[3] : reference[3];
     volume += volume_3d * (w_next - p[3]);
   }
   return volume;
+}
+
+}  // namespace
+
+double hv_4d_presorted(PointsView points, const double* reference, Hv4dWorkspace& work) {
+  return sweep_4d(
+      points.size, [points](std::size_t k) { return points[k]; }, reference, work);
 }
 
 namespace {
@@ -226,10 +236,11 @@ double hv_4d_small_presorted(PointsView points, const double* reference) {
 
 namespace {
 
+inline constexpr std::size_t kComparisonSortMaxPoints = 4096;
+
 // Buffers persist between calls (per thread) until released, as in the 2-D and 3-D sweeps.
 struct Buffers4d {
   std::vector<Sweep3dWorkspace::KeyIndex> by_w, scratch;
-  std::vector<double> sorted;
   Hv4dWorkspace work;
 };
 
@@ -243,19 +254,27 @@ double hv_4d(PointsView points, const double* reference) {
   Buffers4d& buffers = thread_buffers<Buffers4d>();
   auto& by_w = buffers.by_w;
   by_w.clear();
+  by_w.reserve(points.size);
   for (std::size_t i = 0; i < points.size; ++i) {
     if (is_inside(points[i], reference, 4)) {
       by_w.push_back({order_key(points[i][3]), static_cast<std::uint32_t>(i)});
     }
   }
-  radix_sort(by_w, buffers.scratch);
-  auto& sorted = buffers.sorted;
-  sorted.resize(by_w.size() * 4);
-  for (std::size_t k = 0; k < by_w.size(); ++k) {
-    const double* p = points[by_w[k].index];
-    std::copy(p, p + 4, sorted.data() + 4 * k);
+  // The radix sort's counts (48 KB) cost more than they save below a few thousand points, the
+  // more so in a first call, where each newly touched page is a page fault. Ties keep the input
+  // order either way (the radix sort is stable).
+  if (by_w.size() <= kComparisonSortMaxPoints) {
+    std::sort(by_w.begin(), by_w.end(), [](const auto& a, const auto& b) {
+      return a.key < b.key || (a.key == b.key && a.index < b.index);
+    });
+  } else {
+    radix_sort(by_w, buffers.scratch);
   }
-  return hv_4d_presorted({sorted.data(), by_w.size(), 4}, reference, buffers.work);
+  // The points are read in place, through the order (a sorted copy would be more memory to
+  // touch for one pass).
+  return sweep_4d(
+      by_w.size(), [points, &by_w](std::size_t k) { return points[by_w[k].index]; }, reference,
+      buffers.work);
 }
 
 }  // namespace moshape::hv_detail

@@ -218,7 +218,7 @@ struct Hv4dWorkspace {
 double hv_4d_presorted(PointsView points, const double* reference, Hv4dWorkspace& work);
 
 // The same for at most kSmall4dMaxPoints points, by a simpler O(n^3) sweep with no setup.
-inline constexpr std::size_t kSmall4dMaxPoints = 16;
+inline constexpr std::size_t kSmall4dMaxPoints = 32;
 double hv_4d_small_presorted(PointsView points, const double* reference);
 
 // ---------------------------------------------------------------------------------------------
@@ -246,6 +246,7 @@ class WfgSolver {
     std::vector<std::uint64_t> masks;     // per kept row (see limit_set)
     std::vector<std::uint8_t> dominated;  // per front row: weakly dominated by the new point
     std::vector<double> columns;          // with 4-D slices: kept x, y, z column-wise
+    std::size_t rows = 0;                 // front rows this visit has room for (column stride)
   };
   struct LimitSet {
     std::size_t size;

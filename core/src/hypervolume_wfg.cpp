@@ -264,11 +264,16 @@ double WfgSolver::recurse(const double* sorted, std::size_t n, std::size_t dim,
 
   const std::size_t low = dim - 1;  // dimension of the slices
   Level& here = level(depth);       // stable: levels_ is a deque
-  here.front.resize(n * low);
-  here.kept.resize(n * low);
-  here.masks.resize(n);
-  here.dominated.resize(n);
-  if (low == 4) here.columns.resize(3 * n);
+  // Grown only: a level is entered many times with varying n, and growing value-initialises.
+  const auto reserve_rows = [n](auto& values, std::size_t per_row) {
+    if (values.size() < n * per_row) values.resize(n * per_row);
+  };
+  here.rows = n;
+  reserve_rows(here.front, low);
+  reserve_rows(here.kept, low);
+  reserve_rows(here.masks, 1);
+  reserve_rows(here.dominated, 1);
+  if (low == 4) reserve_rows(here.columns, 3);
   std::size_t front_size = 0;
   double total = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
@@ -324,7 +329,7 @@ WfgSolver::LimitSet WfgSolver::limit_set_of(const double* p, std::size_t runtime
   std::uint64_t* masks = here.masks.data();
   std::uint8_t* dominated = here.dominated.data();
   double* columns = here.columns.data();
-  const std::size_t stride = here.masks.size();
+  const std::size_t stride = here.rows;
   const __m128d p01 = kDim == 4 ? _mm_loadu_pd(p) : _mm_setzero_pd();
   const __m128d p23 = kDim == 4 ? _mm_loadu_pd(p + 2) : _mm_setzero_pd();
   std::size_t count = 0;
@@ -334,6 +339,7 @@ WfgSolver::LimitSet WfgSolver::limit_set_of(const double* p, std::size_t runtime
   // to p in that pair (index: the remaining coordinate).
   constexpr double kNone = std::numeric_limits<double>::infinity();
   std::array<double, 3> lowest_given_two = {kNone, kNone, kNone};
+  std::uint64_t clip_bits = 0;
   for (std::size_t j = 0; j < front_size; ++j) {
     const double* q = front + j * dim;
     double* v = kept + count * dim;
@@ -346,8 +352,8 @@ WfgSolver::LimitSet WfgSolver::limit_set_of(const double* p, std::size_t runtime
       const __m128d q23 = _mm_loadu_pd(q + 2);
       _mm_storeu_pd(v, _mm_max_pd(q01, p01));
       _mm_storeu_pd(v + 2, _mm_max_pd(q23, p23));
-      const auto clip_bits = static_cast<unsigned>(_mm_movemask_pd(_mm_cmple_pd(q01, p01)) |
-                                                   (_mm_movemask_pd(_mm_cmple_pd(q23, p23)) << 2));
+      clip_bits = static_cast<unsigned>(_mm_movemask_pd(_mm_cmple_pd(q01, p01)) |
+                                        (_mm_movemask_pd(_mm_cmple_pd(q23, p23)) << 2));
       p_dominates_q =
           (_mm_movemask_pd(_mm_cmple_pd(p01, q01)) & _mm_movemask_pd(_mm_cmple_pd(p23, q23))) == 3;
       // A table, not std::popcount: without POPCNT that is a library call.
@@ -372,8 +378,12 @@ WfgSolver::LimitSet WfgSolver::limit_set_of(const double* p, std::size_t runtime
     };
     bool is_dominated = false;
     if constexpr (kDim == 4) {
-      // v equal to p in two of x, y, z: only kept rows equal to p in the same two can dominate
-      // it (kept rows are >= p), so the lowest third value among those decides.
+      // Kept rows are >= p, so only those equal to p wherever v is can dominate v (and kept
+      // rows precede v in the last coordinate). v equal to p in two of x, y, z: the lowest third
+      // value among the rows equal to p in the same two decides. v equal to p nowhere (v is the
+      // front row q): no earlier front row weakly dominates q, so none of their clips dominates
+      // v. Otherwise a branch-free scan of all kept rows (search structures over the kept rows
+      // were tried: fewer instructions, more time, from mispredicted branches).
       switch (mask & 7U) {
         case 3:
           is_dominated = lowest_given_two[2] <= v[2];
@@ -385,7 +395,7 @@ WfgSolver::LimitSet WfgSolver::limit_set_of(const double* p, std::size_t runtime
           is_dominated = lowest_given_two[0] <= v[0];
           break;
         default:
-          is_dominated = any_at_most(columns, stride, 0, count, v);
+          is_dominated = clip_bits != 0 && any_at_most(columns, stride, 0, count, v);
       }
     } else {
       if (hint < count && dominates_v(hint)) continue;
@@ -468,14 +478,28 @@ std::size_t WfgSolver::add_to_front_of(const double* p, std::size_t runtime_dim,
   const std::size_t last = dim - 1;
   double* front = here.front.data();
   const std::uint8_t* dominated = here.dominated.data();
-  std::size_t out = 0;
-  std::size_t at = 0;  // rows before `at` (in the output) have last coordinate <= p's
-  for (std::size_t j = 0; j < size; ++j) {
+  // Rows before the first dominated one stay where they are.
+  const void* first = std::memchr(dominated, 1, size);
+  std::size_t out =
+      first == nullptr
+          ? size
+          : static_cast<std::size_t>(static_cast<const std::uint8_t*>(first) - dominated);
+  for (std::size_t j = out + 1; j < size; ++j) {
     if (dominated[j] != 0) continue;
-    const double* q = front + j * dim;
-    if (out != j) std::memcpy(front + out * dim, q, dim * sizeof(double));
+    std::memcpy(front + out * dim, front + j * dim, dim * sizeof(double));
     ++out;
-    if (q[last] <= p[last]) at = out;
+  }
+  // The rows ascend in the last coordinate: p goes after those <= its own.
+  std::size_t at = 0;
+  std::size_t span = out;
+  while (span > 0) {
+    const std::size_t half = span / 2;
+    if (front[(at + half) * dim + last] <= p[last]) {
+      at += half + 1;
+      span -= half + 1;
+    } else {
+      span = half;
+    }
   }
   double* slot = front + at * dim;
   std::memmove(slot + dim, slot, (out - at) * dim * sizeof(double));

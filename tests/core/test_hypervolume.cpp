@@ -5,8 +5,10 @@
 
 #include "core/hypervolume_test_sets.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include <moshape/core/benchmark_sets.hpp>
@@ -207,18 +209,46 @@ TEST(Hypervolume, WfgSmallSubsetsMatchBruteForceWithTiesDuplicatesAndOutsidePoin
   }
 }
 
+// The volume of a 5-D set as slabs along the fifth objective, each the 4-D volume (by the
+// HV4D+ kernel) of the points at or below the slab: independent of the WFG limit sets.
+double five_d_by_slabs(const ObjectiveMatrix& points, const Vector& reference) {
+  std::vector<double> levels;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    if (points(i, 4) < reference[4]) levels.push_back(points(i, 4));
+  }
+  std::sort(levels.begin(), levels.end());
+  levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+  levels.push_back(reference[4]);
+  double volume = 0.0;
+  for (std::size_t l = 0; l + 1 < levels.size(); ++l) {
+    std::vector<Eigen::Index> below;
+    for (Eigen::Index i = 0; i < points.rows(); ++i) {
+      if (points(i, 4) <= levels[l]) below.push_back(i);
+    }
+    ObjectiveMatrix slab(static_cast<Eigen::Index>(below.size()), 4);
+    for (std::size_t r = 0; r < below.size(); ++r)
+      slab.row(static_cast<Eigen::Index>(r)) = points.row(below[r]).leftCols(4);
+    volume += hypervolume(slab, reference.head(4), Algo::hv4d) * (levels[l + 1] - levels[l]);
+  }
+  return volume;
+}
+
 TEST(Hypervolume, FiveObjectiveSetsUseTheSmallFourDimensionalKernelExactly) {
-  // Up to 20 points in 5 objectives: their 4-D limit sets (up to 19 rows) straddle the size at
-  // which the WFG base case switches from the small O(n^3) 4-D sweep to the HV4D+ kernel.
+  // Up to 20 points in 5 objectives against inclusion-exclusion, and 26 to 45 against 4-D
+  // slabs: their 4-D limit sets straddle the size at which the WFG base case switches from the
+  // small O(n^3) 4-D sweep to the HV4D+ kernel (kSmall4dMaxPoints = 32).
   Engine engine = make_engine(777);
-  for (int trial = 0; trial < 12; ++trial) {
-    const auto n = static_cast<Eigen::Index>(14 + uniform_index(engine, 7));
+  for (int trial = 0; trial < 24; ++trial) {
+    const bool small = trial < 12;
+    const auto n = static_cast<Eigen::Index>(small ? 14 + uniform_index(engine, 7)
+                                                   : 26 + uniform_index(engine, 20));
     ObjectiveMatrix points =
         trial % 2 == 0 ? grid_points(engine, n, 5) : uniform_points(engine, n, 5);
     points.row(n - 1) = points.row(1);                           // an exact duplicate
     points.row(n - 2) = (points.row(2).array() + 0.2).matrix();  // dominated (or outside)
     points(n - 3, 4) = 1.0;                                      // on the reference: outside
-    const double expected = hypervolume(points, filled(5, 1.0), Algo::brute_force);
+    const double expected = small ? hypervolume(points, filled(5, 1.0), Algo::brute_force)
+                                  : five_d_by_slabs(points, filled(5, 1.0));
     expect_close(hypervolume(points, filled(5, 1.0), Algo::wfg), expected, 1e-12,
                  "trial=" + std::to_string(trial));
   }
@@ -280,6 +310,27 @@ TEST(Hypervolume, FiveObjectiveSlicesAgreeWithFourDimensionalKernel) {
   five.col(4).setConstant(0.6);
   expect_close(hypervolume(five, filled(5, 1.1)),
                0.5 * hypervolume(four, filled(4, 1.1), Algo::hv4d), 1e-12, "5-D slab");
+}
+
+TEST(Hypervolume, FiveObjectiveVolumeEqualsFourDimensionalSlabs) {
+  // Hundreds of points: the WFG top level's 4-D limit sets come from fronts of hundreds of rows,
+  // filtered with the staircases of rows equal to the new point in one of x, y, z. Grid points
+  // give ties, duplicates and points on or outside the box; uniform and sphere points large
+  // fronts.
+  Engine engine = make_engine(2026);
+  for (int kind = 0; kind < 3; ++kind) {
+    for (int trial = 0; trial < 3; ++trial) {
+      ObjectiveMatrix points = kind == 0   ? sphere_front_sample(250, 5, engine)
+                               : kind == 1 ? uniform_points(engine, 250, 5)
+                                           : grid_points(engine, 250, 5);
+      for (Eigen::Index i = 0; i < 20; ++i)
+        points.row(points.rows() - 1 - i) = points.row(i);          // exact duplicates
+      points.row(100) = (points.row(101).array() + 0.05).matrix();  // dominated
+      const Vector reference = filled(5, kind == 0 ? 1.1 : 1.0);
+      expect_close(hypervolume(points, reference, Algo::wfg), five_d_by_slabs(points, reference),
+                   1e-12, "kind=" + std::to_string(kind) + " trial=" + std::to_string(trial));
+    }
+  }
 }
 
 TEST(Hypervolume, SphereFrontSampleIsMutuallyNonDominatedOnTheUnitSphere) {
