@@ -8,22 +8,41 @@ header `member,step,rover,x,y` (one row per front member, step 0..T and rover; s
 When a front.csv lies beside it (a run directory), the legend gives each member's objectives.
 The legend beside the map explains every mark. Needs only python3 and matplotlib (Debian:
 python3-matplotlib).
+
+Any failure comes out as one line on stderr, `render-rover.py: <what failed>`, with exit status 1
+(moshape render passes that line on), never a traceback.
 """
 import argparse
 import csv
+import io
 import json
 import os
 import sys
 
-import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.lines import Line2D  # noqa: E402
-from matplotlib.patches import Circle  # noqa: E402
+def fail(message):
+    """Print `message` as the script's one line of error and return the exit status."""
+    text = " ".join(str(message).split("\n"))
+    print("%s: %s" % (os.path.basename(sys.argv[0]), text), file=sys.stderr)
+    return 1
+
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Circle
+except ImportError as error:
+    sys.exit(fail("needs matplotlib (Debian: python3-matplotlib): %s" % error))
 
 GROUP_COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown"]
 MAX_MEMBER_ENTRIES = 8  # more members: the first and last few, with "..." between
+
+
+class InputError(Exception):
+    """A problem with one of the script's inputs or its output, already worded for the user."""
 
 
 def read_front(path):
@@ -46,13 +65,28 @@ def read_front(path):
 def read_trajectories(path, members):
     paths = {}
     with open(path, newline="") as f:
-        for row in csv.DictReader(f):
-            member = int(row["member"])
-            if members is not None and member not in members:
-                continue
-            key = (member, int(row["rover"]))
-            paths.setdefault(key, []).append((int(row["step"]), float(row["x"]), float(row["y"])))
+        reader = csv.DictReader(f)
+        for row in reader:
+            try:
+                member = int(row["member"])
+                if members is not None and member not in members:
+                    continue
+                key = (member, int(row["rover"]))
+                point = (int(row["step"]), float(row["x"]), float(row["y"]))
+            except (KeyError, TypeError, ValueError) as error:
+                raise InputError("%s:%d: %s; expected a row of member,step,rover,x,y numbers"
+                                 % (path, reader.line_num, describe(error)))
+            paths.setdefault(key, []).append(point)
     return {key: sorted(points) for key, points in paths.items()}
+
+
+def describe(error):
+    """A parse error in words: a missing column is named as one."""
+    if isinstance(error, KeyError):
+        return "no column %s" % error
+    if isinstance(error, TypeError):
+        return "too few fields"
+    return str(error)
 
 
 def legend_handles(geometry, members, colour_of, front, names):
@@ -137,8 +171,17 @@ def render(geometry, trajectories, out, title=None, front=None, names=None):
               loc="upper left", bbox_to_anchor=(1.02, 1), fontsize=8, frameon=False,
               borderaxespad=0, handlelength=2.2)
     fig.tight_layout()
-    fig.savefig(out, dpi=120, bbox_inches="tight")
+    # Drawn in memory and written here: matplotlib would not report a failed final flush (a
+    # full disk).
+    picture = io.BytesIO()
+    fig.savefig(picture, format=os.path.splitext(out)[1][1:].lower() or "png", dpi=120,
+                bbox_inches="tight")
     plt.close(fig)
+    try:
+        with open(out, "wb") as f:
+            f.write(picture.getvalue())
+    except OSError as error:
+        raise InputError("%s: cannot write the picture: %s" % (out, error.strerror or error))
 
 
 def main(argv):
@@ -150,7 +193,10 @@ def main(argv):
     parser.add_argument("--out", required=True)
     args = parser.parse_args(argv)
     with open(args.geometry) as f:
-        geometry = json.load(f)
+        try:
+            geometry = json.load(f)
+        except ValueError as error:
+            raise InputError("%s: not a geometry JSON file: %s" % (args.geometry, error))
     members = None if not args.members else {int(m) for m in args.members.split(",")}
     trajectories = read_trajectories(args.trajectories, members) if args.trajectories else {}
     front, names = {}, []
@@ -160,5 +206,17 @@ def main(argv):
     return 0
 
 
+def run(argv):
+    """main(argv), with every failure turned into one line on stderr and exit status 1."""
+    try:
+        return main(argv)
+    except InputError as error:
+        return fail(error)
+    except OSError as error:
+        return fail("%s: %s" % (error.filename, error.strerror) if error.filename else error)
+    except Exception as error:  # a bug or an input nobody foresaw: still one line
+        return fail("%s: %s" % (type(error).__name__, error))
+
+
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(run(sys.argv[1:]))

@@ -1,6 +1,7 @@
 // moshape render: a picture of a rover scenario (walls, POIs with their radius, starts) and,
 // optionally, the paths of a run's front members, drawn by scripts/render-rover.py (matplotlib).
 
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -45,21 +46,64 @@ std::string python() {
   return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
 }
 
-int run_process(std::vector<std::string> args) {
+// How a child process ended and everything it wrote on stderr.
+struct ProcessResult {
+  bool exited = false;  // false: killed by `code`, a signal
+  int code = 0;         // the exit status or the signal
+  std::string errors;
+};
+
+// Runs `args` with its stderr captured (stdout stays the caller's).
+ProcessResult run_process(std::vector<std::string> args) {
   std::vector<char*> argv;
   for (std::string& arg : args)
     argv.push_back(arg.data());
   argv.push_back(nullptr);
+  int pipe_ends[2];
+  if (::pipe2(pipe_ends, O_CLOEXEC) != 0)
+    throw Error("cannot start " + args[0] + ": pipe: " + std::strerror(errno));
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, pipe_ends[1], STDERR_FILENO);
   pid_t pid = 0;
-  if (const int error = posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ);
-      error != 0) {
+  const int error = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(pipe_ends[1]);
+  if (error != 0) {
+    ::close(pipe_ends[0]);
     throw Error("cannot start " + args[0] + ": " + std::strerror(error));
   }
+  ProcessResult result;
+  char buffer[4096];
+  for (;;) {
+    const ssize_t n = ::read(pipe_ends[0], buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    result.errors.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(pipe_ends[0]);
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) throw Error("cannot wait for " + args[0] + ": " + std::strerror(errno));
   }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+  result.exited = WIFEXITED(status);
+  result.code = result.exited ? WEXITSTATUS(status) : WTERMSIG(status);
+  return result;
+}
+
+// A failed script's error as one line: its last non-empty line on stderr (the script words its
+// failures so, and a traceback or argparse ends with the line that matters), named after it.
+std::string script_failure(const std::string& script, const ProcessResult& result) {
+  std::string last;
+  std::istringstream lines(result.errors);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+  }
+  if (last.empty()) {
+    last = result.exited ? "failed with exit status " + std::to_string(result.code)
+                         : "killed by signal " + std::to_string(result.code);
+  }
+  return last.rfind(script + ": ", 0) == 0 ? last : script + ": " + last;
 }
 
 // A file of `text` made by mkstemps in the temporary directory (a fresh name no other user can
@@ -223,9 +267,10 @@ int run_render(const std::vector<std::string>& args, Streams streams) {
   if (values.count("title"))
     command.insert(command.end(), {"--title", values["title"].as<std::string>()});
   command.insert(command.end(), {"--out", out});
-  const int status = run_process(command);
-  if (status != 0)
-    throw Error("render-rover.py failed (exit status " + std::to_string(status) + ")");
+  const ProcessResult drawn = run_process(command);
+  if (!drawn.exited || drawn.code != 0)
+    throw Error(script_failure(fs::path(command[1]).filename().string(), drawn));
+  streams.err << drawn.errors;  // warnings of a script that succeeded
   streams.out << "wrote " << values["out"].as<std::string>() << '\n';
   return 0;
 }

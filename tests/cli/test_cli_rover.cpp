@@ -33,6 +33,31 @@ std::size_t line_count(const std::string& text) {
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 
+// Sets an environment variable for its lifetime, then puts the old value (or its absence) back.
+class ScopedEnvironment {
+ public:
+  ScopedEnvironment(const char* name, const std::string& value) : name_(name) {
+    const char* old = std::getenv(name);
+    had_ = old != nullptr;
+    if (had_) old_ = old;
+    setenv(name, value.c_str(), 1);
+  }
+  ~ScopedEnvironment() {
+    if (had_) {
+      setenv(name_, old_.c_str(), 1);
+    } else {
+      unsetenv(name_);
+    }
+  }
+  ScopedEnvironment(const ScopedEnvironment&) = delete;
+  ScopedEnvironment& operator=(const ScopedEnvironment&) = delete;
+
+ private:
+  const char* name_;
+  bool had_ = false;
+  std::string old_;
+};
+
 class CliRover : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -171,16 +196,13 @@ TEST_F(CliRover, RenderWritesAFreshTemporaryFileAndRemovesIt) {
   std::ofstream(victim) << "keep";
   const fs::path planted = tmp / ("moshape-geometry-" + std::to_string(getpid()) + ".json");
   fs::create_symlink(victim, planted);
-  const char* old_tmpdir = std::getenv("TMPDIR");
-  const std::string saved = old_tmpdir ? old_tmpdir : "";
-  setenv("TMPDIR", tmp.c_str(), 1);
-  const auto drawn = run({"render", "--scenario", exp1, "--out", (dir_ / "map.png").string()});
-  const auto failed =
-      run({"render", "--scenario", exp1, "--out", (dir_ / "no-such-dir" / "map.png").string()});
-  if (old_tmpdir) {
-    setenv("TMPDIR", saved.c_str(), 1);
-  } else {
-    unsetenv("TMPDIR");
+  testing::CliResult drawn;
+  testing::CliResult failed;
+  {
+    const ScopedEnvironment temporary_directory("TMPDIR", tmp.string());
+    drawn = run({"render", "--scenario", exp1, "--out", (dir_ / "map.png").string()});
+    failed =
+        run({"render", "--scenario", exp1, "--out", (dir_ / "no-such-dir" / "map.png").string()});
   }
   EXPECT_EQ(drawn.status, 0) << drawn.err;
   EXPECT_EQ(failed.status, 1);
@@ -220,6 +242,45 @@ TEST(CliRefineBudget, AfterRunRefinementStaysInsideTheEvaluationBudget) {
                   .err,
               ::testing::HasSubstr("leaves nothing for the run after the refinement's reserve"));
   std::filesystem::remove_all(dir);
+}
+
+// The script's own failures (what C++ cannot check beforehand) come out as one line naming the
+// script, never a traceback, with exit status 1: a full disk, a run directory whose
+// trajectories.csv was damaged, a Python without matplotlib.
+TEST_F(CliRover, RenderScriptFailuresComeOutAsOneLine) {
+  if (fs::exists("/dev/full")) {
+    const auto full = run({"render", "--scenario", exp1, "--out", "/dev/full"});
+    EXPECT_EQ(full.status, 1);
+    EXPECT_EQ(full.err,
+              "moshape render: render-rover.py: /dev/full: cannot write the picture: No space "
+              "left on device\n");
+  }
+  const fs::path a = dir_ / "a";
+  ASSERT_EQ(run({"run", "--scenario", exp1, "--population", "8", "--generations", "2", "--out",
+                 a.string()})
+                .status,
+            0);
+  std::ofstream(a / "trajectories.csv") << "member,step,rover,x,y\n0,0,0,1.5,2\n0,1,0,1.5,abc\n";
+  const auto damaged = run(
+      {"render", "--scenario", exp1, "--run", a.string(), "--out", (dir_ / "map.png").string()});
+  EXPECT_EQ(damaged.status, 1);
+  EXPECT_EQ(damaged.err, "moshape render: render-rover.py: " + (a / "trajectories.csv").string() +
+                             ":3: could not convert string to float: 'abc'; expected a row of "
+                             "member,step,rover,x,y numbers\n");
+  // A matplotlib that cannot be imported, first on Python's path.
+  fs::create_directories(dir_ / "python/matplotlib");
+  std::ofstream(dir_ / "python/matplotlib/__init__.py")
+      << "raise ModuleNotFoundError(\"No module named 'matplotlib'\")\n";
+  testing::CliResult missing;
+  {
+    const ScopedEnvironment python_path("PYTHONPATH", (dir_ / "python").string());
+    missing = run({"render", "--scenario", exp1, "--out", (dir_ / "map.png").string()});
+  }
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_EQ(missing.err,
+            "moshape render: render-rover.py: needs matplotlib (Debian: python3-matplotlib): No "
+            "module named 'matplotlib'\n");
+  EXPECT_FALSE(fs::exists(dir_ / "map.png"));
 }
 
 }  // namespace
