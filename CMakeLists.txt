@@ -8,7 +8,7 @@ set(MOSHAPE_WITH_MPI AUTO CACHE STRING "MPI support for studies: ON, OFF, or AUT
 option(MOSHAPE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(MOSHAPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MOSHAPE_BUILD_FUZZERS
-  "Build the libFuzzer targets of tests/fuzz (clang; everything with ASan + UBSan)" OFF)
+  "Build the libFuzzer targets of tests/fuzz (clang; implies MOSHAPE_SANITIZE)" OFF)
 # Shared libraries, so a run-time shaping plug-in links the very moshape (and Eigen code) the
 # host runs instead of carrying its own copy.
 option(MOSHAPE_SHARED_LIBS "Build the moshape libraries as shared libraries" ON)
@@ -35,19 +35,20 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 
-if(MOSHAPE_SANITIZE)
+# One sanitizer tree can serve both the unit tests and the fuzz targets: with
+# MOSHAPE_BUILD_FUZZERS everything is also compiled with libFuzzer's coverage instrumentation
+# (fuzzer-no-link), the fuzz targets link libFuzzer's main (tests/fuzz), and the unit tests
+# (MOSHAPE_BUILD_TESTS) link without it, the ASan runtime defining the coverage callbacks.
+if(MOSHAPE_SANITIZE OR MOSHAPE_BUILD_FUZZERS)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
-
 if(MOSHAPE_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "MOSHAPE_BUILD_FUZZERS needs clang (libFuzzer): configure with "
       "CC=clang CXX=clang++, as scripts/run-fuzz.sh does")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-    -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 add_subdirectory(core)
