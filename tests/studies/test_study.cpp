@@ -6,12 +6,22 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <charconv>
 #include <chrono>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <iterator>
 #include <map>
+#include <random>
+#include <set>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include <moshape/core/errors.hpp>
 #include <moshape/core/text.hpp>
@@ -200,51 +210,129 @@ TEST_F(StudyRunner, DryRunListsTrialsAndWritesNothing) {
   EXPECT_THAT(after.str(), HasSubstr("9 done, 0 to run; estimated time 0s with 2 jobs"));
 }
 
-// A study killed with SIGKILL at any moment loses at most its running trials; resumed, it ends
-// identical to one that was never interrupted.
-TEST_F(StudyRunner, AKilledStudyResumesToTheSameResult) {
-  const std::string path = spec("kill.yaml",
-                                "problems:\n"
-                                "  - scenario: " MOSHAPE_ROVER_SCENARIOS
-                                "/exp1-wall.yaml\n"
-                                "    reference_point: [-1, -1]\n"
-                                "shaping: [none, 'entropy-bonus:beta=0.05,k=5']\n"
-                                "budget: {generations: 150}\n"
-                                "seeds: 1..4\n");
-  const fs::path dir = root_ / "killed";
-  for (int round = 0; round < 3; ++round) {
-    const pid_t child = fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
-      std::ostringstream quiet;
-      try {
-        run_study(path, dir.string(), StudyOptions{.jobs = 1}, quiet);
-      } catch (...) {
-        _exit(2);
-      }
-      _exit(0);
+// The study of the kill test: 24 short rover trials, each writing six files.
+const std::string kill_spec =
+    "problems:\n"
+    "  - scenario: " MOSHAPE_ROVER_SCENARIOS
+    "/exp1-wall.yaml\n"
+    "    reference_point: [-1, -1]\n"
+    "shaping: [none, 'entropy-bonus:beta=0.05,k=5']\n"
+    "budget: {generations: 20}\n"
+    "seeds: 1..12\n";
+
+// A whole number from the environment variable `name`, or `fallback` when it is not set.
+std::uint64_t environment_number(const char* name, std::uint64_t fallback) {
+  const char* text = std::getenv(name);
+  if (text == nullptr || *text == '\0') return fallback;
+  const char* end = text + std::strlen(text);
+  std::uint64_t value = 0;
+  const auto [stop, error] = std::from_chars(text, end, value);
+  if (error != std::errc() || stop != end) {
+    throw std::invalid_argument(std::string(name) + " = '" + text +
+                                "' is invalid; expected a whole number");
+  }
+  return value;
+}
+
+// run_study in a child process, which the test may kill at any moment.
+pid_t start_study(const std::string& spec_path, const fs::path& dir) {
+  const pid_t child = fork();
+  if (child == 0) {
+    std::ostringstream quiet;
+    try {
+      run_study(spec_path, dir.string(), StudyOptions{.jobs = 1}, quiet);
+    } catch (...) {
+      _exit(2);
     }
-    // Kill once a few more trials are in place (or right away in the last rounds).
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    auto finished = [&] {
-      std::size_t count = 0;
-      if (fs::exists(dir / "trials")) {
-        for (const auto& entry : fs::recursive_directory_iterator(dir / "trials"))
-          count += entry.path().filename() == "run.yaml";
+    _exit(0);
+  }
+  return child;
+}
+
+// What the study was doing when it was killed, read from what it left behind that the kill
+// before had not: a trial's staging directory holding only its generation log (the trial was
+// computing), one holding more files (they were being written), a temporary of a file being
+// replaced (summary.csv, study.yaml, a scenario copy), or nothing new (starting, between trials).
+struct KillMoments {
+  std::size_t computing = 0;
+  std::size_t writing = 0;
+  std::size_t replacing = 0;
+  std::size_t nothing_in_flight = 0;
+  std::set<fs::path> seen;
+
+  void add(const fs::path& dir) {
+    bool computed = false;
+    bool wrote = false;
+    bool replaced = false;
+    if (fs::exists(dir)) {
+      for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+        const std::string name = entry.path().filename().string();
+        const bool staging = entry.is_directory() && name.find(".partial-") != std::string::npos;
+        const bool temporary = name.find(".tmp-") != std::string::npos;
+        if ((!staging && !temporary) || !seen.insert(entry.path()).second) continue;
+        if (temporary) {
+          replaced = true;
+        } else if (std::distance(fs::directory_iterator(entry.path()), {}) > 1) {
+          wrote = true;
+        } else {
+          computed = true;
+        }
       }
-      return count;
-    };
-    const std::size_t target = 2 * static_cast<std::size_t>(round + 1);
-    while (finished() < target && std::chrono::steady_clock::now() < deadline)
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ++(wrote ? writing : replaced ? replacing : computed ? computing : nothing_in_flight);
+  }
+};
+
+// A study killed with SIGKILL at random moments, again and again, loses at most its running
+// trials; resumed, it ends byte-identical to one that was never interrupted (the seconds
+// columns aside). The moments come from an engine with a fixed seed, spread over the first 80%
+// of the clean run's measured time: each kill loses the running trial's work, so every kill
+// lands on a running study. The default suite kills 4 times; MOSHAPE_KILL_COUNT=20 runs the
+// issue's 20 in a row, MOSHAPE_KILL_SEED=S draws other moments.
+TEST_F(StudyRunner, AKilledStudyResumesToTheSameResult) {
+  const std::uint64_t kills = environment_number("MOSHAPE_KILL_COUNT", 4);
+  const std::uint64_t seed = environment_number("MOSHAPE_KILL_SEED", 14);
+  const std::string path = spec("kill.yaml", kill_spec);
+  const auto started = std::chrono::steady_clock::now();
+  const pid_t clean = start_study(path, root_ / "clean");
+  ASSERT_GE(clean, 0);
+  int status = 0;
+  waitpid(clean, &status, 0);
+  const auto clean_time = std::chrono::steady_clock::now() - started;
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+
+  std::mt19937_64 engine(seed);
+  std::uniform_real_distribution<double> share(0.0, 0.8);
+  std::vector<double> moments(kills);
+  for (double& moment : moments)
+    moment = share(engine);
+  std::sort(moments.begin(), moments.end());
+  const fs::path dir = root_ / "killed";
+  KillMoments observed;
+  double previous = 0.0;
+  for (std::uint64_t round = 0; round < kills; ++round) {
+    const auto delay = std::chrono::duration_cast<std::chrono::microseconds>(
+        clean_time * (moments[round] - previous));
+    previous = moments[round];
+    const pid_t child = start_study(path, dir);
+    ASSERT_GE(child, 0);
+    std::this_thread::sleep_for(delay);
     kill(child, SIGKILL);
-    int status = 0;
     waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+        << "kill " << round + 1 << " of " << kills << " came after the study had ended: the "
+        << "machine ran it faster than the clean run";
+    observed.add(dir);
   }
   const StudyOutcome resumed = run(path, "killed");
   EXPECT_EQ(resumed.failed, 0u);
-  run(path, "clean");
   EXPECT_EQ(contents(root_ / "killed"), contents(root_ / "clean"));
+  std::cout << "killed " << kills << " times (seed " << seed << ", clean run "
+            << std::chrono::duration_cast<std::chrono::milliseconds>(clean_time).count()
+            << " ms): " << observed.computing << " while a trial computed, " << observed.writing
+            << " while a trial wrote its files, " << observed.replacing
+            << " while a file was replaced, " << observed.nothing_in_flight
+            << " with nothing in flight; the resumed study matched the clean one\n";
 }
 
 TEST_F(StudyRunner, ItsResolvedStudyYamlRerunsTheStudyIntoItsOwnDirectory) {
