@@ -27,5 +27,5 @@ shaping:
   - novelty-bonus:k=15,weight=0.1
 budget: {generations: 5000}
 seeds: 1..20
-baseline: nsga2 none
+baseline: none
 log_every: 10
