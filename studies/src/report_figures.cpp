@@ -393,8 +393,8 @@ DrawnFigures draw_report_figures(const std::vector<ReportProblem>& problems, con
     }
     if (problem.scenario.empty() || options.render_script.empty()) continue;
     const fs::path geometry = folder / (problem.slug + "-geometry.json");
-    replace_whole_file(
-        geometry, rover::scenario_geometry_json(rover::load_rover_scenario(problem.scenario)));
+    replace_whole_file(geometry,
+                       rover::scenario_geometry_json(rover::load_rover_scenario(problem.scenario)));
     std::set<std::string> used;
     for (const ReportVariant& variant : problem.variants) {
       const ReportTrial* trial = variant.median_trial();
