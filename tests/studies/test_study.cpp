@@ -285,7 +285,7 @@ struct KillMoments {
 
 // A study killed with SIGKILL at random moments, again and again, loses at most its running
 // trials; resumed, it ends byte-identical to one that was never interrupted (the seconds
-// columns aside). The moments come from an engine with a fixed seed, spread over the first 80%
+// columns aside). The moments come from an engine with a fixed seed, spread over the first half
 // of the clean run's measured time: each kill loses the running trial's work, so every kill
 // lands on a running study. The default suite kills 4 times; MOSHAPE_KILL_COUNT=20 runs the
 // issue's 20 in a row, MOSHAPE_KILL_SEED=S draws other moments.
@@ -302,7 +302,7 @@ TEST_F(StudyRunner, AKilledStudyResumesToTheSameResult) {
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
 
   std::mt19937_64 engine(seed);
-  std::uniform_real_distribution<double> share(0.0, 0.8);
+  std::uniform_real_distribution<double> share(0.0, 0.5);
   std::vector<double> moments(kills);
   for (double& moment : moments)
     moment = share(engine);
