@@ -1,12 +1,13 @@
-// Exclusive 3-D contribution of one point p against a set S in O(|S|) (after the set's two
-// sorted orders are available), the kernel of the 4-D algorithm and of 3-D contributions.
+// Exclusive 3-D contribution of one point p against a set S in O(|S|), the kernel of the 4-D
+// algorithm (S is kept sorted by z).
 //
 // The sweep runs along z inside p's box [p, ref]. At each height, the part of the box's x-y
 // section not covered by S is [p.x, xlim) x [p.y, ylim) minus the boxes of a 2-D staircase of
 // points lying strictly inside the section: points of S to the left of p only lower ylim, points
-// below p only lower xlim. The base section (z = p.z) comes from one scan of S in x order; each
-// point of S above p.z then updates the section in O(1) amortised, except points p dominates,
-// which are inserted into the staircase (they are rare: each one leaves S right after).
+// below p only lower xlim. The base section (z = p.z) comes from one branch-free scan of the
+// points at or below p.z, which also collects the few inside p's x-y quadrant for the staircase;
+// each point of S above p.z then updates the section in O(1) amortised, except points p
+// dominates, which are inserted into the staircase (they are rare: each one leaves S right after).
 
 #include <emmintrin.h>
 
@@ -18,44 +19,16 @@
 
 namespace moshape::hv_detail {
 
-void OrderedSet3d::Column::clear() {
+void OrderedSet3d::clear() {
   x.clear();
   y.clear();
   z.clear();
-  id.clear();
-}
-
-void OrderedSet3d::Column::reserve(std::size_t n) {
-  x.reserve(n);
-  y.reserve(n);
-  z.reserve(n);
-  id.reserve(n);
-}
-
-void OrderedSet3d::Column::push_back(double px, double py, double pz, std::uint32_t pid) {
-  x.push_back(px);
-  y.push_back(py);
-  z.push_back(pz);
-  id.push_back(pid);
-}
-
-void OrderedSet3d::Column::insert(std::size_t at, double px, double py, double pz,
-                                  std::uint32_t pid) {
-  const auto offset = static_cast<std::ptrdiff_t>(at);
-  x.insert(x.begin() + offset, px);
-  y.insert(y.begin() + offset, py);
-  z.insert(z.begin() + offset, pz);
-  id.insert(id.begin() + offset, pid);
-}
-
-void OrderedSet3d::clear() {
-  by_x.clear();
-  by_z.clear();
 }
 
 void OrderedSet3d::reserve(std::size_t n) {
-  by_x.reserve(n);
-  by_z.reserve(n);
+  x.reserve(n);
+  y.reserve(n);
+  z.reserve(n);
 }
 
 // The staircase operations shared with contributions_3d (see hypervolume_detail.hpp).
@@ -170,14 +143,13 @@ class Section {
 
 namespace {
 
-// Appends the z-order indices from `from` on of the points weakly dominated by (px, py, *)
-// (all of them lie above p in z).
+// Appends the indices from `from` on of the points weakly dominated by (px, py, *) (all of them
+// lie above p in z).
 void list_dominated(const OrderedSet3d& set, std::size_t from, double px, double py,
                     std::vector<std::uint32_t>& out) {
-  const auto& bz = set.by_z;
-  const std::size_t n = bz.size();
-  const double* xs = bz.x.data();
-  const double* ys = bz.y.data();
+  const std::size_t n = set.size();
+  const double* xs = set.x.data();
+  const double* ys = set.y.data();
   const __m128d vpx = _mm_set1_pd(px);
   const __m128d vpy = _mm_set1_pd(py);
   std::size_t j = from;
@@ -196,17 +168,63 @@ void list_dominated(const OrderedSet3d& set, std::size_t from, double px, double
 
 namespace {
 
-// Branch-free binary searches: the number of values < key (lower) or <= key (upper).
-inline std::size_t count_below(const double* values, std::size_t n, double key) {
-  const double* base = values;
-  while (n > 1) {
-    const std::size_t half = n / 2;
-    base = base[half - 1] < key ? base + half : base;
-    n -= half;
-  }
-  return static_cast<std::size_t>(base - values) + (n == 1 && *base < key ? 1 : 0);
+// What the points at or below p.z (the first `count` of the set) make of p's base section: the
+// lowest x of those below p (y <= py) and the lowest y of those left of it (x <= px), both capped
+// by the reference, and which lie strictly inside p's x-y quadrant (written to `candidates`,
+// which has room for `count`). p is weakly dominated when a point is both left of and below it.
+struct BaseScan {
+  double xlim, ylim;
+  bool dominated;
+  std::size_t candidates;
+};
+
+inline double lowest_of(__m128d pair) {
+  return _mm_cvtsd_f64(_mm_min_sd(pair, _mm_unpackhi_pd(pair, pair)));
 }
 
+BaseScan scan_base(const double* xs, const double* ys, std::size_t count, double px, double py,
+                   double rx, double ry, Step* candidates) {
+  const __m128d vpx = _mm_set1_pd(px);
+  const __m128d vpy = _mm_set1_pd(py);
+  const __m128d inf = _mm_set1_pd(std::numeric_limits<double>::infinity());
+  __m128d lowest_x = _mm_set1_pd(rx);
+  __m128d lowest_y = _mm_set1_pd(ry);
+  __m128d dominated = _mm_setzero_pd();
+  std::size_t found = 0;
+  std::size_t i = 0;
+  // Branch-free, two entries at a time: a masked-out entry counts as +inf.
+  for (; i + 2 <= count; i += 2) {
+    const __m128d x2 = _mm_loadu_pd(xs + i);
+    const __m128d y2 = _mm_loadu_pd(ys + i);
+    const __m128d left = _mm_cmple_pd(x2, vpx);
+    const __m128d below = _mm_cmple_pd(y2, vpy);
+    dominated = _mm_or_pd(dominated, _mm_and_pd(left, below));
+    lowest_x = _mm_min_pd(lowest_x, _mm_or_pd(_mm_and_pd(below, x2), _mm_andnot_pd(below, inf)));
+    lowest_y = _mm_min_pd(lowest_y, _mm_or_pd(_mm_and_pd(left, y2), _mm_andnot_pd(left, inf)));
+    // Both entries are written; only those inside the quadrant advance the count.
+    const int outside = _mm_movemask_pd(_mm_or_pd(left, below));
+    _mm_storeu_pd(&candidates[found].x, _mm_unpacklo_pd(x2, y2));
+    found += static_cast<std::size_t>(~outside & 1);
+    _mm_storeu_pd(&candidates[found].x, _mm_unpackhi_pd(x2, y2));
+    found += static_cast<std::size_t>((~outside >> 1) & 1);
+  }
+  BaseScan scan{lowest_of(lowest_x), lowest_of(lowest_y), _mm_movemask_pd(dominated) != 0, found};
+  if (i < count) {
+    const double x = xs[i];
+    const double y = ys[i];
+    if (x <= px && y <= py) scan.dominated = true;
+    if (x <= px) {
+      scan.ylim = std::min(scan.ylim, y);
+    } else if (y <= py) {
+      scan.xlim = std::min(scan.xlim, x);
+    } else {
+      candidates[scan.candidates++] = {x, y};
+    }
+  }
+  return scan;
+}
+
+// Branch-free binary search: the number of values <= key.
 inline std::size_t count_at_most(const double* values, std::size_t n, double key) {
   const double* base = values;
   while (n > 1) {
@@ -217,167 +235,116 @@ inline std::size_t count_at_most(const double* values, std::size_t n, double key
   return static_cast<std::size_t>(base - values) + (n == 1 && *base <= key ? 1 : 0);
 }
 
-// Base section, first part: the lowest y of the points at or below p.z left of p (x <= px), the
-// first `left` entries in x order. Returns it (capped by ylim); p is weakly dominated when it is
-// <= py.
-template <bool kSkip>
-double lowest_left_y(const double* ys, const double* zs, const std::uint32_t* ids, std::size_t left,
-                     double pz, std::uint32_t skip, double ylim) {
-  if constexpr (kSkip) {
-    for (std::size_t i = 0; i < left; ++i) {
-      if (zs[i] > pz || ids[i] == skip) continue;
-      ylim = std::min(ylim, ys[i]);
-    }
-    return ylim;
-  } else {
-    static_cast<void>(ids);
-    static_cast<void>(skip);
-    // Branch-free, two entries at a time: entries above p.z count as +inf.
-    const __m128d vz = _mm_set1_pd(pz);
-    const __m128d inf = _mm_set1_pd(std::numeric_limits<double>::infinity());
-    __m128d low0 = _mm_set1_pd(ylim);
-    __m128d low1 = low0;
-    std::size_t i = 0;
-    for (; i + 4 <= left; i += 4) {
-      const __m128d m0 = _mm_cmple_pd(_mm_loadu_pd(zs + i), vz);
-      const __m128d m1 = _mm_cmple_pd(_mm_loadu_pd(zs + i + 2), vz);
-      const __m128d y0 = _mm_or_pd(_mm_and_pd(m0, _mm_loadu_pd(ys + i)), _mm_andnot_pd(m0, inf));
-      const __m128d y1 =
-          _mm_or_pd(_mm_and_pd(m1, _mm_loadu_pd(ys + i + 2)), _mm_andnot_pd(m1, inf));
-      low0 = _mm_min_pd(low0, y0);
-      low1 = _mm_min_pd(low1, y1);
-    }
-    low0 = _mm_min_pd(low0, low1);
-    low0 = _mm_min_sd(low0, _mm_unpackhi_pd(low0, low0));
-    double result = _mm_cvtsd_f64(low0);
-    for (; i < left; ++i) {
-      if (zs[i] <= pz) result = std::min(result, ys[i]);
-    }
-    return result;
+// Sorts steps by x, then y: insertion sort for the few a base section usually has.
+void sort_by_x(Step* steps, std::size_t n) {
+  const auto less = [](const Step& a, const Step& b) {
+    return a.x < b.x || (a.x == b.x && a.y < b.y);
+  };
+  if (n > 16) {
+    std::sort(steps, steps + n, less);
+    return;
+  }
+  for (std::size_t i = 1; i < n; ++i) {
+    const Step s = steps[i];
+    std::size_t j = i;
+    for (; j > 0 && less(s, steps[j - 1]); --j)
+      steps[j] = steps[j - 1];
+    steps[j] = s;
   }
 }
 
-template <bool kSkip>
-Contribution3d contribution_3d_impl(const double* p, const OrderedSet3d& set, std::uint32_t skip,
-                                    const double* reference, ContributionWorkspace& work,
-                                    std::vector<std::uint32_t>* dominated_by_p) {
+}  // namespace
+
+Contribution3d contribution_3d(const double* p, const OrderedSet3d& set, const double* reference,
+                               ContributionWorkspace& work,
+                               std::vector<std::uint32_t>& dominated_by_p) {
   const double px = p[0];
   const double py = p[1];
   const double pz = p[2];
-  const auto& bx = set.by_x;
-  const std::size_t n = bx.size();
-  const double* xs = bx.x.data();
-  const double* ys = bx.y.data();
-  const double* zs = bx.z.data();
-  const std::uint32_t* ids = bx.id.data();
+  const std::size_t n = set.size();
+  const double* xs = set.x.data();
+  const double* ys = set.y.data();
+  const double* zs = set.z.data();
 
-  // Base section: points at or below p.z, scanned in x order.
-  std::size_t i = count_at_most(xs, n, px);
-  const double ylim = lowest_left_y<kSkip>(ys, zs, ids, i, pz, skip, reference[1]);
-  if (ylim <= py) return {0.0, true};
-  work.x_rank = i;
-  work.steps.clear();
-  double xlim = reference[0];
-  double lowest_y = ylim;
-  std::vector<Step>& steps = work.steps;
-  // The staircase: entries at or below p.z that lower the running lowest y, until one at or
-  // below p.y closes the section. Only those matter; pairs without one are skipped.
-  const __m128d vz = _mm_set1_pd(pz);
-  __m128d vlow = _mm_set1_pd(lowest_y);
-  bool closed = false;
-  while (!closed) {
-    if constexpr (!kSkip) {
-      while (i + 2 <= n) {
-        const __m128d hit = _mm_and_pd(_mm_cmple_pd(_mm_loadu_pd(zs + i), vz),
-                                       _mm_cmplt_pd(_mm_loadu_pd(ys + i), vlow));
-        if (_mm_movemask_pd(hit) != 0) break;
-        i += 2;
-      }
-    }
-    const std::size_t stop = kSkip ? n : std::min(n, i + 2);
-    if (i >= stop) break;
-    for (; i < stop; ++i) {
-      if (zs[i] > pz || (kSkip && ids[i] == skip)) continue;
-      const double y = ys[i];
-      if (y <= py) {
-        xlim = xs[i];
-        closed = true;
-        break;
-      }
-      if (y < lowest_y) {
-        steps.push_back({xs[i], y});
-        lowest_y = y;
-      }
-    }
-    vlow = _mm_set1_pd(lowest_y);
+  // The base section: the points at or below p.z, [0, above); those level with p from `level`.
+  const std::size_t above = count_at_most(zs, n, pz);
+  std::size_t level = above;
+  while (level > 0 && zs[level - 1] == pz)
+    --level;
+  if (work.candidates.size() < above) work.candidates.resize(n);
+  const BaseScan base =
+      scan_base(xs, ys, above, px, py, reference[0], reference[1], work.candidates.data());
+  if (base.dominated) return {0.0, true};
+  dominated_by_p.clear();
+  for (std::size_t j = level; j < above; ++j) {
+    if (xs[j] >= px && ys[j] >= py) dominated_by_p.push_back(static_cast<std::uint32_t>(j));
   }
-  Section section(px, py, xlim, ylim, steps);
+  work.z_rank = above;
+  // Its staircase: the candidates inside the section's bounds (kept without branches: about one
+  // in ten is), by x, each lowering the lowest y.
+  Step* const first = work.candidates.data();
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < base.candidates; ++k) {
+    const Step s = first[k];
+    first[kept] = s;
+    kept += static_cast<std::size_t>((s.x < base.xlim) & (s.y < base.ylim));
+  }
+  sort_by_x(first, kept);
+  std::vector<Step>& steps = work.steps;
+  steps.clear();
+  double lowest_y = base.ylim;
+  for (std::size_t k = 0; k < kept; ++k) {
+    if (first[k].y < lowest_y) {
+      steps.push_back(first[k]);
+      lowest_y = first[k].y;
+    }
+  }
+  Section section(px, py, base.xlim, base.ylim, steps);
   section.compute_area();
 
   // Sweep upwards through the points above p.z. Only points inside the uncovered section's
   // bounds (x < xlim and y < ylim) change it, and only points with x >= px and y >= py may be
   // dominated by p: pairs with neither are skipped (the area is constant over them).
-  const auto& bz = set.by_z;
-  const double* zz = bz.z.data();
-  const double* zx = bz.x.data();
-  const double* zy = bz.y.data();
-  const std::uint32_t* zid = bz.id.data();
-  const bool listing = dominated_by_p != nullptr;
-  std::size_t j = count_below(zz, n, pz);
-  if (listing) {
-    dominated_by_p->clear();
-    for (; j < n && zz[j] == pz; ++j) {
-      if (zx[j] >= px && zy[j] >= py && zid[j] != skip) {
-        dominated_by_p->push_back(static_cast<std::uint32_t>(j));
-      }
-    }
-  } else {
-    j += count_at_most(zz + j, n - j, pz);
-  }
-  work.z_rank = j;
   const __m128d vpx = _mm_set1_pd(px);
   const __m128d vpy = _mm_set1_pd(py);
-  // Without a list to fill, the second test never passes.
-  const __m128d list_mask = listing ? _mm_castsi128_pd(_mm_set1_epi32(-1)) : _mm_setzero_pd();
   __m128d vxlim = _mm_set1_pd(section.xlim());
   __m128d vylim = _mm_set1_pd(section.ylim());
   double volume = 0.0;
   double z_previous = pz;
+  std::size_t j = above;
   while (true) {
     while (j + 2 <= n) {
-      const __m128d x2 = _mm_loadu_pd(zx + j);
-      const __m128d y2 = _mm_loadu_pd(zy + j);
+      const __m128d x2 = _mm_loadu_pd(xs + j);
+      const __m128d y2 = _mm_loadu_pd(ys + j);
       const __m128d inner = _mm_and_pd(_mm_cmplt_pd(x2, vxlim), _mm_cmplt_pd(y2, vylim));
-      const __m128d above =
-          _mm_and_pd(_mm_and_pd(_mm_cmpge_pd(x2, vpx), _mm_cmpge_pd(y2, vpy)), list_mask);
-      if (_mm_movemask_pd(_mm_or_pd(inner, above)) != 0) break;
+      const __m128d dominated = _mm_and_pd(_mm_cmpge_pd(x2, vpx), _mm_cmpge_pd(y2, vpy));
+      if (_mm_movemask_pd(_mm_or_pd(inner, dominated)) != 0) break;
       j += 2;
     }
     const std::size_t stop = std::min(n, j + 2);
     if (j >= stop) break;
     for (; j < stop; ++j) {
-      if (kSkip && zid[j] == skip) continue;
-      const double x = zx[j];
-      const double y = zy[j];
+      const double x = xs[j];
+      const double y = ys[j];
       const bool inner = x < section.xlim() && y < section.ylim();
-      if (!inner && !(listing && x >= px && y >= py)) continue;
-      const double z = zz[j];
+      if (!inner && !(x >= px && y >= py)) continue;
+      const double z = zs[j];
       volume += section.area() * (z - z_previous);
       z_previous = z;
       if (x <= px) {
         if (y <= py) {
           // The rest of p's box is covered; only the points p dominates remain to be listed
           // (this one too if it equals p in x and y).
-          if (listing) list_dominated(set, j, px, py, *dominated_by_p);
+          list_dominated(set, j, px, py, dominated_by_p);
           return {volume, false};
         }
-        if (x == px && listing) dominated_by_p->push_back(static_cast<std::uint32_t>(j));
+        if (x == px) dominated_by_p.push_back(static_cast<std::uint32_t>(j));
         if (y < section.ylim()) section.lower_ylim(y);
       } else if (y <= py) {
-        if (y == py && listing) dominated_by_p->push_back(static_cast<std::uint32_t>(j));
+        if (y == py) dominated_by_p.push_back(static_cast<std::uint32_t>(j));
         if (x < section.xlim()) section.lower_xlim(x);
       } else {
-        if (listing) dominated_by_p->push_back(static_cast<std::uint32_t>(j));
+        dominated_by_p.push_back(static_cast<std::uint32_t>(j));
         if (inner) section.insert(x, y);
       }
     }
@@ -385,15 +352,6 @@ Contribution3d contribution_3d_impl(const double* p, const OrderedSet3d& set, st
     vylim = _mm_set1_pd(section.ylim());
   }
   return {volume + section.area() * (reference[2] - z_previous), false};
-}
-
-}  // namespace
-
-Contribution3d contribution_3d(const double* p, const OrderedSet3d& set, std::uint32_t skip,
-                               const double* reference, ContributionWorkspace& work,
-                               std::vector<std::uint32_t>* dominated_by_p) {
-  return skip == kNoId ? contribution_3d_impl<false>(p, set, skip, reference, work, dominated_by_p)
-                       : contribution_3d_impl<true>(p, set, skip, reference, work, dominated_by_p);
 }
 
 }  // namespace moshape::hv_detail

@@ -53,38 +53,19 @@ void erase_and_insert(std::vector<T>& values, const std::uint32_t* removed, std:
   values.resize(out + (n - in));
 }
 
-void erase_and_insert(OrderedSet3d::Column& c, const std::vector<std::uint32_t>& removed,
-                      std::size_t at, const double* p, std::uint32_t id) {
-  if (removed.empty()) {
-    c.insert(at, p[0], p[1], p[2], id);
-    return;
+// Adds p (not weakly dominated by S) to S before old index `at`, dropping the points of S it
+// weakly dominates (ascending indices `removed`).
+void insert_into_front(const double* p, OrderedSet3d& set,
+                       const std::vector<std::uint32_t>& removed, std::size_t at) {
+  std::vector<double>* columns[] = {&set.x, &set.y, &set.z};
+  for (std::size_t k = 0; k < 3; ++k) {
+    std::vector<double>& column = *columns[k];
+    if (removed.empty()) {
+      column.insert(column.begin() + static_cast<std::ptrdiff_t>(at), p[k]);
+    } else {
+      erase_and_insert(column, removed.data(), removed.size(), at, p[k]);
+    }
   }
-  const std::size_t k = removed.size();
-  erase_and_insert(c.x, removed.data(), k, at, p[0]);
-  erase_and_insert(c.y, removed.data(), k, at, p[1]);
-  erase_and_insert(c.z, removed.data(), k, at, p[2]);
-  erase_and_insert(c.id, removed.data(), k, at, id);
-}
-
-// Adds p (not weakly dominated by S, id `id`) to S and drops the points of S it weakly
-// dominates, given by their by_z indices; p goes before old index at_x in by_x, at_z in by_z.
-void insert_into_front(const double* p, std::uint32_t id, OrderedSet3d& set,
-                       std::vector<std::uint32_t>& removed, std::vector<std::uint32_t>& removed_x,
-                       std::size_t at_x, std::size_t at_z) {
-  auto& bx = set.by_x;
-  auto& bz = set.by_z;
-  // The same points in x order: each by a binary search on its x, then its id (ids are unique).
-  removed_x.clear();
-  for (const std::uint32_t r : removed) {
-    auto j = static_cast<std::size_t>(std::lower_bound(bx.x.begin(), bx.x.end(), bz.x[r]) -
-                                      bx.x.begin());
-    while (bx.id[j] != bz.id[r])
-      ++j;
-    removed_x.push_back(static_cast<std::uint32_t>(j));
-  }
-  std::sort(removed_x.begin(), removed_x.end());
-  erase_and_insert(bx, removed_x, at_x, p, id);
-  erase_and_insert(bz, removed, at_z, p, id);
 }
 
 }  // namespace
@@ -101,12 +82,10 @@ double sweep_4d(std::size_t n, PointAt point, const double* reference, Hv4dWorks
   double volume = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const double* p = point(k);
-    const Contribution3d c =
-        contribution_3d(p, set, kNoId, reference, work.contribution, &work.removed);
+    const Contribution3d c = contribution_3d(p, set, reference, work.contribution, work.removed);
     if (!c.dominated) {
       volume_3d += c.volume;
-      insert_into_front(p, static_cast<std::uint32_t>(k), set, work.removed, work.removed_x,
-                        work.contribution.x_rank, work.contribution.z_rank);
+      insert_into_front(p, set, work.removed, work.contribution.z_rank);
     }
     const double w_next = k + 1 < n ? point(k + 1)[3] : reference[3];
     volume += volume_3d * (w_next - p[3]);

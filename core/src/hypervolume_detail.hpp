@@ -183,19 +183,11 @@ double hv_3d_presorted(PointsView points, const double* reference, Sweep3dWorksp
 // ---------------------------------------------------------------------------------------------
 // Exclusive 3-D contribution of one point against a set, in time linear in the set's size.
 
-// A set of 3-D points kept sorted by x and, separately, by z (structure of arrays).
+// A set of 3-D points kept sorted by ascending z (structure of arrays). One order is enough: the
+// base section of a contribution comes from one scan of the points below p, whatever their order.
 struct OrderedSet3d {
-  struct Column {
-    std::vector<double> x, y, z;
-    std::vector<std::uint32_t> id;
-    std::size_t size() const { return x.size(); }
-    void clear();
-    void reserve(std::size_t n);
-    void push_back(double px, double py, double pz, std::uint32_t pid);
-    void insert(std::size_t at, double px, double py, double pz, std::uint32_t pid);
-  };
-  Column by_x, by_z;
-  std::size_t size() const { return by_x.size(); }
+  std::vector<double> x, y, z;
+  std::size_t size() const { return z.size(); }
   void clear();
   void reserve(std::size_t n);
 };
@@ -206,9 +198,10 @@ struct ContributionWorkspace {
     double x, y;
   };
   std::vector<Step> steps;
-  // After a call that found p not dominated: how many points of the set have x <= p.x, and
-  // z <= p.z (where p would be inserted in by_x and by_z).
-  std::size_t x_rank = 0, z_rank = 0;
+  std::vector<Step> candidates;  // points below p inside its x-y quadrant, before filtering
+  // After a call that found p not dominated: how many points of the set have z <= p.z (where p
+  // would be inserted).
+  std::size_t z_rank = 0;
 };
 
 // A staircase of steps (from `head` on: x increasing, y decreasing) inside the region
@@ -227,19 +220,17 @@ struct Contribution3d {
   bool dominated = false;  // some point of the set weakly dominates p (volume is then 0)
 };
 
-inline constexpr std::uint32_t kNoId = ~std::uint32_t{0};
-
-// Volume dominated by p (inside the box [p, reference]) and by no point of `set` other than the
-// one whose id is `skip`. Unless p is dominated, `dominated_by_p` (if given) receives the
-// ascending by_z indices of the points of `set` that p weakly dominates.
-Contribution3d contribution_3d(const double* p, const OrderedSet3d& set, std::uint32_t skip,
-                               const double* reference, ContributionWorkspace& work,
-                               std::vector<std::uint32_t>* dominated_by_p = nullptr);
+// Volume dominated by p (inside the box [p, reference]) and by no point of `set`. Unless p is
+// dominated, `dominated_by_p` receives the ascending indices of the points of `set` that p
+// weakly dominates.
+Contribution3d contribution_3d(const double* p, const OrderedSet3d& set, const double* reference,
+                               ContributionWorkspace& work,
+                               std::vector<std::uint32_t>& dominated_by_p);
 
 struct Hv4dWorkspace {
   OrderedSet3d set;
   ContributionWorkspace contribution;
-  std::vector<std::uint32_t> removed, removed_x;  // by_z / by_x indices of dominated points
+  std::vector<std::uint32_t> removed;  // indices of the points the new point dominates
 };
 
 // 4-D volume of inside points sorted by ascending fourth coordinate.
