@@ -271,7 +271,9 @@ Contribution3d contribution_3d(const double* p, const OrderedSet3d& set, const d
   std::size_t level = above;
   while (level > 0 && zs[level - 1] == pz)
     --level;
-  if (work.candidates.size() < above) work.candidates.resize(n);
+  // Grown only as far as needed: fresh pages cost more than the scan in a first call.
+  if (work.candidates.size() < above)
+    work.candidates.resize(std::max(above, 2 * work.candidates.size()));
   const BaseScan base =
       scan_base(xs, ys, above, px, py, reference[0], reference[1], work.candidates.data());
   if (base.dominated) return {0.0, true};

@@ -49,7 +49,8 @@ void erase_and_insert(std::vector<T>& values, const std::uint32_t* removed, std:
     out += removed[t] - in;
     in = removed[t] + 1;
   }
-  std::copy(v + in, v + n, v + out);
+  // With one entry removed after the insertion point, the tail is already in place.
+  if (in != out) std::copy(v + in, v + n, v + out);
   values.resize(out + (n - in));
 }
 
