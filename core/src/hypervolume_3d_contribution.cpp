@@ -315,41 +315,48 @@ Contribution3d contribution_3d(const double* p, const OrderedSet3d& set, const d
   double z_previous = pz;
   std::size_t j = above;
   while (true) {
-    while (j + 2 <= n) {
+    // The next point from j on that is inside the bounds or dominated by p: two at a time, the
+    // event lane taken from the mask (no test of the other one).
+    int bits = 0;
+    for (; j + 2 <= n; j += 2) {
       const __m128d x2 = _mm_loadu_pd(xs + j);
       const __m128d y2 = _mm_loadu_pd(ys + j);
       const __m128d inner = _mm_and_pd(_mm_cmplt_pd(x2, vxlim), _mm_cmplt_pd(y2, vylim));
       const __m128d dominated = _mm_and_pd(_mm_cmpge_pd(x2, vpx), _mm_cmpge_pd(y2, vpy));
-      if (_mm_movemask_pd(_mm_or_pd(inner, dominated)) != 0) break;
-      j += 2;
+      bits = _mm_movemask_pd(_mm_or_pd(inner, dominated));
+      if (bits != 0) break;
     }
-    const std::size_t stop = std::min(n, j + 2);
-    if (j >= stop) break;
-    for (; j < stop; ++j) {
-      const double x = xs[j];
-      const double y = ys[j];
-      const bool inner = x < section.xlim() && y < section.ylim();
-      if (!inner && !(x >= px && y >= py)) continue;
+    if (bits != 0) {
+      j += static_cast<std::size_t>(~bits & 1);
+    } else if (j == n || !((xs[j] < section.xlim() && ys[j] < section.ylim()) ||
+                           (xs[j] >= px && ys[j] >= py))) {
+      break;
+    }
+    const double x = xs[j];
+    const double y = ys[j];
+    const bool inner = x < section.xlim() && y < section.ylim();
+    if (inner) {
       const double z = zs[j];
       volume += section.area() * (z - z_previous);
       z_previous = z;
-      if (x <= px) {
-        if (y <= py) {
-          // The rest of p's box is covered; only the points p dominates remain to be listed
-          // (this one too if it equals p in x and y).
-          list_dominated(set, j, px, py, dominated_by_p);
-          return {volume, false};
-        }
-        if (x == px) dominated_by_p.push_back(static_cast<std::uint32_t>(j));
-        if (y < section.ylim()) section.lower_ylim(y);
-      } else if (y <= py) {
-        if (y == py) dominated_by_p.push_back(static_cast<std::uint32_t>(j));
-        if (x < section.xlim()) section.lower_xlim(x);
-      } else {
-        dominated_by_p.push_back(static_cast<std::uint32_t>(j));
-        if (inner) section.insert(x, y);
-      }
     }
+    if (x <= px) {
+      if (y <= py) {
+        // The rest of p's box is covered; only the points p dominates remain to be listed
+        // (this one too if it equals p in x and y).
+        list_dominated(set, j, px, py, dominated_by_p);
+        return {volume, false};
+      }
+      if (x == px) dominated_by_p.push_back(static_cast<std::uint32_t>(j));
+      if (inner) section.lower_ylim(y);
+    } else if (y <= py) {
+      if (y == py) dominated_by_p.push_back(static_cast<std::uint32_t>(j));
+      if (inner) section.lower_xlim(x);
+    } else {
+      dominated_by_p.push_back(static_cast<std::uint32_t>(j));
+      if (inner) section.insert(x, y);
+    }
+    ++j;
     vxlim = _mm_set1_pd(section.xlim());
     vylim = _mm_set1_pd(section.ylim());
   }
