@@ -229,7 +229,8 @@ inline std::size_t count_at_most(const double* values, std::size_t n, double key
   const double* base = values;
   while (n > 1) {
     const std::size_t half = n / 2;
-    base = base[half - 1] <= key ? base + half : base;
+    // Written as arithmetic: GCC compiles the equivalent ?: into a (mispredicted) branch.
+    base += half * static_cast<std::size_t>(base[half - 1] <= key);
     n -= half;
   }
   return static_cast<std::size_t>(base - values) + (n == 1 && *base <= key ? 1 : 0);
