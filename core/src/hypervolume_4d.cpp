@@ -216,7 +216,7 @@ double hv_4d_small_presorted(PointsView points, const double* reference) {
 
 namespace {
 
-inline constexpr std::size_t kComparisonSortMaxPoints = 4096;
+inline constexpr std::size_t kByteRadixMaxPoints = 4096;
 
 // Buffers persist between calls (per thread) until released, as in the 2-D and 3-D sweeps.
 struct Buffers4d {
@@ -240,13 +240,11 @@ double hv_4d(PointsView points, const double* reference) {
       by_w.push_back({order_key(points[i][3]), static_cast<std::uint32_t>(i)});
     }
   }
-  // The radix sort's counts (48 KB) cost more than they save below a few thousand points, the
-  // more so in a first call, where each newly touched page is a page fault. Ties keep the input
-  // order either way (the radix sort is stable).
-  if (by_w.size() <= kComparisonSortMaxPoints) {
-    std::sort(by_w.begin(), by_w.end(), [](const auto& a, const auto& b) {
-      return a.key < b.key || (a.key == b.key && a.index < b.index);
-    });
+  // Radix sorts, stable, so ties keep the input order: bytes for a few thousand points (the
+  // 11-bit digits' 48 KB of counts cost more than they save there, the more so in a first call,
+  // where each newly touched page is a page fault), 11-bit digits above.
+  if (by_w.size() <= kByteRadixMaxPoints) {
+    radix_sort_bytes(by_w, buffers.scratch);
   } else {
     radix_sort(by_w, buffers.scratch);
   }

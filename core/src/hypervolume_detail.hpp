@@ -66,31 +66,23 @@ inline std::uint64_t order_key(double value) {
   return (bits & sign) != 0 ? ~bits : bits | sign;
 }
 
-// Sorts `items` (each with a member `std::uint64_t key`) by ascending key; `scratch` is reused.
-template <class Item>
-void radix_sort(std::vector<Item>& items, std::vector<Item>& scratch) {
-  constexpr int kBits = 11;
+// The LSD passes of a radix sort with kBits-bit digits, stable: `counts[pass]` (zeroed) receives
+// the histogram of each pass's digit.
+template <int kBits, class Item, class Counts>
+void radix_passes(std::vector<Item>& items, std::vector<Item>& scratch, Counts& counts) {
   constexpr int kPasses = (64 + kBits - 1) / kBits;
-  constexpr std::size_t kBuckets = std::size_t{1} << kBits;
+  constexpr std::uint64_t kMask = (std::uint64_t{1} << kBits) - 1;
   const std::size_t n = items.size();
-  if (n < 256) {
-    std::sort(items.begin(), items.end(),
-              [](const Item& a, const Item& b) { return a.key < b.key; });
-    return;
-  }
-  std::vector<std::array<std::uint32_t, kBuckets>> counts(kPasses);
-  for (auto& c : counts)
-    c.fill(0);
   for (const Item& item : items) {
     for (int pass = 0; pass < kPasses; ++pass) {
-      ++counts[pass][(item.key >> (pass * kBits)) & (kBuckets - 1)];
+      ++counts[pass][(item.key >> (pass * kBits)) & kMask];
     }
   }
   scratch.resize(n);
   for (int pass = 0; pass < kPasses; ++pass) {
     auto& count = counts[pass];
     // A digit shared by every key leaves the order unchanged: skip the pass.
-    if (count[(items[0].key >> (pass * kBits)) & (kBuckets - 1)] == n) continue;
+    if (count[(items[0].key >> (pass * kBits)) & kMask] == n) continue;
     std::uint32_t offset = 0;
     for (auto& c : count) {
       const std::uint32_t here = c;
@@ -98,10 +90,35 @@ void radix_sort(std::vector<Item>& items, std::vector<Item>& scratch) {
       offset += here;
     }
     for (const Item& item : items) {
-      scratch[count[(item.key >> (pass * kBits)) & (kBuckets - 1)]++] = item;
+      scratch[count[(item.key >> (pass * kBits)) & kMask]++] = item;
     }
     items.swap(scratch);
   }
+}
+
+// Sorts `items` (each with a member `std::uint64_t key`) by ascending key; `scratch` is reused.
+template <class Item>
+void radix_sort(std::vector<Item>& items, std::vector<Item>& scratch) {
+  constexpr int kBits = 11;
+  if (items.size() < 256) {
+    std::sort(items.begin(), items.end(),
+              [](const Item& a, const Item& b) { return a.key < b.key; });
+    return;
+  }
+  std::vector<std::array<std::uint32_t, std::size_t{1} << kBits>> counts((64 + kBits - 1) / kBits);
+  for (auto& c : counts)
+    c.fill(0);
+  radix_passes<kBits>(items, scratch, counts);
+}
+
+// The same, stable at every size, with 8-bit digits and the counts on the stack (8 KB): for the
+// few thousand keys where the wider digits' counts cost more than they save. It makes no
+// comparison, so no mispredicted branch, unlike std::sort on random keys.
+template <class Item>
+void radix_sort_bytes(std::vector<Item>& items, std::vector<Item>& scratch) {
+  if (items.size() < 2) return;
+  std::array<std::array<std::uint32_t, 256>, 8> counts{};
+  radix_passes<8>(items, scratch, counts);
 }
 
 // Throws InvalidArgument unless the reference matches the columns (>= 1), the reference is
