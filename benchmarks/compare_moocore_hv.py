@@ -11,10 +11,11 @@ hand in a temporary directory (see docs/results/performance.md) and pass its pat
   per set   - a file holding the set `--copies` times, total time divided by the copies
               (buffers warm after the first set, for both programs).
 The programs alternate within each of `--rounds` rounds; the table gives medians and the ratio
-moshape / moocore.
+moshape / moocore. `--cpu N` runs both on processor N only: on a VM whose processors run at
+different speeds, a process landing on either one makes the ratio of medians wander.
 
 usage: compare_moocore_hv.py --moocore-hv PATH [--moshape build/release/cli/moshape]
-                             [--cells 1000x4,1000x5] [--contributions] [--rounds 5]
+                             [--cells 1000x4,1000x5] [--contributions] [--rounds 5] [--cpu N]
 """
 
 import argparse
@@ -69,7 +70,13 @@ def main():
     parser.add_argument("--contributions", action="store_true")
     parser.add_argument("--rounds", type=int, default=5)
     parser.add_argument("--copies", type=int, default=10)
+    parser.add_argument("--cpu", type=int, help="run both programs on this processor only")
     args = parser.parse_args()
+    if args.cpu is not None:
+        try:
+            os.sched_setaffinity(0, {args.cpu})  # inherited by every program started below
+        except (OSError, ValueError) as error:
+            sys.exit(f"compare_moocore_hv: --cpu {args.cpu}: {error}")
     for program in (args.moocore_hv, args.moshape):
         if not os.access(program, os.X_OK):
             sys.exit(f"compare_moocore_hv: '{program}' is not an executable file")

@@ -216,6 +216,7 @@ double hv_4d_small_presorted(PointsView points, const double* reference) {
 
 namespace {
 
+inline constexpr std::size_t kByteRadixMinPoints = 256;
 inline constexpr std::size_t kByteRadixMaxPoints = 4096;
 
 // Buffers persist between calls (per thread) until released, as in the 2-D and 3-D sweeps.
@@ -240,10 +241,16 @@ double hv_4d(PointsView points, const double* reference) {
       by_w.push_back({order_key(points[i][3]), static_cast<std::uint32_t>(i)});
     }
   }
-  // Radix sorts, stable, so ties keep the input order: bytes for a few thousand points (the
-  // 11-bit digits' 48 KB of counts cost more than they save there, the more so in a first call,
-  // where each newly touched page is a page fault), 11-bit digits above.
-  if (by_w.size() <= kByteRadixMaxPoints) {
+  // Ties keep the input order. A comparison sort's branches mispredict on random keys, so radix
+  // sorts from a few hundred points: bytes for a few thousand (the 11-bit digits' 48 KB of counts
+  // cost more than they save there, the more so in a first call, where each newly touched page
+  // is a page fault), 11-bit digits above. Below, the byte sort's eight 256-entry prefix sums
+  // cost more than std::sort.
+  if (by_w.size() < kByteRadixMinPoints) {
+    std::sort(by_w.begin(), by_w.end(), [](const auto& a, const auto& b) {
+      return a.key < b.key || (a.key == b.key && a.index < b.index);
+    });
+  } else if (by_w.size() <= kByteRadixMaxPoints) {
     radix_sort_bytes(by_w, buffers.scratch);
   } else {
     radix_sort(by_w, buffers.scratch);
