@@ -143,31 +143,6 @@ class Section {
 
 namespace {
 
-// Appends the indices from `from` on of the points weakly dominated by (px, py, *) (all of them
-// lie above p in z).
-void list_dominated(const OrderedSet3d& set, std::size_t from, double px, double py,
-                    std::vector<std::uint32_t>& out) {
-  const std::size_t n = set.size();
-  const double* xs = set.x.data();
-  const double* ys = set.y.data();
-  const __m128d vpx = _mm_set1_pd(px);
-  const __m128d vpy = _mm_set1_pd(py);
-  std::size_t j = from;
-  // Two at a time: such points are rare.
-  for (; j + 2 <= n; j += 2) {
-    const __m128d hit = _mm_and_pd(_mm_cmpge_pd(_mm_loadu_pd(xs + j), vpx),
-                                   _mm_cmpge_pd(_mm_loadu_pd(ys + j), vpy));
-    const int bits = _mm_movemask_pd(hit);
-    if ((bits & 1) != 0) out.push_back(static_cast<std::uint32_t>(j));
-    if ((bits & 2) != 0) out.push_back(static_cast<std::uint32_t>(j + 1));
-  }
-  if (j < n && xs[j] >= px && ys[j] >= py) out.push_back(static_cast<std::uint32_t>(j));
-}
-
-}  // namespace
-
-namespace {
-
 // What the points at or below p.z (the first `count` of the set) make of p's base section: the
 // lowest x of those below p (y <= py) and the lowest y of those left of it (x <= px), both capped
 // by the reference, and which lie strictly inside p's x-y quadrant (written to `candidates`,
@@ -343,9 +318,10 @@ Contribution3d contribution_3d(const double* p, const OrderedSet3d& set, const d
     }
     if (x <= px) {
       if (y <= py) {
-        // The rest of p's box is covered; only the points p dominates remain to be listed
-        // (this one too if it equals p in x and y).
-        list_dominated(set, j, px, py, dominated_by_p);
+        // The rest of p's box is covered. No later point is dominated by p: this one would
+        // weakly dominate it, and the set holds no such pair. This one is if it equals p in x
+        // and y.
+        if (x == px && y == py) dominated_by_p.push_back(static_cast<std::uint32_t>(j));
         return {volume, false};
       }
       if (x == px) dominated_by_p.push_back(static_cast<std::uint32_t>(j));
