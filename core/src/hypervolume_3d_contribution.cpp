@@ -281,57 +281,49 @@ Contribution3d contribution_3d(const double* p, const OrderedSet3d& set, const d
   section.compute_area();
 
   // Sweep upwards through the points above p.z. Only points inside the uncovered section's
-  // bounds (x < xlim and y < ylim) change it, and only points with x >= px and y >= py may be
-  // dominated by p: pairs with neither are skipped (the area is constant over them).
-  const __m128d vpx = _mm_set1_pd(px);
-  const __m128d vpy = _mm_set1_pd(py);
+  // bounds (x < xlim and y < ylim) change it: the others are skipped, two at a time, the area
+  // being constant over them, and the lane of an event comes from the mask. The points p
+  // dominates (x >= px and y >= py), which must leave the set, are all among those inside: one
+  // at or beyond a bound would be weakly dominated by the point that set the bound (left of or
+  // below p, not above it in z), and the set holds no such pair.
   __m128d vxlim = _mm_set1_pd(section.xlim());
   __m128d vylim = _mm_set1_pd(section.ylim());
   double volume = 0.0;
   double z_previous = pz;
   std::size_t j = above;
   while (true) {
-    // The next point from j on that is inside the bounds or dominated by p: two at a time, the
-    // event lane taken from the mask (no test of the other one).
     int bits = 0;
     for (; j + 2 <= n; j += 2) {
-      const __m128d x2 = _mm_loadu_pd(xs + j);
-      const __m128d y2 = _mm_loadu_pd(ys + j);
-      const __m128d inner = _mm_and_pd(_mm_cmplt_pd(x2, vxlim), _mm_cmplt_pd(y2, vylim));
-      const __m128d dominated = _mm_and_pd(_mm_cmpge_pd(x2, vpx), _mm_cmpge_pd(y2, vpy));
-      bits = _mm_movemask_pd(_mm_or_pd(inner, dominated));
+      const __m128d inner = _mm_and_pd(_mm_cmplt_pd(_mm_loadu_pd(xs + j), vxlim),
+                                       _mm_cmplt_pd(_mm_loadu_pd(ys + j), vylim));
+      bits = _mm_movemask_pd(inner);
       if (bits != 0) break;
     }
     if (bits != 0) {
       j += static_cast<std::size_t>(~bits & 1);
-    } else if (j == n || !((xs[j] < section.xlim() && ys[j] < section.ylim()) ||
-                           (xs[j] >= px && ys[j] >= py))) {
+    } else if (j == n || !(xs[j] < section.xlim() && ys[j] < section.ylim())) {
       break;
     }
     const double x = xs[j];
     const double y = ys[j];
-    const bool inner = x < section.xlim() && y < section.ylim();
-    if (inner) {
-      const double z = zs[j];
-      volume += section.area() * (z - z_previous);
-      z_previous = z;
-    }
+    const double z = zs[j];
+    volume += section.area() * (z - z_previous);
+    z_previous = z;
     if (x <= px) {
       if (y <= py) {
         // The rest of p's box is covered. No later point is dominated by p: this one would
-        // weakly dominate it, and the set holds no such pair. This one is if it equals p in x
-        // and y.
+        // weakly dominate it. This one is if it equals p in x and y.
         if (x == px && y == py) dominated_by_p.push_back(static_cast<std::uint32_t>(j));
         return {volume, false};
       }
       if (x == px) dominated_by_p.push_back(static_cast<std::uint32_t>(j));
-      if (inner) section.lower_ylim(y);
+      section.lower_ylim(y);
     } else if (y <= py) {
       if (y == py) dominated_by_p.push_back(static_cast<std::uint32_t>(j));
-      if (inner) section.lower_xlim(x);
+      section.lower_xlim(x);
     } else {
       dominated_by_p.push_back(static_cast<std::uint32_t>(j));
-      if (inner) section.insert(x, y);
+      section.insert(x, y);
     }
     ++j;
     vxlim = _mm_set1_pd(section.xlim());
