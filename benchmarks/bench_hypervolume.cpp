@@ -107,10 +107,10 @@ void BM_pagmo2(benchmark::State& state) {
 }
 #endif
 
-// The table: (n, m).
+// The table: (n, m), and a population-sized 4-D set (100, 4), where fixed costs count.
 void table(benchmark::internal::Benchmark* bench) {
   const std::vector<std::pair<std::int64_t, std::int64_t>> cells = {
-      {10000, 2}, {100000, 2}, {1000000, 2}, {10000, 3}, {100000, 3},
+      {10000, 2}, {100000, 2}, {1000000, 2}, {10000, 3}, {100000, 3}, {100, 4},
       {1000, 4},  {10000, 4},  {1000, 5},    {100, 8},   {100, 10}};
   bench->ArgNames({"n", "m"})->Unit(benchmark::kMillisecond);
   for (const auto& [n, m] : cells)
