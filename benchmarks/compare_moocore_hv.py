@@ -75,7 +75,7 @@ def main():
     if args.cpu is not None:
         try:
             os.sched_setaffinity(0, {args.cpu})  # inherited by every program started below
-        except (OSError, ValueError) as error:
+        except (AttributeError, OSError, OverflowError, ValueError) as error:
             sys.exit(f"compare_moocore_hv: --cpu {args.cpu}: {error}")
     for program in (args.moocore_hv, args.moshape):
         if not os.access(program, os.X_OK):

@@ -1,13 +1,16 @@
-// Exclusive 3-D contribution of one point p against a set S in O(|S|), the kernel of the 4-D
-// algorithm (S is kept sorted by z).
+// Exclusive 3-D contribution of one point p against a set S, the kernel of the 4-D algorithm. S
+// is an antichain (no point weakly dominates another) of points strictly inside the reference
+// box, kept sorted by z; the time is O(|S|) plus sorting the few points of the base section's
+// staircase.
 //
 // The sweep runs along z inside p's box [p, ref]. At each height, the part of the box's x-y
 // section not covered by S is [p.x, xlim) x [p.y, ylim) minus the boxes of a 2-D staircase of
-// points lying strictly inside the section: points of S to the left of p only lower ylim, points
-// below p only lower xlim. The base section (z = p.z) comes from one branch-free scan of the
-// points at or below p.z, which also collects the few inside p's x-y quadrant for the staircase;
-// each point of S above p.z then updates the section in O(1) amortised, except points p
-// dominates, which are inserted into the staircase (they are rare: each one leaves S right after).
+// points lying strictly inside the section: points of S left of p (x <= p.x) only lower ylim,
+// points with y <= p.y only lower xlim. The base section (z = p.z) comes from one branch-free
+// scan of the points at or below p.z, which also collects those inside p's x-y quadrant for the
+// staircase; each point of S above p.z then updates the section in O(1) amortised, except points
+// p dominates, which are inserted into the staircase (they are rare: each one leaves S right
+// after).
 
 #include <emmintrin.h>
 
@@ -18,6 +21,8 @@
 #include "hypervolume_detail.hpp"
 
 namespace moshape::hv_detail {
+
+using Step = ContributionWorkspace::Step;
 
 void OrderedSet3d::clear() {
   x.clear();
@@ -58,7 +63,6 @@ double staircase_lower_xlim(std::vector<ContributionWorkspace::Step>& steps, std
 
 double staircase_insert(std::vector<ContributionWorkspace::Step>& steps, std::size_t head,
                         double xlim, double ylim, double x, double y) {
-  using Step = ContributionWorkspace::Step;
   const auto first = steps.begin() + static_cast<std::ptrdiff_t>(head);
   auto at = std::lower_bound(first, steps.end(), x,
                              [](const Step& s, double value) { return s.x < value; });
@@ -86,8 +90,6 @@ double staircase_insert(std::vector<ContributionWorkspace::Step>& steps, std::si
 
 namespace {
 
-using Step = ContributionWorkspace::Step;
-
 // The uncovered part of p's x-y section: [px, xlim) x [py, ylim) minus the quadrants of the
 // steps (x increasing, y decreasing, all strictly inside). `area` is kept up to date by every
 // update, each a sum of non-negative terms so no cancellation creeps in.
@@ -100,12 +102,8 @@ class Section {
   double xlim() const { return xlim_; }
   double ylim() const { return ylim_; }
 
-  // Base staircase: appended in x order with decreasing y (points on xlim are dropped later).
-  void append(double x, double y) { steps_.push_back({x, y}); }
-
+  // The steps are strictly inside the bounds.
   void compute_area() {
-    while (!steps_.empty() && steps_.back().x >= xlim_)
-      steps_.pop_back();
     double x = px_;
     double height = ylim_;
     double area = 0.0;
@@ -139,19 +137,17 @@ class Section {
   double area_ = 0.0;
 };
 
-}  // namespace
-
-namespace {
-
 // What the points at or below p.z (the first `count` of the set) make of p's base section: the
-// lowest x of those below p (y <= py) and the lowest y of those left of it (x <= px), both capped
-// by the reference, and which lie strictly inside p's x-y quadrant (written to `candidates`,
-// which has room for `count`). p is weakly dominated when a point is both left of and below it.
+// lowest x of those with y <= py and the lowest y of those with x <= px, both capped by the
+// reference, and which lie strictly inside p's x-y quadrant (written to `candidates`, which has
+// room for `count`). p is weakly dominated when a point has both.
 struct BaseScan {
   double xlim, ylim;
   bool dominated;
-  std::size_t candidates;
+  std::size_t candidate_count;
 };
+
+static_assert(sizeof(Step) == 2 * sizeof(double), "a Step is stored as one pair of doubles");
 
 inline double lowest_of(__m128d pair) {
   return _mm_cvtsd_f64(_mm_min_sd(pair, _mm_unpackhi_pd(pair, pair)));
@@ -178,9 +174,9 @@ BaseScan scan_base(const double* xs, const double* ys, std::size_t count, double
     lowest_y = _mm_min_pd(lowest_y, _mm_or_pd(_mm_and_pd(left, y2), _mm_andnot_pd(left, inf)));
     // Both entries are written; only those inside the quadrant advance the count.
     const int outside = _mm_movemask_pd(_mm_or_pd(left, below));
-    _mm_storeu_pd(&candidates[found].x, _mm_unpacklo_pd(x2, y2));
+    _mm_storeu_pd(reinterpret_cast<double*>(candidates + found), _mm_unpacklo_pd(x2, y2));
     found += static_cast<std::size_t>(~outside & 1);
-    _mm_storeu_pd(&candidates[found].x, _mm_unpackhi_pd(x2, y2));
+    _mm_storeu_pd(reinterpret_cast<double*>(candidates + found), _mm_unpackhi_pd(x2, y2));
     found += static_cast<std::size_t>((~outside >> 1) & 1);
   }
   BaseScan scan{lowest_of(lowest_x), lowest_of(lowest_y), _mm_movemask_pd(dominated) != 0, found};
@@ -193,7 +189,7 @@ BaseScan scan_base(const double* xs, const double* ys, std::size_t count, double
     } else if (y <= py) {
       scan.xlim = std::min(scan.xlim, x);
     } else {
-      candidates[scan.candidates++] = {x, y};
+      candidates[scan.candidate_count++] = {x, y};
     }
   }
   return scan;
@@ -260,21 +256,21 @@ Contribution3d contribution_3d(const double* p, const OrderedSet3d& set, const d
   work.z_rank = above;
   // Its staircase: the candidates inside the section's bounds (kept without branches: about one
   // in ten is), by x, each lowering the lowest y.
-  Step* const first = work.candidates.data();
+  Step* const inside = work.candidates.data();
   std::size_t kept = 0;
-  for (std::size_t k = 0; k < base.candidates; ++k) {
-    const Step s = first[k];
-    first[kept] = s;
+  for (std::size_t k = 0; k < base.candidate_count; ++k) {
+    const Step s = inside[k];
+    inside[kept] = s;
     kept += static_cast<std::size_t>((s.x < base.xlim) & (s.y < base.ylim));
   }
-  sort_by_x(first, kept);
+  sort_by_x(inside, kept);
   std::vector<Step>& steps = work.steps;
   steps.clear();
   double lowest_y = base.ylim;
   for (std::size_t k = 0; k < kept; ++k) {
-    if (first[k].y < lowest_y) {
-      steps.push_back(first[k]);
-      lowest_y = first[k].y;
+    if (inside[k].y < lowest_y) {
+      steps.push_back(inside[k]);
+      lowest_y = inside[k].y;
     }
   }
   Section section(px, py, base.xlim, base.ylim, steps);

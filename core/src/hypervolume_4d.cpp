@@ -45,11 +45,11 @@ void erase_and_insert(std::vector<T>& values, const std::uint32_t* removed, std:
     v[out++] = value;
   }
   for (; t < k; ++t) {
-    std::copy(v + in, v + removed[t], v + out);
+    if (in != out) std::copy(v + in, v + removed[t], v + out);  // not onto itself
     out += removed[t] - in;
     in = removed[t] + 1;
   }
-  // With one entry removed after the insertion point, the tail is already in place.
+  // With exactly one entry removed, the tail is already in place.
   if (in != out) std::copy(v + in, v + n, v + out);
   values.resize(out + (n - in));
 }
@@ -242,10 +242,8 @@ double hv_4d(PointsView points, const double* reference) {
     }
   }
   // Ties keep the input order. A comparison sort's branches mispredict on random keys, so radix
-  // sorts from a few hundred points: bytes for a few thousand (the 11-bit digits' 48 KB of counts
-  // cost more than they save there, the more so in a first call, where each newly touched page
-  // is a page fault), 11-bit digits above. Below, the byte sort's eight 256-entry prefix sums
-  // cost more than std::sort.
+  // sorts from a few hundred points (see radix_sort_bytes for why bytes up to a few thousand);
+  // below, the byte sort's eight 256-entry prefix sums cost more than std::sort.
   if (by_w.size() < kByteRadixMinPoints) {
     std::sort(by_w.begin(), by_w.end(), [](const auto& a, const auto& b) {
       return a.key < b.key || (a.key == b.key && a.index < b.index);

@@ -68,9 +68,12 @@ inline std::uint64_t order_key(double value) {
 
 // The LSD passes of a radix sort with kBits-bit digits, stable: `counts[pass]` (zeroed) receives
 // the histogram of each pass's digit.
+template <int kBits>
+inline constexpr int kRadixPasses = (64 + kBits - 1) / kBits;
+
 template <int kBits, class Item, class Counts>
 void radix_passes(std::vector<Item>& items, std::vector<Item>& scratch, Counts& counts) {
-  constexpr int kPasses = (64 + kBits - 1) / kBits;
+  constexpr int kPasses = kRadixPasses<kBits>;
   constexpr std::uint64_t kMask = (std::uint64_t{1} << kBits) - 1;
   const std::size_t n = items.size();
   for (const Item& item : items) {
@@ -105,7 +108,7 @@ void radix_sort(std::vector<Item>& items, std::vector<Item>& scratch) {
               [](const Item& a, const Item& b) { return a.key < b.key; });
     return;
   }
-  std::vector<std::array<std::uint32_t, std::size_t{1} << kBits>> counts((64 + kBits - 1) / kBits);
+  std::vector<std::array<std::uint32_t, std::size_t{1} << kBits>> counts(kRadixPasses<kBits>);
   for (auto& c : counts)
     c.fill(0);
   radix_passes<kBits>(items, scratch, counts);
@@ -117,7 +120,7 @@ void radix_sort(std::vector<Item>& items, std::vector<Item>& scratch) {
 template <class Item>
 void radix_sort_bytes(std::vector<Item>& items, std::vector<Item>& scratch) {
   if (items.size() < 2) return;
-  std::array<std::array<std::uint32_t, 256>, 8> counts{};
+  std::array<std::array<std::uint32_t, 256>, kRadixPasses<8>> counts{};
   radix_passes<8>(items, scratch, counts);
 }
 
@@ -201,7 +204,8 @@ double hv_3d_presorted(PointsView points, const double* reference, Sweep3dWorksp
 // Exclusive 3-D contribution of one point against a set, in time linear in the set's size.
 
 // A set of 3-D points kept sorted by ascending z (structure of arrays). One order is enough: the
-// base section of a contribution comes from one scan of the points below p, whatever their order.
+// base section of a contribution comes from one scan of the points at or below p.z, in whatever
+// order.
 struct OrderedSet3d {
   std::vector<double> x, y, z;
   std::size_t size() const { return z.size(); }
@@ -209,7 +213,8 @@ struct OrderedSet3d {
   void reserve(std::size_t n);
 };
 
-// The 2-D staircase inside the contributing point's box, reused between calls.
+// Buffers of a contribution, reused between calls: the 2-D staircase inside the contributing
+// point's box, and the base section's candidates for it.
 struct ContributionWorkspace {
   struct Step {
     double x, y;
@@ -237,9 +242,10 @@ struct Contribution3d {
   bool dominated = false;  // some point of the set weakly dominates p (volume is then 0)
 };
 
-// Volume dominated by p (inside the box [p, reference]) and by no point of `set`. Unless p is
-// dominated, `dominated_by_p` receives the ascending indices of the points of `set` that p
-// weakly dominates.
+// Volume dominated by p (inside the box [p, reference]) and by no point of `set`, which must be
+// an antichain of points strictly inside the reference box (the sweep relies on it to find the
+// points p dominates). Unless p is dominated, `dominated_by_p` receives the ascending indices of
+// the points of `set` that p weakly dominates.
 Contribution3d contribution_3d(const double* p, const OrderedSet3d& set, const double* reference,
                                ContributionWorkspace& work,
                                std::vector<std::uint32_t>& dominated_by_p);
