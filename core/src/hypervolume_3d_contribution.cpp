@@ -149,6 +149,8 @@ struct BaseScan {
 
 static_assert(sizeof(Step) == 2 * sizeof(double), "a Step is stored as one pair of doubles");
 
+inline constexpr std::size_t kScanCountMax = 64;
+
 inline double lowest_of(__m128d pair) {
   return _mm_cvtsd_f64(_mm_min_sd(pair, _mm_unpackhi_pd(pair, pair)));
 }
@@ -195,13 +197,24 @@ BaseScan scan_base(const double* xs, const double* ys, std::size_t count, double
   return scan;
 }
 
-// Branch-free binary search: the number of values <= key.
+// The number of values <= key in ascending `values`. A short array is counted by a scan, whose
+// steps do not wait on each other; a long one by a binary search without branches (written as
+// a mask: GCC compiles the equivalent ?: into a branch that mispredicts half the steps).
 inline std::size_t count_at_most(const double* values, std::size_t n, double key) {
+  if (n <= kScanCountMax) {
+    const __m128d k2 = _mm_set1_pd(key);
+    std::size_t count = 0;
+    std::size_t i = 0;
+    for (; i + 2 <= n; i += 2) {
+      const int bits = _mm_movemask_pd(_mm_cmple_pd(_mm_loadu_pd(values + i), k2));
+      count += static_cast<std::size_t>((bits & 1) + (bits >> 1));
+    }
+    return count + static_cast<std::size_t>(i < n && values[i] <= key);
+  }
   const double* base = values;
   while (n > 1) {
     const std::size_t half = n / 2;
-    // Written as arithmetic: GCC compiles the equivalent ?: into a (mispredicted) branch.
-    base += half * static_cast<std::size_t>(base[half - 1] <= key);
+    base += half & (std::size_t{0} - static_cast<std::size_t>(base[half - 1] <= key));
     n -= half;
   }
   return static_cast<std::size_t>(base - values) + (n == 1 && *base <= key ? 1 : 0);
