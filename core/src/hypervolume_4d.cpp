@@ -216,9 +216,6 @@ double hv_4d_small_presorted(PointsView points, const double* reference) {
 
 namespace {
 
-inline constexpr std::size_t kByteRadixMinPoints = 256;
-inline constexpr std::size_t kByteRadixMaxPoints = 4096;
-
 // Buffers persist between calls (per thread) until released, as in the 2-D and 3-D sweeps.
 struct Buffers4d {
   std::vector<Sweep3dWorkspace::KeyIndex> by_w, scratch;
@@ -241,15 +238,11 @@ double hv_4d(PointsView points, const double* reference) {
       by_w.push_back({order_key(points[i][3]), static_cast<std::uint32_t>(i)});
     }
   }
-  // Ties keep the input order. A comparison sort's branches mispredict on random keys, so radix
-  // sorts from a few hundred points (see radix_sort_bytes for why bytes up to a few thousand);
-  // below, the byte sort's eight 256-entry prefix sums cost more than std::sort.
-  if (by_w.size() < kByteRadixMinPoints) {
+  // Ties keep the input order: radix_sort is stable where it does not fall back to std::sort.
+  if (by_w.size() < kRadixMinItems) {
     std::sort(by_w.begin(), by_w.end(), [](const auto& a, const auto& b) {
       return a.key < b.key || (a.key == b.key && a.index < b.index);
     });
-  } else if (by_w.size() <= kByteRadixMaxPoints) {
-    radix_sort_bytes(by_w, buffers.scratch);
   } else {
     radix_sort(by_w, buffers.scratch);
   }

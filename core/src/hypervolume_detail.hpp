@@ -100,28 +100,29 @@ void radix_passes(std::vector<Item>& items, std::vector<Item>& scratch, Counts& 
 }
 
 // Sorts `items` (each with a member `std::uint64_t key`) by ascending key; `scratch` is reused.
+// Stable from 256 items; below, std::sort by key alone (the radix passes' prefix sums cost more
+// there). It makes no comparison, so no mispredicted branch, unlike std::sort on random keys:
+// 8-bit digits with the counts on the stack (8 KB) up to a few thousand items, where the wider
+// digits' counts cost more than they save (the more so in a first call, where each newly
+// touched page is a page fault), 11-bit digits above.
+inline constexpr std::size_t kRadixMinItems = 256;
+inline constexpr std::size_t kByteRadixMaxItems = 4096;
+
 template <class Item>
 void radix_sort(std::vector<Item>& items, std::vector<Item>& scratch) {
-  constexpr int kBits = 11;
-  if (items.size() < 256) {
+  if (items.size() < kRadixMinItems) {
     std::sort(items.begin(), items.end(),
               [](const Item& a, const Item& b) { return a.key < b.key; });
-    return;
+  } else if (items.size() <= kByteRadixMaxItems) {
+    std::array<std::array<std::uint32_t, 256>, kRadixPasses<8>> counts{};
+    radix_passes<8>(items, scratch, counts);
+  } else {
+    constexpr int kBits = 11;
+    std::vector<std::array<std::uint32_t, std::size_t{1} << kBits>> counts(kRadixPasses<kBits>);
+    for (auto& c : counts)
+      c.fill(0);
+    radix_passes<kBits>(items, scratch, counts);
   }
-  std::vector<std::array<std::uint32_t, std::size_t{1} << kBits>> counts(kRadixPasses<kBits>);
-  for (auto& c : counts)
-    c.fill(0);
-  radix_passes<kBits>(items, scratch, counts);
-}
-
-// The same, stable at every size, with 8-bit digits and the counts on the stack (8 KB): for the
-// few thousand keys where the wider digits' counts cost more than they save. It makes no
-// comparison, so no mispredicted branch, unlike std::sort on random keys.
-template <class Item>
-void radix_sort_bytes(std::vector<Item>& items, std::vector<Item>& scratch) {
-  if (items.size() < 2) return;
-  std::array<std::array<std::uint32_t, 256>, kRadixPasses<8>> counts{};
-  radix_passes<8>(items, scratch, counts);
 }
 
 // Throws InvalidArgument unless the reference matches the columns (>= 1), the reference is
