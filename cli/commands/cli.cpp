@@ -22,6 +22,8 @@ const std::map<std::string, Command>& commands() {
       {"generate", {run_generate, "write reproducible benchmark point sets"}},
       {"run", {run_run, "one optimisation run (problem x algorithm x shaping x seed)"}},
       {"shapers", {run_shapers, "list the fitness-shaping rules and their parameters"}},
+      {"algorithms", {run_algorithms, "list the algorithms and their parameters"}},
+      {"problems", {run_problems, "list the problems, their parameters and hooks"}},
       {"render", {run_render, "picture of a rover scenario and a run's trajectories (PNG)"}},
       {"study", {run_study, "a comparative study: configurations x seeds, resumable, MPI"}},
       {"report", {run_report, "tables, tests, effect sizes and figures of a study directory"}},
@@ -34,7 +36,7 @@ void print_usage(std::ostream& out) {
          "usage: moshape <command> [options] [FILE...]\n"
          "       moshape <command> --help\n\ncommands:\n";
   for (const auto& [name, command] : commands()) {
-    out << "  " << name << std::string(10 - name.size(), ' ') << command.summary << '\n';
+    out << "  " << name << std::string(12 - name.size(), ' ') << command.summary << '\n';
   }
 }
 

@@ -56,9 +56,13 @@ std::vector<std::string> split_numbers(const std::string& text) {
 
 // Copies every flag the user gave onto `config`. An evaluation budget alone replaces the
 // default generation limit, but not one that a --config file set.
-void apply_flags(const po::variables_map& v, RunConfig& config, bool from_file) {
+// Returns the run.yaml keys of the flags given.
+std::vector<std::string> apply_flags(const po::variables_map& v, RunConfig& config,
+                                     bool from_file) {
+  std::vector<std::string> given;
   for (const RunField& field : run_fields()) {
     if (!v.count(field.flag)) continue;
+    given.push_back(field.key);
     std::vector<std::string> items;
     if (field.list && field.flag == "plugin") {
       items = v[field.flag].as<std::vector<std::string>>();
@@ -70,6 +74,7 @@ void apply_flags(const po::variables_map& v, RunConfig& config, bool from_file) 
     field.set(config, items, "--" + field.flag);
   }
   if (v.count("evaluations") && !v.count("generations") && !from_file) config.generations = 0;
+  return given;
 }
 
 // A one-line progress display, redrawn at most five times a second.
@@ -131,11 +136,21 @@ int run_run(const std::vector<std::string>& args, Streams streams) {
                      : values.count("scenario")
                          ? RunConfig::rover_defaults(values["scenario"].as<std::string>())
                          : RunConfig{};
-  apply_flags(values, config, from_file);
+  const std::vector<std::string> given = apply_flags(values, config, from_file);
+  if (const std::string clash = spec_setting_conflict(config, given); !clash.empty()) {
+    // Name the settings as they were typed: --population, not population.
+    std::string worded = clash;
+    for (const std::string& key : given) {
+      const std::string flag = "--" + find_run_field(key)->flag;
+      if (const auto at = worded.find(" and " + key + " = "); at != std::string::npos)
+        worded.replace(at + 5, key.size(), flag);
+    }
+    throw Error(worded);
+  }
 
-  ShaperRegistry registry = builtin_shaper_registry();
-  load_run_plugins(config, registry);
-  const ResolvedRun run = resolve_run(config, registry);
+  Registries registries = builtin_registries();
+  load_run_plugins(config, registries);
+  const ResolvedRun run = resolve_run(config, registries);
   for (const std::string& warning : run.warnings)
     streams.err << "moshape run: warning: " << warning << '\n';
   ProgressLine progress(streams.err, config.generations);
@@ -151,25 +166,28 @@ int run_run(const std::vector<std::string>& args, Streams streams) {
 }
 
 int run_shapers(const std::vector<std::string>& args, Streams streams) {
-  po::options_description options("options");
-  options.add_options()("plugin", po::value<std::vector<std::string>>(),
-                        "also load the rules of this plug-in (repeatable)");
-  const ParsedOptions parsed = parse_options(args, options, "plugin");
-  if (parsed.help) {
-    print_help(streams.out, "moshape shapers [--plugin PATH...]",
-               "Lists the fitness-shaping rules with their parameters and defaults. A spec is\n"
-               "name:key=value,key=value, e.g. entropy-bonus:beta=0.05,k=5.",
-               options);
-    return 0;
-  }
-  ShaperRegistry registry = builtin_shaper_registry();
-  if (parsed.values.count("plugin")) {
-    for (const auto& path : parsed.values["plugin"].as<std::vector<std::string>>()) {
-      load_shaping_plugin(path, registry);
-    }
-  }
-  streams.out << registry.describe();
-  return 0;
+  return list_components(args, streams, "shapers",
+                         "Lists the fitness-shaping rules with their parameters and defaults. A spec "
+                         "is\nname:key=value,key=value, e.g. entropy-bonus:beta=0.05,k=5.",
+                         [](const Registries& r) { return r.shapers.describe(); });
+}
+
+int run_algorithms(const std::vector<std::string>& args, Streams streams) {
+  return list_components(
+      args, streams, "algorithms",
+      "Lists the algorithms with their parameters and defaults. A spec is\n"
+      "name:key=value,key=value, e.g. nsga2:survival=pruning-crowding; every algorithm\n"
+      "also takes population=N (the run's --population; give one of the two).",
+      [](const Registries& r) { return r.algorithms.describe(); });
+}
+
+int run_problems(const std::vector<std::string>& args, Streams streams) {
+  return list_components(
+      args, streams, "problems",
+      "Lists the problems with their parameters, defaults and hooks. A spec is\n"
+      "name:key=value,key=value, e.g. dtlz2:objectives=3 (--problem); the rover domain\n"
+      "is read from a scenario file (--scenario).",
+      [](const Registries& r) { return r.problems.describe(); });
 }
 
 }  // namespace moshape::cli

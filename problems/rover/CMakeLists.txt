@@ -7,7 +7,7 @@ set_target_properties(moshape_rover PROPERTIES EXPORT_NAME rover OUTPUT_NAME mos
 target_include_directories(moshape_rover PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(moshape_rover PUBLIC moshape::core PRIVATE yaml-cpp)
+target_link_libraries(moshape_rover PUBLIC moshape::core moshape::problems PRIVATE yaml-cpp)
 target_compile_features(moshape_rover PUBLIC cxx_std_20)
 # No fused multiply-add contraction: the episode kernels must compute identically in their AVX2
 # and baseline clones (and under -march=native), so runs are reproducible. No errno from sqrt, so

@@ -20,8 +20,12 @@ std::string who(const std::string& path) {
   return "plugin '" + path + "': ";
 }
 
-// The first field of the plug-in's binary interface that differs from the host's, as a message.
-std::optional<std::string> abi_mismatch(const std::string& path, const ShapingPluginInfo& info) {
+}  // namespace
+
+namespace detail {
+
+std::optional<std::string> plugin_abi_mismatch(const std::string& path,
+                                               const ShapingPluginInfo& info) {
   // Only `size` may be read before it is known to match: another layout has other fields.
   if (info.size != host_info.size) {
     return who(path) + "ShapingPluginInfo size = " + std::to_string(info.size) +
@@ -53,15 +57,20 @@ std::optional<std::string> abi_mismatch(const std::string& path, const ShapingPl
   return std::nullopt;
 }
 
+}  // namespace detail
+
+namespace {
+
 bool same_parameter(const ParameterSpec& a, const ParameterSpec& b) {
   return a.name == b.name && a.kind == b.kind && a.default_value == b.default_value &&
          a.help == b.help && a.minimum == b.minimum && a.maximum == b.maximum &&
          a.choices == b.choices;
 }
 
-// Whether `candidate` is `existing` registered again: the same declaration and the same maker
-// (the maker's type is local to the plug-in that defined it).
-bool same_rule(const ShapingRule& existing, const ShapingRule& candidate) {
+}  // namespace
+
+// The maker's type is local to the plug-in that defined it.
+bool detail::same_shaping_rule(const ShapingRule& existing, const ShapingRule& candidate) {
   if (existing.summary != candidate.summary ||
       existing.parameters.size() != candidate.parameters.size() ||
       existing.make.target_type() != candidate.make.target_type()) {
@@ -77,6 +86,8 @@ bool same_rule(const ShapingRule& existing, const ShapingRule& candidate) {
   return true;
 }
 
+namespace {
+
 // The rules of `scratch` that `registry` lacks; throws when one clashes with another rule there.
 std::vector<std::string> rules_to_merge(const std::string& path, const ShaperRegistry& scratch,
                                         const ShaperRegistry& registry) {
@@ -84,7 +95,7 @@ std::vector<std::string> rules_to_merge(const std::string& path, const ShaperReg
   for (const std::string& name : scratch.names()) {
     if (!registry.contains(name)) {
       missing.push_back(name);
-    } else if (!same_rule(registry.rule(name), scratch.rule(name))) {
+    } else if (!detail::same_shaping_rule(registry.rule(name), scratch.rule(name))) {
       throw Error(who(path) + "rule '" + name +
                   "' clashes with a rule of that name already registered; none of the "
                   "plug-in's rules were added");
@@ -113,7 +124,7 @@ void load_shaping_plugin(const std::string& path, ShaperRegistry& registry) {
   std::optional<std::string> refusal;
   if (info == nullptr) {
     refusal = who(path) + "its entry point returned no ShapingPluginInfo";
-  } else if (!(refusal = abi_mismatch(path, *info)) && info->register_rules == nullptr) {
+  } else if (!(refusal = detail::plugin_abi_mismatch(path, *info)) && info->register_rules == nullptr) {
     refusal = who(path) + "its ShapingPluginInfo has no registration function";
   }
   if (refusal) {

@@ -20,6 +20,7 @@
 #include <moshape/core/version.hpp>
 #include <moshape/problems/rover/scenario.hpp>
 #include <moshape/studies/escape.hpp>
+#include <moshape/studies/single_run.hpp>
 #include <moshape/studies/output_files.hpp>
 #include <moshape/studies/statistics.hpp>
 
@@ -135,6 +136,11 @@ std::vector<std::string> variant_labels(const Study& study) {
 std::vector<ReportProblem> load_problems(const fs::path& directory, const Study& study,
                                          const std::vector<TrialSummary>& summary,
                                          const std::string& baseline) {
+  // A plug-in's problems are built by its code: the study's plug-ins are loaded first.
+  Registries registries = builtin_registries();
+  RunConfig plugins;
+  plugins.plugins = study.plugins;
+  load_run_plugins(plugins, registries);
   std::vector<ReportProblem> problems;
   std::set<std::string> slugs;
   for (const StudyConfiguration& c : study.configurations) {
@@ -147,7 +153,7 @@ std::vector<ReportProblem> load_problems(const fs::path& directory, const Study&
       for (int i = 2; slugs.count(problem.slug); ++i)
         problem.slug = detail::file_slug(c.problem) + "-" + std::to_string(i);
       slugs.insert(problem.slug);
-      const Problem built = make_run_problem(c.settings);
+      const Problem built = make_run_problem(c.settings, registries.problems);
       problem.objective_names = built.objective_names();
       problem.senses = built.senses();
       problem.reference_point = c.settings.reference_point;

@@ -18,14 +18,15 @@
 
 #include <moshape/algorithms/nsga2.hpp>
 #include <moshape/algorithms/refinement.hpp>
-#include <moshape/algorithms/spea2.hpp>
+#include <moshape/algorithms/registry.hpp>
+#include <moshape/algorithms/variation.hpp>
 #include <moshape/core/errors.hpp>
+#include <moshape/core/spec.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/core/version.hpp>
 #include <moshape/problems/rover/rover.hpp>
-#include <moshape/problems/synthetic.hpp>
 
-#include "run_domain.hpp"
+#include "run_specs.hpp"
 #include "yaml_settings.hpp"
 
 namespace moshape {
@@ -37,7 +38,6 @@ bool one_of(const std::string& value, const std::vector<std::string>& allowed) {
   return std::find(allowed.begin(), allowed.end(), value) != allowed.end();
 }
 
-const std::vector<std::string> algorithms = {"nsga2", "spea2"};
 const std::vector<std::string> crossovers = {"sbx", "none", "sbx-per-agent"};
 const std::vector<std::string> mutations = {"polynomial", "policy"};
 
@@ -112,6 +112,27 @@ RunField text_field(std::string key, std::string help, std::string RunConfig::*f
   return f;
 }
 
+// An algorithm parameter that earlier versions kept as a run setting: read into
+// algorithm_settings (checked against `accepts` so a file's line is named), never written.
+RunField legacy_field(std::string key, std::string help,
+                      std::function<bool(const std::string&)> accepts, std::string rule) {
+  RunField f;
+  f.key = key;
+  f.help = std::move(help);
+  f.legacy = true;
+  f.get = [key](const RunConfig& c) {
+    const auto found = c.algorithm_settings.find(key);
+    return std::vector<std::string>{found == c.algorithm_settings.end() ? "" : found->second};
+  };
+  f.set = [key, accepts, rule](RunConfig& c, const std::vector<std::string>& items,
+                              const std::string& name) {
+    const std::string& text = single(items, name);
+    if (!accepts(text)) throw InvalidArgument(invalid_text("", name, text, rule));
+    c.algorithm_settings[key] = text;
+  };
+  return f;
+}
+
 std::vector<RunField> make_fields() {
   std::vector<RunField> fields;
   fields.push_back(text_field("scenario",
@@ -121,58 +142,39 @@ std::vector<RunField> make_fields() {
                               "write trajectories.csv",
                               &RunConfig::scenario));
   fields.push_back(text_field("problem",
-                              "zdt1, zdt2, zdt3, zdt4, zdt6, dtlz1 ... dtlz7 (without --scenario)",
+                              "problem spec without --scenario: zdt1 ... zdt6, dtlz1 ... dtlz7 or "
+                              "a plug-in's, with parameters such as dtlz2:objectives=3 (see "
+                              "`moshape problems`)",
                               &RunConfig::problem));
   fields.push_back(
       count_field("objectives", "objectives of a DTLZ problem (0 = 3)", &RunConfig::objectives));
   fields.push_back(count_field("variables", "decision variables (0 = the problem's standard count)",
                                &RunConfig::variables));
-  fields.push_back(text_field("algorithm", "nsga2 or spea2", &RunConfig::algorithm));
+  fields.push_back(text_field("algorithm",
+                              "algorithm spec: nsga2, spea2 or a plug-in's, with parameters such "
+                              "as nsga2:survival=pruning-crowding or spea2:archive=50 (see "
+                              "`moshape algorithms`)",
+                              &RunConfig::algorithm));
   fields.push_back(count_field("population", "population size (offspring per generation)",
                                &RunConfig::population));
-  fields.push_back(
-      count_field("archive", "SPEA2 archive size (0 = population)", &RunConfig::archive));
-  {
-    RunField f;
-    f.key = "survival";
-    f.help =
-        "NSGA-II's truncation of the last front: crowding (Deb et al. 2002, at once) or "
-        "pruning-crowding (Kukkonen and Deb 2006: the least crowded one at a time)";
-    f.get = [](const RunConfig& c) {
-      return std::vector<std::string>{nsga2_survival_name(c.survival)};
-    };
-    f.set = [](RunConfig& c, const std::vector<std::string>& items, const std::string& name) {
-      const std::string& text = single(items, name);
-      const std::optional<Nsga2Survival> survival = nsga2_survival_from_name(text);
-      if (!survival) {
-        throw InvalidArgument(
-            invalid_text("", name, text, "one of: " + join(nsga2_survival_names())));
-      }
-      c.survival = *survival;
-    };
-    fields.push_back(std::move(f));
-  }
-  {
-    RunField f;
-    f.key = "duplicates";
-    f.help =
-        "NSGA-II's members whose objective vector equals an earlier member's: keep (ranked like "
-        "any member, Deb et al. 2002) or last (ranked after every distinct member of the merged "
-        "population)";
-    f.get = [](const RunConfig& c) {
-      return std::vector<std::string>{nsga2_duplicates_name(c.duplicates)};
-    };
-    f.set = [](RunConfig& c, const std::vector<std::string>& items, const std::string& name) {
-      const std::string& text = single(items, name);
-      const std::optional<Nsga2Duplicates> duplicates = nsga2_duplicates_from_name(text);
-      if (!duplicates) {
-        throw InvalidArgument(
-            invalid_text("", name, text, "one of: " + join(nsga2_duplicates_names())));
-      }
-      c.duplicates = *duplicates;
-    };
-    fields.push_back(std::move(f));
-  }
+  fields.push_back(legacy_field(
+      "archive", "SPEA2 archive size, as spea2:archive= (0 = population)", [](const std::string&
+                                                                                  text) {
+        return !text.empty() && text.find_first_not_of("0123456789") == std::string::npos &&
+               text.size() < 10;
+      },
+      "an integer in [0, 999999999]"));
+  fields.push_back(legacy_field(
+      "survival",
+      "NSGA-II's truncation of the last front, as nsga2:survival= (crowding or pruning-crowding)",
+      [](const std::string& text) { return nsga2_survival_from_name(text).has_value(); },
+      "one of: " + join(nsga2_survival_names())));
+  fields.push_back(legacy_field(
+      "duplicates",
+      "NSGA-II's members whose objective vector equals an earlier member's, as "
+      "nsga2:duplicates= (keep or last)",
+      [](const std::string& text) { return nsga2_duplicates_from_name(text).has_value(); },
+      "one of: " + join(nsga2_duplicates_names())));
   fields.push_back(count_field("generations", "generations after the initial population",
                                &RunConfig::generations));
   fields.push_back(count_field("evaluations",
@@ -257,11 +259,18 @@ std::vector<RunField> make_fields() {
   return fields;
 }
 
-// Settings added after runs were recorded: a run.yaml that moshape wrote may lack them (they
-// then keep their defaults), and at their defaults they are left out of run_identity(), so the
-// runs and studies made before them keep their identities.
+// Settings added after runs were recorded: at their defaults they are left out of
+// run_identity(), so the runs and studies made before them keep their identities.
 bool added_later(const std::string& key) {
   return key == "duplicates";
+}
+
+// The values the legacy settings had when they were settings of every run: an algorithm that
+// does not take one stands at this value in the identity (and in files of those versions).
+const std::map<std::string, std::string>& legacy_defaults() {
+  static const std::map<std::string, std::string> defaults = {
+      {"archive", "0"}, {"survival", "crowding"}, {"duplicates", "keep"}};
+  return defaults;
 }
 
 // run.yaml keys that record the run rather than set it.
@@ -363,22 +372,16 @@ RunConfig RunConfig::rover_defaults(const std::string& scenario) {
 }
 
 std::string RunConfig::validation_error() const {
-  const std::vector<std::string> problems = synthetic_problem_names();
-  std::string lower = problem;
-  std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
-  if (scenario.empty() && !one_of(lower, problems)) {
-    return "problem = '" + problem + "' is unknown; expected one of: " + join(problems);
-  }
-  if (!one_of(algorithm, algorithms)) {
-    return "algorithm = '" + algorithm + "' is unknown; expected one of: " + join(algorithms);
-  }
-  if (algorithm != "nsga2" && survival != Nsga2Survival::crowding) {
-    return "survival = '" + nsga2_survival_name(survival) + "' is an nsga2 setting; expected " +
-           "survival = 'crowding' (the default) with algorithm = '" + algorithm + "'";
-  }
-  if (algorithm != "nsga2" && duplicates != Nsga2Duplicates::keep) {
-    return "duplicates = '" + nsga2_duplicates_name(duplicates) + "' is an nsga2 setting; " +
-           "expected duplicates = 'keep' (the default) with algorithm = '" + algorithm + "'";
+  // Names are checked against the registries when the run is resolved (plug-ins add to them);
+  // here only the grammar of the specs.
+  for (const auto& [key, spec] : {std::pair<const char*, const std::string*>{"problem", &problem},
+                                  {"algorithm", &algorithm}}) {
+    if (!scenario.empty() && std::string(key) == "problem") continue;
+    try {
+      parse_spec(*spec, std::string(key) + " spec");
+    } catch (const InvalidArgument& error) {
+      return error.what();
+    }
   }
   if (generations == 0 && evaluations == 0) {
     return "generations = 0 and evaluations = 0; expected a limit: generations >= 1 or "
@@ -424,6 +427,7 @@ void write_run_config(std::ostream& out, const RunConfig& config, const RunRecor
     yaml << YAML::Key << digest_key << YAML::Value << record.scenario_digest;
   }
   for (const RunField& field : run_fields()) {
+    if (field.legacy) continue;  // the algorithm spec holds it
     yaml << YAML::Key << field.key << YAML::Value;
     if (field.list) {
       yaml << YAML::Flow << field.get(config);
@@ -466,8 +470,8 @@ RunConfig read_run_config(const std::string& path) {
   }
   if (written_by_moshape) {
     std::vector<std::string> missing;
-    for (const std::string& key : run_field_keys()) {
-      if (!given.count(key) && !added_later(key)) missing.push_back(key);
+    for (const RunField& field : run_fields()) {
+      if (!given.count(field.key) && !field.legacy) missing.push_back(field.key);
     }
     if (!missing.empty()) {
       throw ParseError(path, 1,
@@ -491,6 +495,9 @@ RunConfig read_run_config(const std::string& path) {
   if (const std::string why = config.validation_error(); !why.empty()) {
     throw InvalidArgument(path + ": " + why);
   }
+  const std::string clash =
+      spec_setting_conflict(config, std::vector<std::string>(given.begin(), given.end()));
+  if (!clash.empty()) throw InvalidArgument(path + ": " + clash);
   return config;
 }
 
@@ -519,12 +526,47 @@ std::string run_identity(const RunConfig& config) {
   return run_identity(config, config.scenario.empty() ? "" : file_digest(config.scenario));
 }
 
+namespace {
+
+// The algorithm as identities always named it: the spec's name and the parameters that were
+// never run settings ("nsga2", "random-search:sigma=0.1"), and the legacy settings' values
+// (from the spec, or from algorithm_settings, or the value they had as settings of their own).
+struct AlgorithmIdentity {
+  std::string spec;
+  std::map<std::string, std::string> legacy;
+};
+
+AlgorithmIdentity algorithm_identity(const RunConfig& config) {
+  AlgorithmIdentity identity;
+  identity.legacy = legacy_defaults();
+  for (const auto& [key, value] : config.algorithm_settings)
+    identity.legacy[key] = value;
+  const ParsedSpec parsed = parse_spec(config.algorithm, "algorithm spec");
+  identity.spec = parsed.name;
+  bool first = true;
+  for (const auto& [key, value] : parsed.parameters) {
+    if (legacy_defaults().count(key)) {
+      identity.legacy[key] = value;
+    } else {
+      identity.spec += (first ? ":" : ",") + key + "=" + value;
+      first = false;
+    }
+  }
+  return identity;
+}
+
+}  // namespace
+
 std::string run_identity(const RunConfig& config, const std::string& scenario_digest) {
+  const AlgorithmIdentity algorithm = algorithm_identity(config);
   std::string canonical;
   for (const RunField& field : run_fields()) {
     if (!field.identity) continue;
     std::vector<std::string> items = field.get(config);
-    if (added_later(field.key) && items == field.get(RunConfig{})) continue;
+    if (field.key == "algorithm") items = {algorithm.spec};
+    if (field.legacy) items = {algorithm.legacy.at(field.key)};
+    if (added_later(field.key) && items == std::vector<std::string>{legacy_defaults().at(field.key)})
+      continue;
     // The scenario counts by its content, not by where it lies.
     if (field.key == "scenario" && !config.scenario.empty()) items = {scenario_digest};
     canonical += field.key + "=";
@@ -535,24 +577,115 @@ std::string run_identity(const RunConfig& config, const std::string& scenario_di
   return uuid_hex(canonical).substr(0, 16);
 }
 
-Problem make_run_problem(const RunConfig& config) {
+const ProblemDomain& run_problem_domain(const RunConfig& config,
+                                        const ProblemRegistry& problems) {
+  if (config.scenario.empty()) {
+    return problems.domain(parse_spec(config.problem, "problem spec").name);
+  }
+  // A scenario is read by the domain the spec names when that domain reads files, else by the
+  // rover domain (run.yaml files written by hand may name a scenario and no problem).
+  const ParsedSpec parsed = parse_spec(config.problem, "problem spec");
+  if (problems.contains(parsed.name) && problems.domain(parsed.name).reads_file) {
+    return problems.domain(parsed.name);
+  }
+  return problems.domain("rover");
+}
+
+namespace detail {
+
+bool spec_names_domain(const RunConfig& config, const ProblemRegistry& problems) {
+  if (config.scenario.empty()) return true;
+  const std::string named = parse_spec(config.problem, "problem spec").name;
+  return problems.contains(named) && problems.domain(named).reads_file;
+}
+
+void fold_problem_spec(RunConfig& config, const ProblemRegistry& problems) {
+  if (!spec_names_domain(config, problems)) return;  // the spec text stays as given
+  ParameterValues values = problems.parse(config.problem);
+  const ParsedSpec given = parse_spec(config.problem, "problem spec");
+  std::vector<std::string> sizes;
+  for (const auto& [key, field] : {std::pair<const char*, std::size_t RunConfig::*>{
+                                       "objectives", &RunConfig::objectives},
+                                   {"variables", &RunConfig::variables}}) {
+    if (!values.has(key)) continue;
+    sizes.push_back(key);
+    const std::string wanted = key;
+    const bool in_spec = std::any_of(given.parameters.begin(), given.parameters.end(),
+                                     [&](const auto& item) { return item.first == wanted; });
+    if (in_spec) config.*field = static_cast<std::size_t>(values.integer(key));
+  }
+  config.problem = values.canonical_spec(sizes);
+}
+
+}  // namespace detail
+
+Problem make_run_problem(const RunConfig& given, const ProblemRegistry& problems) {
+  RunConfig config = given;
+  detail::fold_problem_spec(config, problems);
+  const ProblemDomain& domain = run_problem_domain(config, problems);
   const std::string text =
       config.scenario.empty() ? std::string() : detail::read_text_file(config.scenario);
-  return detail::run_domain_of(config).make_problem(config, text);
+  ParameterValues values =
+      problems.parse(detail::spec_names_domain(config, problems) ? config.problem : domain.name);
+  // The sizes are run settings of their own, which a spec's `objectives=` was moved into.
+  for (const auto& [key, value] :
+       {std::pair<const char*, std::size_t>{"objectives", config.objectives},
+        {"variables", config.variables}}) {
+    if (values.has(key)) {
+      values = values.with(key, std::to_string(value));
+    } else if (value != 0) {
+      throw InvalidArgument(invalid_field("", key, value,
+                                          "0: problem '" + domain.name + "' takes no " +
+                                              std::string(key) + " parameter"));
+    }
+  }
+  return domain.make(ProblemSource{values, config.scenario, text});
+}
+
+Problem make_run_problem(const RunConfig& config) {
+  return make_run_problem(config, builtin_problem_registry());
+}
+
+std::string spec_setting_conflict(const RunConfig& config,
+                                  const std::vector<std::string>& given) {
+  const auto was_given = [&](const std::string& key) {
+    return std::find(given.begin(), given.end(), key) != given.end();
+  };
+  const auto clash = [&](const std::string& kind, const std::string& spec,
+                         const std::vector<std::string>& keys) -> std::string {
+    ParsedSpec parsed;
+    try {
+      parsed = parse_spec(spec, kind + " spec");
+    } catch (const InvalidArgument&) {
+      return "";  // validation names a broken spec
+    }
+    for (const auto& [key, value] : parsed.parameters) {
+      if (std::find(keys.begin(), keys.end(), key) == keys.end() || !was_given(key)) continue;
+      const RunField* field = find_run_field(key);
+      return kind + " '" + spec + "' and " + key + " = " + field->get(config)[0] +
+             " both set " + key + "; give one of them";
+    }
+    return "";
+  };
+  if (std::string why = clash("algorithm", config.algorithm, {"population"}); !why.empty())
+    return why;
+  return clash("problem", config.problem, {"objectives", "variables"});
 }
 
 namespace {
 
-VariationSettings variation_of(const RunConfig& config, const Problem& problem) {
+VariationSettings variation_of(const RunConfig& config, const Problem& problem,
+                               const ProblemDomain& domain) {
   VariationSettings variation;
   if (config.crossover == "none") {
     variation.crossover = nullptr;
   } else if (config.crossover == "sbx-per-agent") {
-    const std::vector<IndexRange> blocks = detail::run_domain_of(config).agent_blocks(problem);
+    const std::vector<IndexRange> blocks =
+        domain.agent_blocks ? domain.agent_blocks(problem) : std::vector<IndexRange>{};
     if (blocks.empty()) {
-      throw InvalidArgument(
-          "crossover = 'sbx-per-agent' needs a multi-agent problem (a rover "
-          "scenario, --scenario)");
+      throw InvalidArgument("crossover = 'sbx-per-agent' needs a multi-agent problem (a rover "
+                            "scenario, --scenario); problem '" +
+                            domain.name + "' has no agent blocks");
     }
     variation.crossover = std::make_shared<BlockSbxCrossover>(
         blocks, SbxSettings{config.crossover_probability, config.crossover_eta});
@@ -574,30 +707,81 @@ VariationSettings variation_of(const RunConfig& config, const Problem& problem) 
 
 }  // namespace
 
-std::unique_ptr<Algorithm> make_run_algorithm(const RunConfig& config, const Problem& problem) {
-  config.validate();
-  std::optional<RefinementSettings> refinement;
+namespace detail {
+
+AlgorithmContext algorithm_context(const RunConfig& config, const Problem& problem,
+                                   const ProblemDomain& domain) {
+  AlgorithmContext context;
+  context.population = config.population;
+  context.threads = config.threads;
+  context.variation = variation_of(config, problem, domain);
   if (!config.refine.empty()) {
     RefinementSettings settings = parse_refinement_spec(config.refine);
-    if (settings.every > 0) refinement = settings;  // every = 0: refined after the run
+    if (settings.every > 0) context.refinement = settings;  // every = 0: refined after the run
   }
-  if (config.algorithm == "spea2") {
-    Spea2Settings settings;
-    settings.population = config.population;
-    settings.archive = config.archive;
-    settings.threads = config.threads;
-    settings.variation = variation_of(config, problem);
-    settings.refinement = refinement;
-    return std::make_unique<Spea2>(settings);
+  return context;
+}
+
+std::string fold_algorithm_spec(RunConfig& config, const AlgorithmRegistry& algorithms,
+                                const AlgorithmContext& context) {
+  const ParsedSpec parsed = parse_spec(config.algorithm, "algorithm spec");
+  const AlgorithmType& type = algorithms.type(parsed.name);
+  std::string spec = parsed.name;
+  bool first = true;
+  const auto append = [&](const std::string& key, const std::string& value) {
+    spec += (first ? ":" : ",") + key + "=" + value;
+    first = false;
+  };
+  for (const auto& [key, value] : parsed.parameters) {
+    if (key == "population") {
+      config.population = static_cast<std::size_t>(
+          unsigned_from(value, "algorithm '" + config.algorithm + "': population",
+                        std::numeric_limits<std::size_t>::max()));
+      continue;
+    }
+    if (config.algorithm_settings.count(key)) {
+      throw InvalidArgument("algorithm '" + config.algorithm + "' and " + key + " = " +
+                            config.algorithm_settings.at(key) + " both set " + key +
+                            "; give one of them");
+    }
+    append(key, value);
   }
-  Nsga2Settings settings;
-  settings.population = config.population;
-  settings.threads = config.threads;
-  settings.variation = variation_of(config, problem);
-  settings.refinement = refinement;
-  settings.survival = config.survival;
-  settings.duplicates = config.duplicates;
-  return std::make_unique<Nsga2>(settings);
+  const auto declares = [&](const std::string& key) {
+    return std::any_of(type.parameters.begin(), type.parameters.end(),
+                       [&](const ParameterSpec& p) { return p.name == key; });
+  };
+  for (const auto& [key, value] : config.algorithm_settings) {
+    if (declares(key)) {
+      append(key, value);
+    } else if (legacy_defaults().count(key) && legacy_defaults().at(key) != value) {
+      throw InvalidArgument(key + " = '" + value + "' is not a parameter of algorithm '" +
+                            type.name + "'; expected " + key + " = '" +
+                            legacy_defaults().at(key) + "' (the default) with algorithm = '" +
+                            type.name + "'");
+    }
+  }
+  config.algorithm_settings.clear();
+  AlgorithmContext sized = context;
+  sized.population = config.population;
+  config.algorithm = algorithms.canonical_spec(spec, sized);
+  return config.algorithm;
+}
+
+}  // namespace detail
+
+std::unique_ptr<Algorithm> make_run_algorithm(const RunConfig& given, const Problem& problem,
+                                              const Registries& registries) {
+  given.validate();
+  RunConfig config = given;
+  const ProblemDomain& domain = run_problem_domain(config, registries.problems);
+  AlgorithmContext context = detail::algorithm_context(config, problem, domain);
+  detail::fold_algorithm_spec(config, registries.algorithms, context);
+  context.population = config.population;
+  return registries.algorithms.make(config.algorithm, context);
+}
+
+std::unique_ptr<Algorithm> make_run_algorithm(const RunConfig& config, const Problem& problem) {
+  return make_run_algorithm(config, problem, builtin_registries());
 }
 
 }  // namespace moshape

@@ -21,7 +21,7 @@
 #include <moshape/shaping/plugin.hpp>
 #include <moshape/studies/output_files.hpp>
 
-#include "run_domain.hpp"
+#include "run_specs.hpp"
 #include "yaml_settings.hpp"
 
 namespace moshape {
@@ -192,20 +192,23 @@ std::size_t checked_product(std::size_t a, std::size_t b, const std::string& wha
   return a * b;
 }
 
-// Settings whose 0 means "the problem's or the algorithm's default" get that default written out,
-// and the problem's name its canonical case, so equal runs have equal identities.
-void canonicalise_defaults(RunConfig& config, const Problem& problem) {
-  if (config.scenario.empty()) {
-    std::transform(config.problem.begin(), config.problem.end(), config.problem.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    config.objectives = problem.objective_count();
-    config.variables = static_cast<std::size_t>(problem.dimension());
-  }
-  if (config.algorithm == "spea2" && config.archive == 0) config.archive = config.population;
-  if (config.algorithm != "spea2") config.archive = 0;  // not a setting of nsga2
+// Sizes whose 0 means "the problem's standard count" get that count written out, so equal runs
+// have equal identities: for a domain whose spec takes them (the synthetic problems).
+void canonicalise_sizes(RunConfig& config, const Problem& problem, const ProblemDomain& domain) {
+  const auto declares = [&](const std::string& key) {
+    return std::any_of(domain.parameters.begin(), domain.parameters.end(),
+                       [&](const ParameterSpec& p) { return p.name == key; });
+  };
+  if (declares("objectives")) config.objectives = problem.objective_count();
+  if (declares("variables")) config.variables = static_cast<std::size_t>(problem.dimension());
 }
 
 }  // namespace
+
+void load_run_plugins(const RunConfig& config, Registries& registries) {
+  for (const std::string& plugin : config.plugins)
+    load_plugin(plugin, registries);
+}
 
 void load_run_plugins(const RunConfig& config, ShaperRegistry& registry) {
   for (const std::string& plugin : config.plugins)
@@ -232,7 +235,13 @@ static std::vector<std::string> resolve_warnings(const ResolvedRun& run) {
           "novelty-bonus compares behaviours across the population instead"};
 }
 
-ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& registry) {
+ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& shapers) {
+  Registries registries = builtin_registries();
+  registries.shapers = shapers;
+  return resolve_run(config, registries);
+}
+
+ResolvedRun resolve_run(const RunConfig& config, const Registries& registries) {
   config.validate();
   ResolvedRun run;
   run.config = config;
@@ -243,15 +252,22 @@ ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& registry)
     run.scenario_text = detail::read_text_file(config.scenario);
     run.scenario_digest = detail::text_digest(run.scenario_text);
   }
-  const detail::RunDomain& domain = detail::run_domain_of(config);
-  run.problem = std::make_shared<const Problem>(domain.make_problem(config, run.scenario_text));
+  const ProblemDomain& domain = run_problem_domain(config, registries.problems);
+  run.domain = std::make_shared<const ProblemDomain>(domain);
+  detail::fold_problem_spec(run.config, registries.problems);
+  run.problem = std::make_shared<const Problem>(make_run_problem(run.config, registries.problems));
   const Problem& problem = *run.problem;
   run.objective_names = problem.objective_names();
   run.senses = problem.senses();
-  const std::shared_ptr<const Shaper> shaper = registry.make(config.shaping);
+  const std::shared_ptr<const Shaper> shaper = registries.shapers.make(config.shaping);
   run.shaper = shaper;
   run.config.shaping = shaper->spec();
   if (run.config.reference_point.empty()) {
+    if (!domain.default_reference_point) {
+      throw InvalidArgument("problem '" + domain.name +
+                            "' has no default reference point; expected reference_point (one "
+                            "value per objective, in the problem's sense)");
+    }
     run.config.reference_point = domain.default_reference_point(problem);
   }
   if (run.config.reference_point.size() != problem.objective_count()) {
@@ -265,8 +281,11 @@ ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& registry)
     refinement = parse_refinement_spec(config.refine);
     run.config.refine = refinement->to_spec();
   }
-  canonicalise_defaults(run.config, problem);
-  run.algorithm = make_run_algorithm(run.config, problem);
+  canonicalise_sizes(run.config, problem, domain);
+  AlgorithmContext context = detail::algorithm_context(run.config, problem, domain);
+  detail::fold_algorithm_spec(run.config, registries.algorithms, context);
+  context.population = run.config.population;
+  run.algorithm = registries.algorithms.make(run.config.algorithm, context);
 
   run.limits.generations = config.generations;
   run.limits.evaluations = config.evaluations;
@@ -336,10 +355,11 @@ SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress,
   if (run.after_run_refinement || std::isnan(last.entropy)) {
     last.entropy = mean_knn_entropy(outcome.result.behaviours);
   }
-  outcome.extra_files =
-      detail::run_domain_of(run.config)
-          .extra_outputs(*run.problem, outcome.result,
-                         distinct_non_dominated(outcome.result.objectives).members);
+  if (run.domain && run.domain->extra_outputs) {
+    const std::vector<std::size_t> front =
+        distinct_non_dominated(outcome.result.objectives).members;
+    outcome.extra_files = run.domain->extra_outputs(*run.problem, outcome.result.genomes, front);
+  }
   return outcome;
 }
 
@@ -347,6 +367,12 @@ SingleRunOutcome execute_run(const RunConfig& config, ShaperRegistry& registry,
                              const Observer& progress) {
   load_run_plugins(config, registry);
   return execute_run(resolve_run(config, registry), progress);
+}
+
+SingleRunOutcome execute_run(const RunConfig& config, Registries& registries,
+                             const Observer& progress) {
+  load_run_plugins(config, registries);
+  return execute_run(resolve_run(config, registries), progress);
 }
 
 void write_run_outputs(const std::string& directory, const SingleRunOutcome& outcome) {

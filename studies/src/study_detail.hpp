@@ -17,7 +17,7 @@ namespace moshape::detail {
 
 // read_study_spec that also gives each configuration resolved (seed: the study's first), so the
 // runner neither reads the scenarios nor builds the problems a second time.
-Study read_study_spec(const std::string& path, ShaperRegistry& registry,
+Study read_study_spec(const std::string& path, Registries& registries,
                       std::vector<ResolvedRun>& resolved);
 
 // config_identity with the scenario's digest already known.

@@ -398,7 +398,7 @@ std::size_t default_jobs(const StudyOptions& options, const detail::MpiWorld& wo
 }
 
 // Trials side by side must not each take every core: "all threads" means one when several run.
-void serialise_parallel_trials(std::vector<ResolvedRun>& resolved, const ShaperRegistry& registry) {
+void serialise_parallel_trials(std::vector<ResolvedRun>& resolved, const Registries& registry) {
   for (ResolvedRun& run : resolved) {
     if (run.config.threads != 0) continue;
     RunConfig serial = run.config;
@@ -430,7 +430,7 @@ StudyOutcome run_study(const std::string& spec, const std::string& directory,
   const detail::MpiWorld& world = detail::mpi_world();
   const bool root = world.rank == 0;
   const fs::path dir(directory);
-  ShaperRegistry registry = builtin_shaper_registry();
+  Registries registry = builtin_registries();
   PreparedStudy prepared;
   // Every step that can fail is agreed on by all ranks before the next, so that a rank that
   // cannot read the spec (or rank 0 refusing the directory) stops every rank with its message.

@@ -135,15 +135,29 @@ struct Entry {
   std::size_t line = 0;
 };
 
+// `spec_key`: the setting a plain string item stands for (algorithms: "algorithm"), or empty
+// when every item must be a map.
 std::vector<Entry> entries(const YAML::Node& list, const std::string& source,
-                           const std::string& key) {
+                           const std::string& key, const std::string& spec_key = "") {
   if (!list.IsSequence() || list.size() == 0) {
     throw ParseError(source, line_of(list), "key '" + key + "': expected a non-empty list of maps");
   }
   std::vector<Entry> found;
   for (const YAML::Node& item : list) {
-    if (!item.IsMap())
-      throw ParseError(source, line_of(item), key + ": expected a map of settings");
+    if (item.IsScalar() && !spec_key.empty()) {
+      Entry entry;
+      entry.line = line_of(item);
+      entry.settings = YAML::Node(YAML::NodeType::Map);
+      entry.settings[spec_key] = item;
+      found.push_back(std::move(entry));
+      continue;
+    }
+    if (!item.IsMap()) {
+      throw ParseError(source, line_of(item),
+                       key + (spec_key.empty() ? ": expected a map of settings"
+                                               : ": expected a " + spec_key +
+                                                     " spec or a map of settings"));
+    }
     Entry entry;
     entry.line = line_of(item);
     entry.settings = YAML::Node(YAML::NodeType::Map);
@@ -187,6 +201,41 @@ std::string problem_label(const Entry& entry) {
   const std::string objectives = setting(entry.settings, "objectives");
   if (!objectives.empty() && objectives != "0") label += "-m" + objectives;
   return label;
+}
+
+// An algorithm entry whose spec holds a grid ("nsga2:survival=[crowding,pruning-crowding]")
+// becomes one entry per value, labelled by its spec (after its `name:`, when it has one).
+std::vector<Entry> expand_algorithm_grids(const std::vector<Entry>& list,
+                                          const std::string& source) {
+  std::vector<Entry> expanded;
+  for (const Entry& entry : list) {
+    const std::string spec = setting(entry.settings, "algorithm");
+    std::vector<std::string> specs;
+    try {
+      specs = detail::expand_grid(spec);
+    } catch (const InvalidArgument& error) {
+      throw ParseError(source, entry.line, error.what());
+    }
+    if (specs.size() <= 1) {
+      expanded.push_back(entry);
+      continue;
+    }
+    for (const std::string& one : specs) {
+      Entry copy = entry;
+      copy.settings = YAML::Clone(entry.settings);
+      copy.settings["algorithm"] = one;
+      copy.label = entry.label.empty() ? one : entry.label + " " + one;
+      expanded.push_back(std::move(copy));
+    }
+  }
+  return expanded;
+}
+
+// The keys of `map` (settings a study entry gives explicitly).
+void collect_keys(const YAML::Node& map, std::vector<std::string>& keys) {
+  for (const auto& pair : map) {
+    if (pair.first.IsScalar()) keys.push_back(pair.first.Scalar());
+  }
 }
 
 template <class Label>
@@ -261,6 +310,7 @@ void write_study_yaml(std::ostream& out, const Study& study,
     yaml << YAML::Key << "variant" << YAML::Value << c.variant;
     yaml << YAML::Key << "settings" << YAML::Value << YAML::BeginMap;
     for (const RunField& field : run_fields()) {
+      if (field.legacy) continue;  // the algorithm spec holds it
       yaml << YAML::Key << field.key << YAML::Value;
       if (field.list) {
         yaml << YAML::Flow << field.get(recorded);
@@ -291,7 +341,7 @@ const StudyConfiguration& Study::configuration(const std::string& id) const {
 
 namespace {
 
-Study read_loaded_spec(const YAML::Node& root, const std::string& path, ShaperRegistry& registry,
+Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registries& registries,
                        std::vector<ResolvedRun>& resolved_runs) {
   check_keys(root, spec_keys, path, "study spec");
   Study study;
@@ -302,14 +352,15 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, ShaperRe
   }
   RunConfig plugin_holder;
   plugin_holder.plugins = study.plugins;
-  load_run_plugins(plugin_holder, registry);
+  load_run_plugins(plugin_holder, registries);
 
   if (!root["problems"]) throw ParseError(path, 1, "study spec: missing key 'problems'");
   const std::vector<Entry> problems = entries(root["problems"], path, "problems");
   check_unique(problems, problem_label, path, "problems");
   std::vector<Entry> algorithms;
   if (root["algorithms"]) {
-    algorithms = entries(root["algorithms"], path, "algorithms");
+    algorithms = expand_algorithm_grids(entries(root["algorithms"], path, "algorithms", "algorithm"),
+                                        path);
   } else {
     algorithms.push_back(Entry{"", YAML::Node(YAML::NodeType::Map), 1});
   }
@@ -389,9 +440,17 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, ShaperRe
           StudyConfiguration c;
           c.problem = problem_label(problem);
           c.algorithm = algorithm_label(algorithm);
+          std::vector<std::string> given;
+          if (settings) collect_keys(settings, given);
+          collect_keys(problem.settings, given);
+          collect_keys(algorithm.settings, given);
+          if (const std::string clash = spec_setting_conflict(config, given); !clash.empty()) {
+            throw ParseError(path, algorithm.line,
+                             "configuration " + c.problem + " / " + c.algorithm + ": " + clash);
+          }
           ResolvedRun resolved;
           try {
-            resolved = resolve_run(config, registry);
+            resolved = resolve_run(config, registries);
             c.settings = resolved.config;
           } catch (const Error& error) {
             throw InvalidArgument(
@@ -503,7 +562,7 @@ std::string config_identity(const RunConfig& settings, const std::string& scenar
   return run_identity(without_seed, scenario_digest);
 }
 
-Study read_study_spec(const std::string& path, ShaperRegistry& registry,
+Study read_study_spec(const std::string& path, Registries& registry,
                       std::vector<ResolvedRun>& resolved) {
   resolved.clear();
   const YAML::Node root = load(path);
@@ -525,9 +584,18 @@ Study read_study_spec(const std::string& path, ShaperRegistry& registry,
 
 }  // namespace detail
 
-Study read_study_spec(const std::string& path, ShaperRegistry& registry) {
+Study read_study_spec(const std::string& path, Registries& registries) {
   std::vector<ResolvedRun> resolved;
-  return detail::read_study_spec(path, registry, resolved);
+  return detail::read_study_spec(path, registries, resolved);
+}
+
+Study read_study_spec(const std::string& path, ShaperRegistry& registry) {
+  Registries registries = builtin_registries();
+  registries.shapers = registry;
+  std::vector<ResolvedRun> resolved;
+  Study study = detail::read_study_spec(path, registries, resolved);
+  registry = registries.shapers;
+  return study;
 }
 
 Study read_study(const std::string& directory) {

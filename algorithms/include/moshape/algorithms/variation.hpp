@@ -64,12 +64,6 @@ class SbxCrossover final : public Crossover {
   SbxSettings settings_;
 };
 
-/// A half-open range [begin, end) of genome indices, e.g. one agent's policy parameters.
-struct IndexRange {
-  std::size_t begin = 0;  ///< first index
-  std::size_t end = 0;    ///< one past the last index
-};
-
 /// SBX applied to each block independently: each block is recombined with the SBX probability,
 /// so agents' policies mix as units. Blocks must be non-empty, ascending and disjoint.
 class BlockSbxCrossover final : public Crossover {

@@ -24,6 +24,8 @@ int run_entropy(const std::vector<std::string>& args, Streams streams);
 int run_generate(const std::vector<std::string>& args, Streams streams);
 int run_run(const std::vector<std::string>& args, Streams streams);
 int run_shapers(const std::vector<std::string>& args, Streams streams);
+int run_algorithms(const std::vector<std::string>& args, Streams streams);
+int run_problems(const std::vector<std::string>& args, Streams streams);
 int run_render(const std::vector<std::string>& args, Streams streams);
 int run_study(const std::vector<std::string>& args, Streams streams);
 int run_report(const std::vector<std::string>& args, Streams streams);

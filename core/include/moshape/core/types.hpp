@@ -3,10 +3,17 @@
 /// Basic value types shared by every moshape unit.
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace moshape {
+
+/// A half-open range [begin, end) of genome indices, e.g. one agent's policy parameters.
+struct IndexRange {
+  std::size_t begin = 0;  ///< first index
+  std::size_t end = 0;    ///< one past the last index
+};
 
 /// One row per individual (or point), one column per objective. Row-major so that a point's
 /// coordinates are contiguous, which is what every indicator kernel walks over.

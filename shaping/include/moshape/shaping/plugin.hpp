@@ -14,6 +14,7 @@
 /// stays loaded for the process's life, because the shapers it creates run its code.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include <moshape/core/version.hpp>
@@ -48,6 +49,17 @@ inline constexpr const char* shaping_plugin_entry = "moshape_shaping_plugin_info
 /// value and the host's) or its registration fails or clashes (naming the rule). Not safe to call
 /// concurrently on one registry.
 void load_shaping_plugin(const std::string& path, ShaperRegistry& registry);
+
+namespace detail {
+/// The first field of a plug-in's recorded build (`info`, read from the library at `path`) that
+/// differs from this moshape's, worded as load_shaping_plugin() refuses it; nullopt when every
+/// field matches. Only `size` is read before it is known to match. Shared by every loader.
+std::optional<std::string> plugin_abi_mismatch(const std::string& path,
+                                               const ShapingPluginInfo& info);
+/// Whether `candidate` is `existing` registered again (the same plug-in loaded twice): the same
+/// declaration and the same factory function.
+bool same_shaping_rule(const ShapingRule& existing, const ShapingRule& candidate);
+}  // namespace detail
 
 }  // namespace moshape
 

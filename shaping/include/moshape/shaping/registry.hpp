@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// The shaping-rule registry: turns a spec string such as "entropy-bonus:beta=0.05,k=5" into a
-/// Shaper. Each rule declares its typed parameters; the registry checks names, types and ranges
-/// and reports what exists when a name or parameter is unknown.
+/// Shaper. Each rule declares its typed parameters (ParameterSpec, core/parameters.hpp, the same
+/// declarations algorithms and problems use); the registry checks names, types and ranges and
+/// reports what exists when a name or parameter is unknown.
 
 #include <functional>
 #include <limits>
@@ -11,37 +12,10 @@
 #include <string>
 #include <vector>
 
+#include <moshape/core/parameters.hpp>
 #include <moshape/shaping/shaper.hpp>
 
 namespace moshape {
-
-/// The type of a rule parameter's values: a real number, an int, or one of listed words.
-enum class ParameterKind { real, integer, choice };
-
-/// One typed parameter of a rule. Ranges are inclusive; `choices` applies to choice parameters.
-/// An integer parameter's range is clamped to int's (the type ShaperParameters::integer returns),
-/// and its values are read exactly as digits ("5", not "5.0" or "1e3").
-struct ParameterSpec {
-  std::string name;                          ///< the key in specs: `rule:name=value`
-  ParameterKind kind = ParameterKind::real;  ///< how values are read and checked
-  std::string default_value;                 ///< as text, checked like a given value
-  std::string help;                          ///< one line for `moshape shapers`
-  double minimum = -std::numeric_limits<double>::infinity();  ///< smallest value allowed
-  double maximum = std::numeric_limits<double>::infinity();   ///< largest value allowed
-  std::vector<std::string> choices;                           ///< the allowed words
-};
-
-/// Builders of parameter specs, so each rule's declaration reads as one line per parameter.
-ParameterSpec real_parameter(std::string name, std::string default_value, std::string help,
-                             double minimum = -std::numeric_limits<double>::infinity(),
-                             double maximum = std::numeric_limits<double>::infinity());
-/// See real_parameter().
-ParameterSpec integer_parameter(std::string name, std::string default_value, std::string help,
-                                double minimum = -std::numeric_limits<double>::infinity(),
-                                double maximum = std::numeric_limits<double>::infinity());
-/// See real_parameter().
-ParameterSpec choice_parameter(std::string name, std::string default_value, std::string help,
-                               std::vector<std::string> choices);
 
 /// The checked parameter values of one spec, every parameter present (defaults filled in).
 class ShaperParameters {

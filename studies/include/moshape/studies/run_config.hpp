@@ -10,35 +10,39 @@
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <moshape/algorithms/algorithm.hpp>
-#include <moshape/algorithms/nsga2.hpp>
 #include <moshape/core/problem.hpp>
-#include <moshape/shaping/registry.hpp>
+#include <moshape/studies/registries.hpp>
 
 namespace moshape {
 
 /// Every setting of one run; the defaults are `moshape run`'s.
 struct RunConfig {
-  /// Problem: a rover scenario file when `scenario` is set, else a synthetic problem by name
-  /// (zdt1..zdt6, dtlz1..dtlz7).
+  /// Problem: a rover scenario file when `scenario` is set, else a registered problem's spec
+  /// (`moshape problems`): zdt1..zdt6, dtlz1..dtlz7, a plug-in's, with parameters
+  /// (`dtlz2:objectives=3`). A problem's `objectives` and `variables` parameters are the two
+  /// fields below: resolve_run() moves them out of the spec, so equal runs read alike.
   std::string scenario;
-  std::string problem = "zdt1";  ///< the synthetic problem when `scenario` is empty
+  std::string problem = "zdt1";  ///< the problem spec when `scenario` is empty
   std::size_t objectives = 0;    ///< 0 = the problem's standard count
   std::size_t variables = 0;     ///< 0 = the problem's standard count
 
-  /// Algorithm and its stopping rule: generations, or an evaluation budget when > 0.
-  std::string algorithm = "nsga2";  ///< nsga2 or spea2
-  std::size_t population = 100;     ///< individuals per generation
-  std::size_t archive = 0;          ///< SPEA2 archive size; 0 = population
-  /// NSGA-II's truncation of the last front; anything but crowding is an error for spea2.
-  Nsga2Survival survival = Nsga2Survival::crowding;
-  /// NSGA-II's handling of objective-vector copies (Nsga2Duplicates); `last` is an error for spea2.
-  Nsga2Duplicates duplicates = Nsga2Duplicates::keep;
+  /// Algorithm: a registered algorithm's spec (`moshape algorithms`), e.g. "nsga2",
+  /// "nsga2:survival=pruning-crowding", "spea2:archive=100"; resolve_run() writes every
+  /// parameter out. Every algorithm takes `population=` too, which resolve_run() moves into
+  /// `population`. Its stopping rule: generations, or an evaluation budget when > 0.
+  std::string algorithm = "nsga2";
+  std::size_t population = 100;  ///< individuals per generation
+  /// Algorithm parameters given as settings of their own, as run.yaml files and flags of
+  /// earlier moshape versions name them (archive, survival, duplicates): resolve_run() moves
+  /// them into `algorithm`, refusing one the spec also gives or the algorithm does not take.
+  std::map<std::string, std::string> algorithm_settings;
   std::size_t generations = 250;  ///< the stopping rule when evaluations is 0
   std::size_t evaluations = 0;    ///< > 0: stop after this many evaluations instead
 
@@ -90,6 +94,10 @@ struct RunField {
   bool list = false;
   /// Whether the setting changes results. `threads` does not, so it is outside a run's identity.
   bool identity = true;
+  /// An algorithm parameter that earlier versions kept as a setting of its own (survival,
+  /// duplicates, archive): read from files, specs and flags into RunConfig::algorithm_settings,
+  /// never written (the algorithm spec holds it), and in the identity where it always was.
+  bool legacy = false;
   /// The value as text, one item for a scalar: the exact text that `set` reads back.
   std::function<std::vector<std::string>(const RunConfig&)> get;
   /// Reads `items` (one for a scalar) into the configuration. Throws InvalidArgument worded
@@ -135,10 +143,26 @@ std::string run_identity(const RunConfig& config, const std::string& scenario_di
 /// InvalidArgument naming the path when it cannot be read.
 std::string file_digest(const std::string& path);
 
-/// The problem `config` names (scenario or synthetic problem, with its sizes).
+/// The domain of the problem `config` names: the problem spec's, or the rover domain's when a
+/// scenario is given and the spec names no domain read from a file.
+const ProblemDomain& run_problem_domain(const RunConfig& config, const ProblemRegistry& problems);
+/// The problem `config` names (scenario or registered problem, with its sizes).
+Problem make_run_problem(const RunConfig& config, const ProblemRegistry& problems);
+/// make_run_problem with the built-in problems.
 Problem make_run_problem(const RunConfig& config);
-/// The algorithm of `config` with its variation, survival and refinement settings for `problem`
-/// (whose shape decides e.g. per-rover crossover blocks).
+/// The algorithm of `config` (a resolved one: resolve_run) with the run's variation and
+/// refinement for `problem` (whose domain decides e.g. per-rover crossover blocks).
+std::unique_ptr<Algorithm> make_run_algorithm(const RunConfig& config, const Problem& problem,
+                                              const Registries& registries);
+/// make_run_algorithm with the built-in algorithms and problems.
 std::unique_ptr<Algorithm> make_run_algorithm(const RunConfig& config, const Problem& problem);
+
+/// Settings that a spec string and a setting of their own both name: the algorithm spec's
+/// `population=` with `population`, the problem spec's `objectives=` / `variables=` with
+/// theirs. `given` holds the run.yaml keys the caller set explicitly (flags, a study's entries);
+/// a default is not given, and the spec wins over it. Empty when nothing clashes, else names
+/// both, e.g. "algorithm 'nsga2:population=75' and population = 50 both set population; give
+/// one of them".
+std::string spec_setting_conflict(const RunConfig& config, const std::vector<std::string>& given);
 
 }  // namespace moshape

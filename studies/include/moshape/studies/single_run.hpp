@@ -46,6 +46,7 @@ struct ResolvedRun {
   std::string scenario_text;    ///< the scenario file's content as read (rover runs)
   std::string scenario_digest;  ///< file_digest of it
   std::shared_ptr<const Problem> problem;      ///< shared by every execution (evaluation is const)
+  std::shared_ptr<const ProblemDomain> domain;  ///< its domain's hooks (extra files, descriptors)
   std::vector<std::string> objective_names;    ///< the problem's, for front.csv's header
   std::vector<Sense> senses;                   ///< the problem's objective senses
   std::shared_ptr<const Shaper> shaper;        ///< the prototype every execution clones
@@ -57,23 +58,25 @@ struct ResolvedRun {
   std::vector<std::string> warnings;
 };
 
-/// Loads the plug-ins of `config` into `registry` (a path loaded before is harmless), so that
-/// resolve_run can find their rules. Call it once per process and configuration set, before any
-/// run starts: afterwards the registry is only read.
+/// Loads the plug-ins of `config` into `registries` (a path loaded before is harmless), so that
+/// resolve_run can find their rules, algorithms and problems. Call it once per process and
+/// configuration set, before any run starts: afterwards the registries are only read.
+void load_run_plugins(const RunConfig& config, Registries& registries);
+/// The same for shaping plug-ins alone (MOSHAPE_SHAPING_PLUGIN), into a shaping registry.
 void load_run_plugins(const RunConfig& config, ShaperRegistry& registry);
 
-/// Checks and builds the run. Throws InvalidArgument (or the scenario reader's ParseError) naming
-/// the field, the bad value and the rule; nothing is written.
-ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& registry);
+/// Checks and builds the run: the problem from its domain (its spec's `objectives=` and
+/// `variables=` moved into their fields, the spec canonical), the shaper, the algorithm (its
+/// spec with every parameter written out, `population=` moved into `population`, the legacy
+/// algorithm_settings folded in), refinement and limits. Throws InvalidArgument (or the scenario
+/// reader's ParseError) naming the field, the bad value and the rule; nothing is written.
+ResolvedRun resolve_run(const RunConfig& config, const Registries& registries);
+/// resolve_run with the built-in algorithms and problems and the rules of `shapers`.
+ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& shapers);
 
 /// The same run with another seed (and so another identity); nothing is rebuilt.
 ResolvedRun with_seed(ResolvedRun run, std::uint64_t seed);
 
-/// One extra file of a run directory: its name there and its whole content.
-struct RunFile {
-  std::string name;     ///< file name, no directory
-  std::string content;  ///< written as is
-};
 
 /// What execute_run() produced: everything write_run_outputs() puts in a run directory.
 struct SingleRunOutcome {
@@ -95,6 +98,9 @@ SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress = 
                              std::size_t entropy_every = 1);
 
 /// load_run_plugins + resolve_run + execute_run, for one-off runs.
+SingleRunOutcome execute_run(const RunConfig& config, Registries& registries,
+                             const Observer& progress = {});
+/// The same with the built-in algorithms and problems and the rules of `registry`.
 SingleRunOutcome execute_run(const RunConfig& config, ShaperRegistry& registry,
                              const Observer& progress = {});
 

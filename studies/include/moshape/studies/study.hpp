@@ -10,21 +10,26 @@
 ///     - name: exp1                      #   any run setting (reference_point, variables, ...)
 ///       scenario: ../../problems/rover/scenarios/exp1-wall.yaml   # relative to the spec
 ///       reference_point: [-1, -1]
-///   algorithms:                         # optional; each: `algorithm:`, a `name:` and settings
-///     - algorithm: nsga2
+///   algorithms:                         # optional; each an algorithm spec (a grid such as
+///     - nsga2                           #   survival=[crowding,pruning-crowding] expands to one
+///     - "spea2:archive=[50,100]"        #   entry per value) or a map: `algorithm:` (a spec,
+///     - {algorithm: nsga2, name: big, population: 200}   # grids too), `name:` and settings
 ///   shaping:                            # shaping specs; `beta=[0,0.05]` expands to one variant
 ///     - entropy-bonus:beta=[0,0.05],k=5 #   per value
 ///   refine: ["", "bobyqa:members=5"]    # optional; "" = no refinement
 ///   budget: {generations: 2000}         # or {evaluations: N}
 ///   seeds: 1..10                        # or a list [1, 2, 5]
 ///   baseline: entropy-bonus:beta=0,k=5  # a variant label (default: the first variant)
-///   plugins: [librules.so]              # shaping plug-ins, relative to the spec
+///   plugins: [librules.so]              # plug-ins (rules, algorithms, problems), relative to
+///                                       #   the spec
 ///   log_every: 10                       # generations.csv every 10th generation (and the last)
 ///   settings: {threads: 1}              # run settings for every configuration
 /// \endverbatim
 /// A configuration starts from `moshape run`'s defaults (the paper's Table 1 for scenarios), then
 /// takes `settings`, the problem's entry, the algorithm's entry, the budget, the shaping and
-/// refine variant. One trial = one seed of one configuration; seed r is the same for every
+/// refine variant. A spec string and a setting may not both set one thing (`nsga2:population=75`
+/// with `population: 50` is refused naming both); a spec string wins over a default (the
+/// Table 1 population of a scenario). One trial = one seed of one configuration; seed r is the same for every
 /// configuration (common random numbers), so comparisons can be paired.
 ///
 /// A study directory holds:
@@ -79,9 +84,12 @@ struct Study {
 /// The identity of a configuration: run_identity() with the seed left out.
 std::string config_identity(const RunConfig& settings);
 
-/// Reads and expands a spec. Plug-ins named by it are loaded into `registry` so that shaping
-/// specs can be checked and canonicalised; every configuration is resolved (resolve_run) before
-/// anything runs. Throws ParseError ("file:line: ...") or InvalidArgument naming the problem.
+/// Reads and expands a spec. Plug-ins named by it are loaded into `registries` so that its
+/// shaping, algorithm and problem specs can be checked and canonicalised; every configuration is
+/// resolved (resolve_run) before anything runs. Throws ParseError ("file:line: ...") or
+/// InvalidArgument naming the problem.
+Study read_study_spec(const std::string& path, Registries& registries);
+/// The same with the built-in algorithms and problems; shaping plug-ins load into `registry`.
 Study read_study_spec(const std::string& path, ShaperRegistry& registry);
 
 /// Reads a study directory's study.yaml (as run_study writes it).

@@ -1,0 +1,109 @@
+#pragma once
+/// \file
+/// The problem registry: the problems `moshape run --problem NAME:key=value` and a study spec's
+/// `problem:` can name, built-in (ZDT, DTLZ, the rover domain) or added by a plug-in or by code.
+/// A ProblemDomain says how a kind of problem is built from its typed parameters and what it
+/// adds to a run beyond evaluation — the domain hooks: its default hypervolume reference point,
+/// its agents' genome blocks (per-agent crossover), extra files about the final front
+/// (trajectories.csv), and behaviour descriptors (fixed-length vectors with finite bounds, for
+/// archive methods such as MOME). Every hook is optional; a run that needs a missing one is
+/// refused naming the problem and the hook.
+
+#include <functional>
+#include <map>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <moshape/core/parameters.hpp>
+#include <moshape/core/problem.hpp>
+#include <moshape/core/types.hpp>
+
+namespace moshape {
+
+/// What a domain's factory is given: the checked parameters, and for a domain that reads its
+/// problem from a file (the rover's scenario) that file's path and content.
+struct ProblemSource {
+  const ParameterValues& parameters;  ///< every declared parameter, defaults filled in
+  std::string file;                   ///< path as given (messages name it); empty without
+  std::string file_text;              ///< its content, read once by the caller
+};
+
+/// One file a run writes beside its standard ones: its name in the run directory and content.
+struct RunFile {
+  std::string name;     ///< file name, no directory
+  std::string content;  ///< written as is
+};
+
+/// A fixed-length description of one individual's behaviour with finite bounds, e.g. the final
+/// positions of a rover team: what an archive method keys its cells on.
+struct BehaviourDescriptor {
+  std::string name;                     ///< as specs name it, e.g. "final-positions"
+  std::string summary;                  ///< one line for `moshape problems`
+  std::vector<std::string> components;  ///< one name per value, e.g. "rover0.x"
+  Vector lower;                         ///< finite, one per component
+  Vector upper;                         ///< finite, >= lower
+  /// The descriptor of one evaluated individual (its genome and evaluation); values outside
+  /// [lower, upper] are clamped by whoever bins them.
+  std::function<Vector(const Vector& genome, const Evaluation& evaluation)> describe;
+};
+
+/// A kind of problem: its parameters, its factory and its hooks.
+struct ProblemDomain {
+  std::string name;                       ///< the spec's name part; no ':' ',' '=' or blanks
+  std::string summary;                    ///< one line for `moshape problems`
+  std::vector<ParameterSpec> parameters;  ///< in the order canonical specs list them
+  /// Its problems are read from a file (a run's `scenario`), which the factory receives.
+  bool reads_file = false;
+  std::function<Problem(const ProblemSource&)> make;  ///< the factory (required)
+
+  /// Hypervolume reference point in the problem's own sense, one value per objective.
+  std::function<std::vector<double>(const Problem&)> default_reference_point;
+  /// Genome index blocks of the agents (crossover sbx-per-agent); absent = not multi-agent.
+  std::function<std::vector<IndexRange>(const Problem&)> agent_blocks;
+  /// Files about the final population's non-dominated members (`front` indexes `genomes`).
+  std::function<std::vector<RunFile>(const Problem&, std::span<const Vector> genomes,
+                                        std::span<const std::size_t> front)>
+      extra_outputs;
+  /// The behaviour descriptors a problem offers, the first being its default.
+  std::function<std::vector<BehaviourDescriptor>(const Problem&)> descriptors;
+};
+
+/// Problem domains by name: builds problems from spec strings, checking every parameter.
+class ProblemRegistry {
+ public:
+  /// An empty registry; builtin_problem_registry() (studies) holds moshape's.
+  ProblemRegistry() = default;
+
+  /// Adds a domain. Throws InvalidArgument when the name is taken, empty or contains ':' ',' '='
+  /// or a blank, when it has no factory, or when a default breaks its own parameter's rule.
+  void add(ProblemDomain domain);
+
+  /// Parses "name" or "name:key=value,..." against the domain's parameters, defaults filled in.
+  /// Names match case-insensitively when no domain has the exact name ("ZDT1" is zdt1). Throws
+  /// InvalidArgument listing the known problems or the domain's parameters, or naming the bad
+  /// value and its rule.
+  ParameterValues parse(const std::string& spec) const;
+  /// parse() and the domain's factory; `file` and `file_text` as ProblemSource holds them.
+  Problem make(const std::string& spec, const std::string& file = {},
+               const std::string& file_text = {}) const;
+
+  bool contains(const std::string& name) const;  ///< exactly or case-insensitively
+  std::vector<std::string> names() const;        ///< sorted
+  /// The domain called `name` (see parse()); throws InvalidArgument listing the known ones.
+  const ProblemDomain& domain(const std::string& name) const;
+
+  /// Help text: every problem with its parameters, defaults and hooks.
+  std::string describe() const;
+
+ private:
+  const ProblemDomain* find(const std::string& name) const;
+  std::map<std::string, ProblemDomain> domains_;
+};
+
+/// Adds zdt1, zdt2, zdt3, zdt4, zdt6 and dtlz1 ... dtlz7, each with `objectives` and
+/// `variables` (0 = the problem's standard count), their reference points and the decision
+/// vector as descriptor.
+void register_synthetic_problems(ProblemRegistry& registry);
+
+}  // namespace moshape

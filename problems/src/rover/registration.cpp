@@ -1,0 +1,96 @@
+#include <moshape/problems/rover/registration.hpp>
+
+#include <iomanip>
+#include <sstream>
+
+#include <moshape/problems/rover/rover.hpp>
+
+namespace moshape::rover {
+namespace {
+
+const RoverProblem& rover_of(const Problem& problem) {
+  const RoverProblem* rover = problem.extract<RoverProblem>();
+  if (rover == nullptr) {
+    throw InvalidArgument("problem '" + problem.name() + "' is not a rover problem");
+  }
+  return *rover;
+}
+
+// trajectories.csv: every front member's path, member,step,rover,x,y.
+std::vector<RunFile> trajectories(const Problem& problem, std::span<const Vector> genomes,
+                                     std::span<const std::size_t> front) {
+  std::ostringstream out;
+  out << std::setprecision(17) << "member,step,rover,x,y\n";
+  for (std::size_t member : front) {
+    const SampleMatrix positions = rover_of(problem).trajectory(genomes[member]).positions;
+    for (Eigen::Index step = 0; step < positions.rows(); ++step) {
+      for (Eigen::Index rover = 0; rover < positions.cols() / 2; ++rover) {
+        out << member << ',' << step << ',' << rover << ',' << positions(step, 2 * rover) << ','
+            << positions(step, 2 * rover + 1) << '\n';
+      }
+    }
+  }
+  return {{"trajectories.csv", out.str()}};
+}
+
+// A descriptor over the team's positions (2 values per rover) in the world's box.
+BehaviourDescriptor team_descriptor(const RoverScenario& scenario, std::string name,
+                                    std::string summary) {
+  BehaviourDescriptor descriptor;
+  descriptor.name = std::move(name);
+  descriptor.summary = std::move(summary);
+  const auto values = static_cast<Eigen::Index>(2 * scenario.rovers.size());
+  descriptor.lower = Vector::Zero(values);
+  descriptor.upper.resize(values);
+  for (std::size_t r = 0; r < scenario.rovers.size(); ++r) {
+    descriptor.components.push_back("rover" + std::to_string(r) + ".x");
+    descriptor.components.push_back("rover" + std::to_string(r) + ".y");
+    descriptor.upper(static_cast<Eigen::Index>(2 * r)) = scenario.width;
+    descriptor.upper(static_cast<Eigen::Index>(2 * r + 1)) = scenario.height;
+  }
+  return descriptor;
+}
+
+// The behaviour is the joint trajectory, one row per step, (x, y) of every rover.
+std::vector<BehaviourDescriptor> team_descriptors(const Problem& problem) {
+  const RoverScenario& scenario = rover_of(problem).scenario();
+  BehaviourDescriptor final_positions =
+      team_descriptor(scenario, "final-positions", "every rover's position after the last step");
+  final_positions.describe = [](const Vector&, const Evaluation& evaluation) -> Vector {
+    return evaluation.behaviour.row(evaluation.behaviour.rows() - 1).transpose();
+  };
+  BehaviourDescriptor mean_positions =
+      team_descriptor(scenario, "mean-positions", "every rover's mean position over the episode");
+  mean_positions.describe = [](const Vector&, const Evaluation& evaluation) -> Vector {
+    return evaluation.behaviour.colwise().mean().transpose();
+  };
+  return {final_positions, mean_positions};
+}
+
+}  // namespace
+
+void register_rover_problem(ProblemRegistry& registry) {
+  ProblemDomain domain;
+  domain.name = "rover";
+  domain.summary =
+      "the paper's multi-rover domain: a team of neural-network policies, rewards maximised";
+  domain.reads_file = true;
+  domain.make = [](const ProblemSource& source) -> Problem {
+    return RoverProblem(parse_rover_scenario(source.file_text, source.file));
+  };
+  // Rover rewards are non-negative: the hypervolume of the rewards above zero.
+  domain.default_reference_point = [](const Problem& problem) {
+    return std::vector<double>(problem.objective_count(), 0.0);
+  };
+  domain.agent_blocks = [](const Problem& problem) {
+    std::vector<IndexRange> blocks;
+    for (const auto& [begin, end] : rover_of(problem).agent_blocks())
+      blocks.push_back({begin, end});
+    return blocks;
+  };
+  domain.extra_outputs = trajectories;
+  domain.descriptors = team_descriptors;
+  registry.add(std::move(domain));
+}
+
+}  // namespace moshape::rover
