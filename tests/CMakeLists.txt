@@ -61,6 +61,19 @@ if(TARGET test_study_faults)
   target_compile_definitions(test_study_faults PRIVATE
     MOSHAPE_TEST_PLUGIN_FAULTY="$<TARGET_FILE:test_plugin_faulty>")
 endif()
+# A plug-in adding an algorithm and a problem (MOSHAPE_PLUGIN), which the registry tests run
+# through studies and reports next to the built-ins.
+add_library(test_plugin_components MODULE studies/plugins/components.cpp)
+target_link_libraries(test_plugin_components PRIVATE moshape::studies)
+moshape_set_warnings(test_plugin_components)
+if(TARGET test_registries)
+  add_dependencies(test_registries test_plugin_components test_plugin_rules)
+  target_compile_definitions(test_registries PRIVATE
+    MOSHAPE_TEST_PLUGIN_COMPONENTS="$<TARGET_FILE:test_plugin_components>"
+    MOSHAPE_TEST_PLUGIN_RULES="$<TARGET_FILE:test_plugin_rules>"
+    MOSHAPE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/studies/data"
+    MOSHAPE_STUDY_SPECS="${PROJECT_SOURCE_DIR}/studies/specs")
+endif()
 if(TARGET test_plugin)
   set(plugins rules foreign_abi unaligned old_layout invalid_second clashing_second)
   foreach(plugin ${plugins})

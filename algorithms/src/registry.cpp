@@ -71,7 +71,8 @@ std::vector<std::string> AlgorithmRegistry::names() const {
 const AlgorithmType& AlgorithmRegistry::type(const std::string& name) const {
   const auto found = types_.find(name);
   if (found == types_.end()) {
-    throw InvalidArgument("unknown algorithm '" + name + "'; known algorithms: " + join(names()));
+    throw InvalidArgument("algorithm = '" + name + "' is unknown; expected one of: " +
+                          join(names()));
   }
   return found->second;
 }

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/core/spec.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/core/version.hpp>
 #include <moshape/problems/rover/scenario.hpp>
@@ -136,11 +137,19 @@ std::vector<std::string> variant_labels(const Study& study) {
 std::vector<ReportProblem> load_problems(const fs::path& directory, const Study& study,
                                          const std::vector<TrialSummary>& summary,
                                          const std::string& baseline) {
-  // A plug-in's problems are built by its code: the study's plug-ins are loaded first.
+  // A plug-in's problems are built by its code: the study's plug-ins are loaded when a problem
+  // is not built in (a study of shaping plug-ins alone needs none of them here).
   Registries registries = builtin_registries();
-  RunConfig plugins;
-  plugins.plugins = study.plugins;
-  load_run_plugins(plugins, registries);
+  const bool foreign = std::any_of(
+      study.configurations.begin(), study.configurations.end(), [&](const StudyConfiguration& c) {
+        return c.settings.scenario.empty() &&
+               !registries.problems.contains(parse_spec(c.settings.problem, "problem spec").name);
+      });
+  if (foreign) {
+    RunConfig plugins;
+    plugins.plugins = study.plugins;
+    load_run_plugins(plugins, registries);
+  }
   std::vector<ReportProblem> problems;
   std::set<std::string> slugs;
   for (const StudyConfiguration& c : study.configurations) {

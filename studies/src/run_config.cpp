@@ -632,7 +632,7 @@ Problem make_run_problem(const RunConfig& given, const ProblemRegistry& problems
        {std::pair<const char*, std::size_t>{"objectives", config.objectives},
         {"variables", config.variables}}) {
     if (values.has(key)) {
-      values = values.with(key, std::to_string(value));
+      if (value != 0) values = values.with(key, std::to_string(value));  // 0: the spec's own
     } else if (value != 0) {
       throw InvalidArgument(invalid_field("", key, value,
                                           "0: problem '" + domain.name + "' takes no " +

@@ -347,8 +347,9 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registri
   Study study;
   study.name = root["name"] ? scalar(root["name"], path, "name") : fs::path(path).stem().string();
   if (root["plugins"]) {
+    // Absolute, as study.hpp promises: study.yaml finds them from anywhere.
     for (const std::string& plugin : string_list(root["plugins"], path, "plugins"))
-      study.plugins.push_back(relative_to_file(plugin, path));
+      study.plugins.push_back(fs::absolute(relative_to_file(plugin, path)).lexically_normal().string());
   }
   RunConfig plugin_holder;
   plugin_holder.plugins = study.plugins;

@@ -73,7 +73,7 @@ TEST_F(CliRun, SurvivalIsRecordedAndRepeated) {
                  "pruning-crowding", "--seed", "4", "--out", (dir_ / "a").string()})
                 .status,
             0);
-  EXPECT_THAT(slurp(dir_ / "a/run.yaml"), HasSubstr("survival: pruning-crowding\n"));
+  EXPECT_THAT(slurp(dir_ / "a/run.yaml"), HasSubstr("algorithm: nsga2:survival=pruning-crowding,duplicates=keep\n"));
   const auto again =
       run({"run", "--config", (dir_ / "a/run.yaml").string(), "--out", (dir_ / "b").string()});
   ASSERT_EQ(again.status, 0) << again.err;
@@ -82,7 +82,7 @@ TEST_F(CliRun, SurvivalIsRecordedAndRepeated) {
                  (dir_ / "c").string()})
                 .status,
             0);
-  EXPECT_THAT(slurp(dir_ / "c/run.yaml"), HasSubstr("survival: crowding\n"));
+  EXPECT_THAT(slurp(dir_ / "c/run.yaml"), HasSubstr("algorithm: nsga2:survival=crowding,duplicates=keep\n"));
   EXPECT_NE(slurp(dir_ / "a/genomes.csv"), slurp(dir_ / "c/genomes.csv"));
 }
 
@@ -95,7 +95,7 @@ TEST_F(CliRun, BadSurvivalNamesTheOptionAndTheAllowedValues) {
   const auto spea2 =
       run({"run", "--algorithm", "spea2", "--survival", "pruning-crowding", "--out", out});
   EXPECT_EQ(spea2.status, 1);
-  EXPECT_THAT(spea2.err, HasSubstr("survival = 'pruning-crowding' is an nsga2 setting"));
+  EXPECT_THAT(spea2.err, HasSubstr("survival = 'pruning-crowding' is not a parameter of algorithm 'spea2'"));
   EXPECT_FALSE(fs::exists(out));
 }
 
@@ -122,7 +122,7 @@ TEST_F(CliRun, BadInputLeavesNothingBehind) {
   EXPECT_EQ(shaping.status, 1);
   EXPECT_THAT(shaping.err, HasSubstr("has no parameter 'gamma'"));
   const auto problem = run({"run", "--problem", "zdt5", "--out", out});
-  EXPECT_THAT(problem.err, HasSubstr("problem = 'zdt5' is unknown; expected one of: zdt1"));
+  EXPECT_THAT(problem.err, HasSubstr("problem = 'zdt5' is unknown; expected one of: dtlz1"));
   const auto algorithm = run({"run", "--algorithm", "moead", "--out", out});
   EXPECT_THAT(algorithm.err,
               HasSubstr("algorithm = 'moead' is unknown; expected one of: nsga2, spea2"));

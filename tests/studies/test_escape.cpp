@@ -212,8 +212,8 @@ TEST(Escape, TheReportHasAnEscapeTableForScenariosWithFarPoisOnly) {
   // The run setting reached the trials: their run.yaml says so.
   const Study study = read_study((dir / "study").string());
   for (const StudyConfiguration& c : study.configurations) {
-    EXPECT_EQ(c.settings.duplicates,
-              c.algorithm == "last" ? Nsga2Duplicates::last : Nsga2Duplicates::keep)
+    EXPECT_THAT(c.settings.algorithm,
+                ::testing::HasSubstr(c.algorithm == "last" ? "duplicates=last" : "duplicates=keep"))
         << c.variant;
   }
   fs::remove_all(dir);

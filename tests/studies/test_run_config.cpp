@@ -9,12 +9,14 @@
 #include <sstream>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/studies/single_run.hpp>
 
 namespace moshape {
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 fs::path write_file(const std::string& name, const std::string& text) {
   const fs::path path = fs::temp_directory_path() / ("moshape_run_config_" + name);
@@ -34,8 +36,14 @@ TEST(RunConfig, DefaultsAreValidAndMatchTheDocumentedRun) {
 TEST(RunConfig, ValidationNamesFieldValueAndRule) {
   RunConfig config;
   config.algorithm = "moead";
+  // Names are the registries' to check (plug-ins add to them), when the run is resolved.
+  EXPECT_EQ(config.validation_error(), "");
+  EXPECT_THAT([&] { resolve_run(config, builtin_shaper_registry()); },
+              testing::ThrowsMessage<Error>(
+                  HasSubstr("algorithm = 'moead' is unknown; expected one of: nsga2, spea2")));
+  config.algorithm = "nsga2:survival";
   EXPECT_THAT(config.validation_error(),
-              HasSubstr("algorithm = 'moead' is unknown; expected one of: nsga2, spea2"));
+              HasSubstr("algorithm spec 'nsga2:survival': 'survival' is not of the form key=value"));
   config = RunConfig{};
   config.generations = 0;
   EXPECT_THAT(config.validation_error(), HasSubstr("expected a limit"));
@@ -76,22 +84,34 @@ TEST(RunConfig, YamlRoundTripIsExact) {
   EXPECT_EQ(back.reference_point, config.reference_point);
 }
 
-TEST(RunConfig, SurvivalRoundTripsAndReachesTheAlgorithm) {
+TEST(RunConfig, AlgorithmSpecRoundTripsAndReachesTheAlgorithm) {
   RunConfig config;
-  std::ostringstream defaults;
-  write_run_config(defaults, config);
-  EXPECT_THAT(defaults.str(), HasSubstr("survival: crowding\n"));
-  config.survival = Nsga2Survival::pruning_crowding;
+  config.algorithm = "nsga2:survival=pruning-crowding";
   std::ostringstream yaml;
   write_run_config(yaml, config);
-  EXPECT_THAT(yaml.str(), HasSubstr("survival: pruning-crowding\n"));
+  EXPECT_THAT(yaml.str(), HasSubstr("algorithm: nsga2:survival=pruning-crowding\n"));
+  // The parameters live in the spec: no setting of their own is written.
+  EXPECT_THAT(yaml.str(), Not(HasSubstr("survival: ")));
   const RunConfig back = read_run_config(write_file("survival.yaml", yaml.str()).string());
-  EXPECT_EQ(back.survival, Nsga2Survival::pruning_crowding);
+  EXPECT_EQ(back.algorithm, "nsga2:survival=pruning-crowding");
   EXPECT_THAT(make_run_algorithm(back, make_run_problem(back))->description(),
               ::testing::StartsWith("nsga2:population=100,survival=pruning-crowding;"));
-  // Files written before the setting existed read as the default.
-  EXPECT_EQ(read_run_config(write_file("no_survival.yaml", "population: 8\n").string()).survival,
-            Nsga2Survival::crowding);
+  // Resolving writes every parameter out.
+  EXPECT_EQ(resolve_run(back, builtin_shaper_registry()).config.algorithm,
+            "nsga2:survival=pruning-crowding,duplicates=keep");
+}
+
+TEST(RunConfig, LegacySurvivalKeyIsFoldedIntoTheAlgorithmSpec) {
+  const RunConfig old =
+      read_run_config(write_file("old_survival.yaml", "survival: pruning-crowding\n").string());
+  EXPECT_EQ(old.algorithm_settings.at("survival"), "pruning-crowding");
+  const ResolvedRun run = resolve_run(old, builtin_shaper_registry());
+  EXPECT_EQ(run.config.algorithm, "nsga2:survival=pruning-crowding,duplicates=keep");
+  EXPECT_TRUE(run.config.algorithm_settings.empty());
+  // The same run written the new way has the same identity.
+  RunConfig spec;
+  spec.algorithm = "nsga2:survival=pruning-crowding";
+  EXPECT_EQ(resolve_run(spec, builtin_shaper_registry()).identity, run.identity);
 }
 
 TEST(RunConfig, SurvivalErrorsNameKeyValueAndWhatIsAllowed) {
@@ -103,30 +123,31 @@ TEST(RunConfig, SurvivalErrorsNameKeyValueAndWhatIsAllowed) {
                             "pruning-crowding")));
   const std::string spea2 =
       write_file("spea2_survival.yaml", "algorithm: spea2\nsurvival: pruning-crowding\n").string();
-  EXPECT_THAT([&] { read_run_config(spea2); },
+  EXPECT_THAT([&] { resolve_run(read_run_config(spea2), builtin_shaper_registry()); },
               testing::ThrowsMessage<Error>(HasSubstr(
-                  spea2 + ": survival = 'pruning-crowding' is an nsga2 setting; expected survival "
-                          "= 'crowding' (the default) with algorithm = 'spea2'")));
+                  "survival = 'pruning-crowding' is not a parameter of algorithm 'spea2'; "
+                  "expected survival = 'crowding' (the default) with algorithm = 'spea2'")));
+  // At its old default, a legacy key an algorithm does not take is harmless (old spea2 files).
   RunConfig config;
   config.algorithm = "spea2";
-  config.survival = Nsga2Survival::crowding;
-  EXPECT_EQ(config.validation_error(), "");
+  config.algorithm_settings["survival"] = "crowding";
+  EXPECT_EQ(resolve_run(config, builtin_shaper_registry()).config.algorithm, "spea2:archive=100");
+  // The spec and the key both naming it is refused, naming both.
+  RunConfig both;
+  both.algorithm = "nsga2:survival=crowding";
+  both.algorithm_settings["survival"] = "pruning-crowding";
+  EXPECT_THAT([&] { resolve_run(both, builtin_shaper_registry()); },
+              testing::ThrowsMessage<Error>(
+                  HasSubstr("algorithm 'nsga2:survival=crowding' and survival = "
+                            "pruning-crowding both set survival; give one of them")));
 }
 
-TEST(RunConfig, DuplicatesRoundTripsReachesTheAlgorithmAndKeepsOldIdentities) {
+TEST(RunConfig, DuplicatesReachesTheAlgorithmAndKeepsOldIdentities) {
   RunConfig config;
-  std::ostringstream defaults;
-  write_run_config(defaults, config);
-  EXPECT_THAT(defaults.str(), HasSubstr("duplicates: keep\n"));
-  config.duplicates = Nsga2Duplicates::last;
-  std::ostringstream yaml;
-  write_run_config(yaml, config);
-  EXPECT_THAT(yaml.str(), HasSubstr("duplicates: last\n"));
-  const RunConfig back = read_run_config(write_file("duplicates.yaml", yaml.str()).string());
-  EXPECT_EQ(back.duplicates, Nsga2Duplicates::last);
-  EXPECT_THAT(make_run_algorithm(back, make_run_problem(back))->description(),
+  config.algorithm = "nsga2:duplicates=last";
+  EXPECT_THAT(make_run_algorithm(config, make_run_problem(config))->description(),
               ::testing::StartsWith("nsga2:population=100,duplicates=last;"));
-  EXPECT_NE(run_identity(back), run_identity(RunConfig{}));
+  EXPECT_NE(run_identity(config), run_identity(RunConfig{}));
   EXPECT_EQ(find_run_field("duplicates")->flag, "duplicates");
   // A run.yaml moshape wrote before the setting existed (verbatim, from `moshape run
   // --generations 1`) is complete without it, reads as keep, and keeps its identity.
@@ -159,8 +180,10 @@ TEST(RunConfig, DuplicatesRoundTripsReachesTheAlgorithmAndKeepsOldIdentities) {
       "threads: 1\n"
       "reference_point: [1.1, 1.1]\n";
   const RunConfig old = read_run_config(write_file("before_duplicates.yaml", before).string());
-  EXPECT_EQ(old.duplicates, Nsga2Duplicates::keep);
   EXPECT_EQ(run_identity(old), "2765557b14a25b4d");
+  const ResolvedRun resolved = resolve_run(old, builtin_shaper_registry());
+  EXPECT_EQ(resolved.config.algorithm, "nsga2:survival=crowding,duplicates=keep");
+
   // Errors name the key, the value and what is allowed; spea2 refuses `last`.
   const std::string unknown = write_file("bad_duplicates.yaml", "duplicates: drop\n").string();
   EXPECT_THAT([&] { read_run_config(unknown); },
@@ -168,10 +191,11 @@ TEST(RunConfig, DuplicatesRoundTripsReachesTheAlgorithmAndKeepsOldIdentities) {
                   unknown + ":1: duplicates = 'drop' is invalid; expected one of: keep, last")));
   RunConfig spea2;
   spea2.algorithm = "spea2";
-  spea2.duplicates = Nsga2Duplicates::last;
-  EXPECT_EQ(spea2.validation_error(),
-            "duplicates = 'last' is an nsga2 setting; expected duplicates = 'keep' (the default) "
-            "with algorithm = 'spea2'");
+  spea2.algorithm_settings["duplicates"] = "last";
+  EXPECT_THAT([&] { resolve_run(spea2, builtin_shaper_registry()); },
+              testing::ThrowsMessage<Error>(HasSubstr(
+                  "duplicates = 'last' is not a parameter of algorithm 'spea2'; expected "
+                  "duplicates = 'keep' (the default) with algorithm = 'spea2'")));
 }
 
 TEST(RunConfig, PartialFilesKeepDefaults) {
@@ -193,9 +217,9 @@ TEST(RunConfig, ReadErrorsNameFileLineKeyAndExpectation) {
   const std::string broken = write_file("broken.yaml", "problem: [zdt1\n").string();
   EXPECT_THAT([&] { read_run_config(broken); },
               testing::ThrowsMessage<Error>(HasSubstr("not valid YAML")));
-  const std::string invalid = write_file("invalid.yaml", "algorithm: moead\n").string();
+  const std::string invalid = write_file("invalid.yaml", "algorithm: \"nsga2:=1\"\n").string();
   EXPECT_THAT([&] { read_run_config(invalid); },
-              testing::ThrowsMessage<Error>(HasSubstr(invalid + ": algorithm = 'moead'")));
+              testing::ThrowsMessage<Error>(HasSubstr(invalid + ": algorithm spec 'nsga2:=1'")));
   EXPECT_THAT([] { read_run_config("/nonexistent/run.yaml"); },
               testing::ThrowsMessage<Error>(HasSubstr("/nonexistent/run.yaml: cannot open")));
 }
@@ -204,6 +228,7 @@ TEST(RunConfig, EveryFieldOfTheTableRoundTripsThroughText) {
   RunConfig config = RunConfig::rover_defaults("/x/scenario.yaml");
   config.reference_point = {-1.0, 0.25};
   config.plugins = {"/a.so", "/b.so"};
+  config.algorithm_settings = {{"archive", "7"}, {"survival", "crowding"}, {"duplicates", "last"}};
   for (const RunField& field : run_fields()) {
     RunConfig copy;
     field.set(copy, field.get(config), field.key);

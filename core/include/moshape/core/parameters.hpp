@@ -69,6 +69,7 @@ class ParameterValues {
   const std::string& name() const { return name_; }                   ///< the component's
   const std::vector<ParameterSpec>& specs() const { return specs_; }  ///< as declared
   std::string owner() const;  ///< "<kind> '<name>'", as messages name it
+  /// Whether the component declares `parameter`.
   bool has(const std::string& parameter) const { return values_.count(parameter) > 0; }
 
   double real(const std::string& parameter) const;  ///< throws when there is no such one
