@@ -16,9 +16,8 @@ struct Observed {
 Observed observe(const Algorithm& algorithm, const Problem& problem, const Shaper& shaper,
                  const RunLimits& limits, std::uint64_t seed) {
   Observed observed;
-  observed.result = algorithm.run(problem, shaper, limits, seed, [&](const GenerationStats& s) {
-    observed.log.push_back(s);
-  });
+  observed.result = algorithm.run(problem, shaper, limits, seed,
+                                  [&](const GenerationStats& s) { observed.log.push_back(s); });
   return observed;
 }
 
@@ -43,8 +42,7 @@ void check_log(const Observed& run, const RunLimits& limits, std::vector<std::st
   for (std::size_t i = 0; i < run.log.size(); ++i) {
     if (run.log[i].generation != i) {
       failures.push_back("observer call " + std::to_string(i) + " reports generation " +
-                         std::to_string(run.log[i].generation) + "; expected " +
-                         std::to_string(i));
+                         std::to_string(run.log[i].generation) + "; expected " + std::to_string(i));
       return;
     }
     if (i > 0 && run.log[i].evaluations < run.log[i - 1].evaluations) {
@@ -79,10 +77,9 @@ void check_log(const Observed& run, const RunLimits& limits, std::vector<std::st
 void check_result(const RunResult& result, const Problem& problem,
                   std::vector<std::string>& failures) {
   const auto rows = static_cast<std::size_t>(result.objectives.rows());
-  if (result.genomes.empty() || result.genomes.size() != rows ||
-      result.behaviours.size() != rows) {
-    failures.push_back("the result holds " + std::to_string(result.genomes.size()) +
-                       " genomes, " + std::to_string(rows) + " objective rows and " +
+  if (result.genomes.empty() || result.genomes.size() != rows || result.behaviours.size() != rows) {
+    failures.push_back("the result holds " + std::to_string(result.genomes.size()) + " genomes, " +
+                       std::to_string(rows) + " objective rows and " +
                        std::to_string(result.behaviours.size()) +
                        " behaviours; expected as many of each, at least one");
     return;
@@ -96,8 +93,7 @@ void check_result(const RunResult& result, const Problem& problem,
   const Bounds& bounds = problem.bounds();
   for (std::size_t i = 0; i < rows; ++i) {
     const Vector& genome = result.genomes[i];
-    if (genome.size() != problem.dimension() ||
-        (genome.array() < bounds.lower.array()).any() ||
+    if (genome.size() != problem.dimension() || (genome.array() < bounds.lower.array()).any() ||
         (genome.array() > bounds.upper.array()).any()) {
       failures.push_back("result genome " + std::to_string(i) + " is outside the bounds");
       return;
@@ -123,8 +119,7 @@ void check_result(const RunResult& result, const Problem& problem,
 
 std::vector<std::string> check_algorithm_conformance(const Algorithm& algorithm,
                                                      const Problem& problem,
-                                                     const RunLimits& limits,
-                                                     std::uint64_t seed) {
+                                                     const RunLimits& limits, std::uint64_t seed) {
   std::vector<std::string> failures;
   if (algorithm.description().empty()) failures.push_back("description() is empty");
   const std::unique_ptr<Shaper> raw = builtin_shaper_registry().make("none");

@@ -50,8 +50,9 @@ ParameterValues resolve_spea2(const ParameterValues& values, const AlgorithmCont
 
 void AlgorithmRegistry::add(AlgorithmType type) {
   if (type.name.empty() || type.name.find_first_of(":,= \t") != std::string::npos) {
-    throw InvalidArgument("algorithm name '" + type.name +
-                          "' is invalid; expected a non-empty name without ':', ',', '=' or blanks");
+    throw InvalidArgument(
+        "algorithm name '" + type.name +
+        "' is invalid; expected a non-empty name without ':', ',', '=' or blanks");
   }
   if (!type.make) throw InvalidArgument(type_who(type.name) + " has no factory");
   check_parameter_defaults(type_who(type.name), type.parameters);
@@ -71,8 +72,8 @@ std::vector<std::string> AlgorithmRegistry::names() const {
 const AlgorithmType& AlgorithmRegistry::type(const std::string& name) const {
   const auto found = types_.find(name);
   if (found == types_.end()) {
-    throw InvalidArgument("algorithm = '" + name + "' is unknown; expected one of: " +
-                          join(names()));
+    throw InvalidArgument("algorithm = '" + name +
+                          "' is unknown; expected one of: " + join(names()));
   }
   return found->second;
 }

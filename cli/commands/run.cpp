@@ -166,10 +166,11 @@ int run_run(const std::vector<std::string>& args, Streams streams) {
 }
 
 int run_shapers(const std::vector<std::string>& args, Streams streams) {
-  return list_components(args, streams, "shapers",
-                         "Lists the fitness-shaping rules with their parameters and defaults. A spec "
-                         "is\nname:key=value,key=value, e.g. entropy-bonus:beta=0.05,k=5.",
-                         [](const Registries& r) { return r.shapers.describe(); });
+  return list_components(
+      args, streams, "shapers",
+      "Lists the fitness-shaping rules with their parameters and defaults. A spec "
+      "is\nname:key=value,key=value, e.g. entropy-bonus:beta=0.05,k=5.",
+      [](const Registries& r) { return r.shapers.describe(); });
 }
 
 int run_algorithms(const std::vector<std::string>& args, Streams streams) {

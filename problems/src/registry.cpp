@@ -73,8 +73,9 @@ ProblemDomain synthetic_domain(const std::string& name) {
 
 void ProblemRegistry::add(ProblemDomain domain) {
   if (domain.name.empty() || domain.name.find_first_of(":,= \t") != std::string::npos) {
-    throw InvalidArgument("problem name '" + domain.name +
-                          "' is invalid; expected a non-empty name without ':', ',', '=' or blanks");
+    throw InvalidArgument(
+        "problem name '" + domain.name +
+        "' is invalid; expected a non-empty name without ':', ',', '=' or blanks");
   }
   if (!domain.make) throw InvalidArgument(domain_who(domain.name) + " has no factory");
   check_parameter_defaults(domain_who(domain.name), domain.parameters);
@@ -107,8 +108,7 @@ std::vector<std::string> ProblemRegistry::names() const {
 const ProblemDomain& ProblemRegistry::domain(const std::string& name) const {
   const ProblemDomain* found = find(name);
   if (found == nullptr) {
-    throw InvalidArgument("problem = '" + name + "' is unknown; expected one of: " +
-                          join(names()));
+    throw InvalidArgument("problem = '" + name + "' is unknown; expected one of: " + join(names()));
   }
   return *found;
 }

@@ -124,7 +124,8 @@ void load_shaping_plugin(const std::string& path, ShaperRegistry& registry) {
   std::optional<std::string> refusal;
   if (info == nullptr) {
     refusal = who(path) + "its entry point returned no ShapingPluginInfo";
-  } else if (!(refusal = detail::plugin_abi_mismatch(path, *info)) && info->register_rules == nullptr) {
+  } else if (!(refusal = detail::plugin_abi_mismatch(path, *info)) &&
+             info->register_rules == nullptr) {
     refusal = who(path) + "its ShapingPluginInfo has no registration function";
   }
   if (refusal) {

@@ -21,8 +21,8 @@
 #include <moshape/core/version.hpp>
 #include <moshape/problems/rover/scenario.hpp>
 #include <moshape/studies/escape.hpp>
-#include <moshape/studies/single_run.hpp>
 #include <moshape/studies/output_files.hpp>
+#include <moshape/studies/single_run.hpp>
 #include <moshape/studies/statistics.hpp>
 
 #include "report_model.hpp"

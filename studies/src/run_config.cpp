@@ -125,7 +125,7 @@ RunField legacy_field(std::string key, std::string help,
     return std::vector<std::string>{found == c.algorithm_settings.end() ? "" : found->second};
   };
   f.set = [key, accepts, rule](RunConfig& c, const std::vector<std::string>& items,
-                              const std::string& name) {
+                               const std::string& name) {
     const std::string& text = single(items, name);
     if (!accepts(text)) throw InvalidArgument(invalid_text("", name, text, rule));
     c.algorithm_settings[key] = text;
@@ -158,8 +158,8 @@ std::vector<RunField> make_fields() {
   fields.push_back(count_field("population", "population size (offspring per generation)",
                                &RunConfig::population));
   fields.push_back(legacy_field(
-      "archive", "SPEA2 archive size, as spea2:archive= (0 = population)", [](const std::string&
-                                                                                  text) {
+      "archive", "SPEA2 archive size, as spea2:archive= (0 = population)",
+      [](const std::string& text) {
         return !text.empty() && text.find_first_not_of("0123456789") == std::string::npos &&
                text.size() < 10;
       },
@@ -565,7 +565,8 @@ std::string run_identity(const RunConfig& config, const std::string& scenario_di
     std::vector<std::string> items = field.get(config);
     if (field.key == "algorithm") items = {algorithm.spec};
     if (field.legacy) items = {algorithm.legacy.at(field.key)};
-    if (added_later(field.key) && items == std::vector<std::string>{legacy_defaults().at(field.key)})
+    if (added_later(field.key) &&
+        items == std::vector<std::string>{legacy_defaults().at(field.key)})
       continue;
     // The scenario counts by its content, not by where it lies.
     if (field.key == "scenario" && !config.scenario.empty()) items = {scenario_digest};
@@ -577,8 +578,7 @@ std::string run_identity(const RunConfig& config, const std::string& scenario_di
   return uuid_hex(canonical).substr(0, 16);
 }
 
-const ProblemDomain& run_problem_domain(const RunConfig& config,
-                                        const ProblemRegistry& problems) {
+const ProblemDomain& run_problem_domain(const RunConfig& config, const ProblemRegistry& problems) {
   if (config.scenario.empty()) {
     return problems.domain(parse_spec(config.problem, "problem spec").name);
   }
@@ -604,9 +604,9 @@ void fold_problem_spec(RunConfig& config, const ProblemRegistry& problems) {
   ParameterValues values = problems.parse(config.problem);
   const ParsedSpec given = parse_spec(config.problem, "problem spec");
   std::vector<std::string> sizes;
-  for (const auto& [key, field] : {std::pair<const char*, std::size_t RunConfig::*>{
-                                       "objectives", &RunConfig::objectives},
-                                   {"variables", &RunConfig::variables}}) {
+  for (const auto& [key, field] :
+       {std::pair<const char*, std::size_t RunConfig::*>{"objectives", &RunConfig::objectives},
+        {"variables", &RunConfig::variables}}) {
     if (!values.has(key)) continue;
     sizes.push_back(key);
     const std::string wanted = key;
@@ -634,9 +634,9 @@ Problem make_run_problem(const RunConfig& given, const ProblemRegistry& problems
     if (values.has(key)) {
       if (value != 0) values = values.with(key, std::to_string(value));  // 0: the spec's own
     } else if (value != 0) {
-      throw InvalidArgument(invalid_field("", key, value,
-                                          "0: problem '" + domain.name + "' takes no " +
-                                              std::string(key) + " parameter"));
+      throw InvalidArgument(invalid_field(
+          "", key, value,
+          "0: problem '" + domain.name + "' takes no " + std::string(key) + " parameter"));
     }
   }
   return domain.make(ProblemSource{values, config.scenario, text});
@@ -646,8 +646,7 @@ Problem make_run_problem(const RunConfig& config) {
   return make_run_problem(config, builtin_problem_registry());
 }
 
-std::string spec_setting_conflict(const RunConfig& config,
-                                  const std::vector<std::string>& given) {
+std::string spec_setting_conflict(const RunConfig& config, const std::vector<std::string>& given) {
   const auto was_given = [&](const std::string& key) {
     return std::find(given.begin(), given.end(), key) != given.end();
   };
@@ -662,8 +661,8 @@ std::string spec_setting_conflict(const RunConfig& config,
     for (const auto& [key, value] : parsed.parameters) {
       if (std::find(keys.begin(), keys.end(), key) == keys.end() || !was_given(key)) continue;
       const RunField* field = find_run_field(key);
-      return kind + " '" + spec + "' and " + key + " = " + field->get(config)[0] +
-             " both set " + key + "; give one of them";
+      return kind + " '" + spec + "' and " + key + " = " + field->get(config)[0] + " both set " +
+             key + "; give one of them";
     }
     return "";
   };
@@ -683,9 +682,10 @@ VariationSettings variation_of(const RunConfig& config, const Problem& problem,
     const std::vector<IndexRange> blocks =
         domain.agent_blocks ? domain.agent_blocks(problem) : std::vector<IndexRange>{};
     if (blocks.empty()) {
-      throw InvalidArgument("crossover = 'sbx-per-agent' needs a multi-agent problem (a rover "
-                            "scenario, --scenario); problem '" +
-                            domain.name + "' has no agent blocks");
+      throw InvalidArgument(
+          "crossover = 'sbx-per-agent' needs a multi-agent problem (a rover "
+          "scenario, --scenario); problem '" +
+          domain.name + "' has no agent blocks");
     }
     variation.crossover = std::make_shared<BlockSbxCrossover>(
         blocks, SbxSettings{config.crossover_probability, config.crossover_eta});
@@ -755,9 +755,8 @@ std::string fold_algorithm_spec(RunConfig& config, const AlgorithmRegistry& algo
       append(key, value);
     } else if (legacy_defaults().count(key) && legacy_defaults().at(key) != value) {
       throw InvalidArgument(key + " = '" + value + "' is not a parameter of algorithm '" +
-                            type.name + "'; expected " + key + " = '" +
-                            legacy_defaults().at(key) + "' (the default) with algorithm = '" +
-                            type.name + "'");
+                            type.name + "'; expected " + key + " = '" + legacy_defaults().at(key) +
+                            "' (the default) with algorithm = '" + type.name + "'");
     }
   }
   config.algorithm_settings.clear();

@@ -153,10 +153,10 @@ std::vector<Entry> entries(const YAML::Node& list, const std::string& source,
       continue;
     }
     if (!item.IsMap()) {
-      throw ParseError(source, line_of(item),
-                       key + (spec_key.empty() ? ": expected a map of settings"
-                                               : ": expected a " + spec_key +
-                                                     " spec or a map of settings"));
+      throw ParseError(
+          source, line_of(item),
+          key + (spec_key.empty() ? ": expected a map of settings"
+                                  : ": expected a " + spec_key + " spec or a map of settings"));
     }
     Entry entry;
     entry.line = line_of(item);
@@ -349,7 +349,8 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registri
   if (root["plugins"]) {
     // Absolute, as study.hpp promises: study.yaml finds them from anywhere.
     for (const std::string& plugin : string_list(root["plugins"], path, "plugins"))
-      study.plugins.push_back(fs::absolute(relative_to_file(plugin, path)).lexically_normal().string());
+      study.plugins.push_back(
+          fs::absolute(relative_to_file(plugin, path)).lexically_normal().string());
   }
   RunConfig plugin_holder;
   plugin_holder.plugins = study.plugins;
@@ -360,8 +361,8 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registri
   check_unique(problems, problem_label, path, "problems");
   std::vector<Entry> algorithms;
   if (root["algorithms"]) {
-    algorithms = expand_algorithm_grids(entries(root["algorithms"], path, "algorithms", "algorithm"),
-                                        path);
+    algorithms =
+        expand_algorithm_grids(entries(root["algorithms"], path, "algorithms", "algorithm"), path);
   } else {
     algorithms.push_back(Entry{"", YAML::Node(YAML::NodeType::Map), 1});
   }

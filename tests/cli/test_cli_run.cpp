@@ -73,7 +73,8 @@ TEST_F(CliRun, SurvivalIsRecordedAndRepeated) {
                  "pruning-crowding", "--seed", "4", "--out", (dir_ / "a").string()})
                 .status,
             0);
-  EXPECT_THAT(slurp(dir_ / "a/run.yaml"), HasSubstr("algorithm: nsga2:survival=pruning-crowding,duplicates=keep\n"));
+  EXPECT_THAT(slurp(dir_ / "a/run.yaml"),
+              HasSubstr("algorithm: nsga2:survival=pruning-crowding,duplicates=keep\n"));
   const auto again =
       run({"run", "--config", (dir_ / "a/run.yaml").string(), "--out", (dir_ / "b").string()});
   ASSERT_EQ(again.status, 0) << again.err;
@@ -82,7 +83,8 @@ TEST_F(CliRun, SurvivalIsRecordedAndRepeated) {
                  (dir_ / "c").string()})
                 .status,
             0);
-  EXPECT_THAT(slurp(dir_ / "c/run.yaml"), HasSubstr("algorithm: nsga2:survival=crowding,duplicates=keep\n"));
+  EXPECT_THAT(slurp(dir_ / "c/run.yaml"),
+              HasSubstr("algorithm: nsga2:survival=crowding,duplicates=keep\n"));
   EXPECT_NE(slurp(dir_ / "a/genomes.csv"), slurp(dir_ / "c/genomes.csv"));
 }
 
@@ -95,7 +97,8 @@ TEST_F(CliRun, BadSurvivalNamesTheOptionAndTheAllowedValues) {
   const auto spea2 =
       run({"run", "--algorithm", "spea2", "--survival", "pruning-crowding", "--out", out});
   EXPECT_EQ(spea2.status, 1);
-  EXPECT_THAT(spea2.err, HasSubstr("survival = 'pruning-crowding' is not a parameter of algorithm 'spea2'"));
+  EXPECT_THAT(spea2.err,
+              HasSubstr("survival = 'pruning-crowding' is not a parameter of algorithm 'spea2'"));
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -70,10 +70,16 @@ TEST_F(Registry, AlgorithmSpecsAreCheckedAndCanonical) {
                   "2147483647]"));
   EXPECT_THAT(registry.describe(), HasSubstr("      survival=crowding  truncation"));
   AlgorithmRegistry mine;
-  EXPECT_THAT([&] { mine.add({"bad name", "", {}, nullptr, false, {}}); },
-              testing::ThrowsMessage<InvalidArgument>(HasSubstr("algorithm name 'bad name'")));
-  EXPECT_THAT([&] { mine.add({"x", "", {}, nullptr, false, {}}); },
-              testing::ThrowsMessage<InvalidArgument>("algorithm 'x' has no factory"));
+  EXPECT_THAT(
+      [&] {
+        mine.add({"bad name", "", {}, nullptr, false, {}});
+      },
+      testing::ThrowsMessage<InvalidArgument>(HasSubstr("algorithm name 'bad name'")));
+  EXPECT_THAT(
+      [&] {
+        mine.add({"x", "", {}, nullptr, false, {}});
+      },
+      testing::ThrowsMessage<InvalidArgument>("algorithm 'x' has no factory"));
 }
 
 TEST_F(Registry, ProblemSpecsAreCheckedAndTheBuiltInsConform) {
@@ -189,17 +195,18 @@ TEST_F(Registry, CodeInTheProcessRegistersWithoutASharedLibrary) {
 }
 
 TEST_F(Registry, PluginComponentsRunInAStudyAndAReportNextToBuiltIns) {
-  const std::string spec = write(
-      "plugin-study.yaml",
-      "problems:\n"
-      "  - {name: spheres, problem: 'two-spheres:variables=3'}\n"
-      "  - {problem: zdt1, variables: 4}\n"
-      "algorithms: [nsga2, 'random-search:restart=0.2', spea2]\n"
-      "shaping: [none]\n"
-      "budget: {generations: 4}\n"
-      "seeds: 1..3\n"
-      "plugins: ['" + std::string(MOSHAPE_TEST_PLUGIN_COMPONENTS) + "']\n"
-      "settings: {population: 8, threads: 1}\n");
+  const std::string spec = write("plugin-study.yaml",
+                                 "problems:\n"
+                                 "  - {name: spheres, problem: 'two-spheres:variables=3'}\n"
+                                 "  - {problem: zdt1, variables: 4}\n"
+                                 "algorithms: [nsga2, 'random-search:restart=0.2', spea2]\n"
+                                 "shaping: [none]\n"
+                                 "budget: {generations: 4}\n"
+                                 "seeds: 1..3\n"
+                                 "plugins: ['" +
+                                     std::string(MOSHAPE_TEST_PLUGIN_COMPONENTS) +
+                                     "']\n"
+                                     "settings: {population: 8, threads: 1}\n");
   const StudyOutcome outcome = study(spec, "study");
   EXPECT_EQ(outcome.trials, 18u);
   EXPECT_EQ(outcome.failed, 0u);
@@ -242,11 +249,11 @@ TEST_F(Registry, ASpecStringAndASettingNamingOneThingAreRefused) {
                   "algorithm 'nsga2:population=20' and population = 50 both set population; "
                   "give one of them")));
   // Over a default (the scenario's Table 1 population of 75) the spec string wins.
-  const std::string over = write(
-      "over.yaml", "problems: [{scenario: '" + std::string(MOSHAPE_ROVER_SCENARIOS) +
-                       "/exp1-wall.yaml'}]\n"
-                       "algorithms: ['nsga2:population=20']\n"
-                       "budget: {generations: 1}\n");
+  const std::string over =
+      write("over.yaml", "problems: [{scenario: '" + std::string(MOSHAPE_ROVER_SCENARIOS) +
+                             "/exp1-wall.yaml'}]\n"
+                             "algorithms: ['nsga2:population=20']\n"
+                             "budget: {generations: 1}\n");
   Registries registries = builtin_registries();
   const Study read = read_study_spec(over, registries);
   EXPECT_EQ(read.configurations[0].settings.population, 20u);

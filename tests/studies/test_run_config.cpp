@@ -42,8 +42,9 @@ TEST(RunConfig, ValidationNamesFieldValueAndRule) {
               testing::ThrowsMessage<Error>(
                   HasSubstr("algorithm = 'moead' is unknown; expected one of: nsga2, spea2")));
   config.algorithm = "nsga2:survival";
-  EXPECT_THAT(config.validation_error(),
-              HasSubstr("algorithm spec 'nsga2:survival': 'survival' is not of the form key=value"));
+  EXPECT_THAT(
+      config.validation_error(),
+      HasSubstr("algorithm spec 'nsga2:survival': 'survival' is not of the form key=value"));
   config = RunConfig{};
   config.generations = 0;
   EXPECT_THAT(config.validation_error(), HasSubstr("expected a limit"));
@@ -193,9 +194,9 @@ TEST(RunConfig, DuplicatesReachesTheAlgorithmAndKeepsOldIdentities) {
   spea2.algorithm = "spea2";
   spea2.algorithm_settings["duplicates"] = "last";
   EXPECT_THAT([&] { resolve_run(spea2, builtin_shaper_registry()); },
-              testing::ThrowsMessage<Error>(HasSubstr(
-                  "duplicates = 'last' is not a parameter of algorithm 'spea2'; expected "
-                  "duplicates = 'keep' (the default) with algorithm = 'spea2'")));
+              testing::ThrowsMessage<Error>(
+                  HasSubstr("duplicates = 'last' is not a parameter of algorithm 'spea2'; expected "
+                            "duplicates = 'keep' (the default) with algorithm = 'spea2'")));
 }
 
 TEST(RunConfig, PartialFilesKeepDefaults) {

@@ -18,7 +18,7 @@ const RoverProblem& rover_of(const Problem& problem) {
 
 // trajectories.csv: every front member's path, member,step,rover,x,y.
 std::vector<RunFile> trajectories(const Problem& problem, std::span<const Vector> genomes,
-                                     std::span<const std::size_t> front) {
+                                  std::span<const std::size_t> front) {
   std::ostringstream out;
   out << std::setprecision(17) << "member,step,rover,x,y\n";
   for (std::size_t member : front) {

@@ -89,8 +89,8 @@ class RandomSearch final : public moshape::Algorithm {
       all.insert(all.end(), offspring.begin(), offspring.end());
       const double progress =
           limits.generations > 0 ? static_cast<double>(generation) / limits.generations : 0.0;
-      const moshape::ObjectiveMatrix shaped = shaper->shape(
-          {merged.raw, merged.behaviours, problem.senses(), generation, progress});
+      const moshape::ObjectiveMatrix shaped =
+          shaper->shape({merged.raw, merged.behaviours, problem.senses(), generation, progress});
       std::vector<std::size_t> keep = moshape::non_dominated_indices(shaped);
       if (keep.size() > n) keep.resize(n);
       genomes.clear();
@@ -136,6 +136,7 @@ struct TwoSpheres {
   }
 };
 
+// [tutorial:register]
 void register_components(moshape::Registries& registries) {
   registries.algorithms.add(
       {"random-search",
@@ -162,3 +163,4 @@ void register_components(moshape::Registries& registries) {
 }  // namespace
 
 MOSHAPE_PLUGIN(register_components)
+// [tutorial:register]

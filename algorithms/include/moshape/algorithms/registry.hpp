@@ -66,7 +66,7 @@ class AlgorithmRegistry {
   std::string canonical_spec(const std::string& spec, const AlgorithmContext& context) const;
 
   bool contains(const std::string& name) const { return types_.count(name) > 0; }  ///< a type
-  std::vector<std::string> names() const;  ///< sorted
+  std::vector<std::string> names() const;                                          ///< sorted
   /// The type called `name`; throws InvalidArgument listing the known algorithms otherwise.
   const AlgorithmType& type(const std::string& name) const;
 

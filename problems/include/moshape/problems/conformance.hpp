@@ -24,8 +24,7 @@ namespace moshape {
 ///    every sampled individual; extra outputs with names and no directory in them.
 /// Returns one message per violation; empty means the problem conforms.
 std::vector<std::string> check_problem_conformance(const ProblemDomain& domain,
-                                                   const Problem& problem,
-                                                   std::size_t samples = 8,
+                                                   const Problem& problem, std::size_t samples = 8,
                                                    std::uint64_t seed = 1);
 
 }  // namespace moshape

@@ -63,7 +63,7 @@ struct ProblemDomain {
   std::function<std::vector<IndexRange>(const Problem&)> agent_blocks;
   /// Files about the final population's non-dominated members (`front` indexes `genomes`).
   std::function<std::vector<RunFile>(const Problem&, std::span<const Vector> genomes,
-                                        std::span<const std::size_t> front)>
+                                     std::span<const std::size_t> front)>
       extra_outputs;
   /// The behaviour descriptors a problem offers, the first being its default.
   std::function<std::vector<BehaviourDescriptor>(const Problem&)> descriptors;

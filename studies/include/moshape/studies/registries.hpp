@@ -46,8 +46,8 @@ Registries builtin_registries();
 /// before any other field is read), its build as a shaping plug-in records it (the same fields,
 /// checked the same way; `build.register_rules` is unused), and its registration function.
 struct PluginInfo {
-  std::size_t size;                           ///< sizeof(PluginInfo) in the plug-in
-  ShapingPluginInfo build;                    ///< the ABI fields of the plug-in's build
+  std::size_t size;                          ///< sizeof(PluginInfo) in the plug-in
+  ShapingPluginInfo build;                   ///< the ABI fields of the plug-in's build
   void (*register_components)(Registries&);  ///< the plug-in's registration function
 };
 
@@ -65,11 +65,11 @@ void load_plugin(const std::string& path, Registries& registries);
 }  // namespace moshape
 
 /// Defines the plug-in's entry point for `register_function` (see the top of this file).
-#define MOSHAPE_PLUGIN(register_function)                                              \
-  extern "C" __attribute__((visibility("default"))) const moshape::PluginInfo*         \
-  moshape_plugin_info() {                                                              \
-    static const moshape::PluginInfo info = {                                          \
+#define MOSHAPE_PLUGIN(register_function)                                                    \
+  extern "C" __attribute__((visibility("default"))) const moshape::PluginInfo*               \
+  moshape_plugin_info() {                                                                    \
+    static const moshape::PluginInfo info = {                                                \
         sizeof(moshape::PluginInfo), MOSHAPE_PLUGIN_INFO(MOSHAPE_PLUGIN_BUILT_ABI, nullptr), \
-        &register_function};                                                           \
-    return &info;                                                                      \
+        &register_function};                                                                 \
+    return &info;                                                                            \
   }

@@ -45,12 +45,12 @@ struct ResolvedRun {
   std::string identity;         ///< run_identity(config)
   std::string scenario_text;    ///< the scenario file's content as read (rover runs)
   std::string scenario_digest;  ///< file_digest of it
-  std::shared_ptr<const Problem> problem;      ///< shared by every execution (evaluation is const)
+  std::shared_ptr<const Problem> problem;       ///< shared by every execution (evaluation is const)
   std::shared_ptr<const ProblemDomain> domain;  ///< its domain's hooks (extra files, descriptors)
-  std::vector<std::string> objective_names;    ///< the problem's, for front.csv's header
-  std::vector<Sense> senses;                   ///< the problem's objective senses
-  std::shared_ptr<const Shaper> shaper;        ///< the prototype every execution clones
-  std::shared_ptr<const Algorithm> algorithm;  ///< built from the config, shared (run is const)
+  std::vector<std::string> objective_names;     ///< the problem's, for front.csv's header
+  std::vector<Sense> senses;                    ///< the problem's objective senses
+  std::shared_ptr<const Shaper> shaper;         ///< the prototype every execution clones
+  std::shared_ptr<const Algorithm> algorithm;   ///< built from the config, shared (run is const)
   std::optional<RefinementSettings> after_run_refinement;  ///< every = 0: the final front
   RunLimits limits;  ///< the algorithm's share of the budget; reference point minimised
   /// Things about the run that are legal but probably not meant, one sentence each, for the
@@ -76,7 +76,6 @@ ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& shapers);
 
 /// The same run with another seed (and so another identity); nothing is rebuilt.
 ResolvedRun with_seed(ResolvedRun run, std::uint64_t seed);
-
 
 /// What execute_run() produced: everything write_run_outputs() puts in a run directory.
 struct SingleRunOutcome {

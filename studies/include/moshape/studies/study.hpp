@@ -29,8 +29,8 @@
 /// takes `settings`, the problem's entry, the algorithm's entry, the budget, the shaping and
 /// refine variant. A spec string and a setting may not both set one thing (`nsga2:population=75`
 /// with `population: 50` is refused naming both); a spec string wins over a default (the
-/// Table 1 population of a scenario). One trial = one seed of one configuration; seed r is the same for every
-/// configuration (common random numbers), so comparisons can be paired.
+/// Table 1 population of a scenario). One trial = one seed of one configuration; seed r is the same
+/// for every configuration (common random numbers), so comparisons can be paired.
 ///
 /// A study directory holds:
 /// \verbatim
