@@ -52,6 +52,7 @@ if(MOSHAPE_BUILD_FUZZERS)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(statistics)
 add_subdirectory(shaping)
 add_subdirectory(problems)
 moshape_library_properties(moshape_rover)  # defined in problems/rover without the helper

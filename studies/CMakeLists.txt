@@ -4,7 +4,8 @@ find_package(yaml-cpp REQUIRED)
 moshape_add_library(studies SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src
   INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(moshape_studies
-  PUBLIC moshape::algorithms moshape::problems moshape::rover moshape::shaping PRIVATE yaml-cpp)
+  PUBLIC moshape::algorithms moshape::problems moshape::rover moshape::shaping moshape::statistics
+  PRIVATE yaml-cpp)
 
 # MPI for studies spread over ranks (`mpirun -np N moshape study ...`): on by default when found.
 # Only MPI's C interface is used (from C++), not the deprecated C++ bindings.

@@ -33,6 +33,7 @@ function(moshape_add_tests folder)
 endfunction()
 
 moshape_add_tests(core LIBS moshape::core)
+moshape_add_tests(statistics LIBS moshape::statistics)
 moshape_add_tests(shaping LIBS moshape::shaping)
 moshape_add_tests(problems LIBS moshape::problems)
 moshape_add_tests(rover LIBS moshape::rover moshape::algorithms)

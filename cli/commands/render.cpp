@@ -18,6 +18,7 @@
 #include <moshape/studies/process.hpp>
 
 #include "options.hpp"
+#include "scripts.hpp"
 
 namespace po = boost::program_options;
 
@@ -26,15 +27,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The installed copy first, then the source tree's (a build that was not installed).
+// Beside the binary (installed or built), else in the source tree (scripts.hpp).
 fs::path render_script() {
-  for (const fs::path& candidate :
-       {fs::path(MOSHAPE_INSTALLED_RENDER_SCRIPT), fs::path(MOSHAPE_SOURCE_RENDER_SCRIPT)}) {
-    if (fs::exists(candidate)) return candidate;
+  const std::string found = shipped_script("render-rover.py");
+  if (found.empty()) {
+    throw Error("cannot find render-rover.py (looked at " +
+                join(script_locations("render-rover.py"), " and ") + ")");
   }
-  throw Error("cannot find render-rover.py (looked at " +
-              std::string(MOSHAPE_INSTALLED_RENDER_SCRIPT) + " and " +
-              MOSHAPE_SOURCE_RENDER_SCRIPT + ")");
+  return found;
 }
 
 // A file of `text` made by mkstemps in the temporary directory (a fresh name no other user can

@@ -7,7 +7,10 @@
 #include <moshape/studies/process.hpp>
 #include <moshape/studies/report.hpp>
 
+#include <moshape/core/text.hpp>
+
 #include "options.hpp"
+#include "scripts.hpp"
 
 namespace po = boost::program_options;
 
@@ -16,14 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The installed copy first, then the source tree's (a build that was not installed); "" when
-// neither exists, and the report says that the figures are missing.
-std::string script(const char* installed, const char* source) {
-  for (const fs::path& candidate : {fs::path(installed), fs::path(source)}) {
-    if (fs::exists(candidate)) return candidate.string();
-  }
-  return "";
-}
 
 }  // namespace
 
@@ -58,14 +53,14 @@ int run_report(const std::vector<std::string>& args, Streams streams) {
   report_options.python = script_interpreter();
   if (!values.count("no-figures")) {  // else both stay empty: no figures
     report_options.figures_script =
-        script(MOSHAPE_INSTALLED_REPORT_SCRIPT, MOSHAPE_SOURCE_REPORT_SCRIPT);
+        shipped_script("report-figures.py");
     report_options.render_script =
-        script(MOSHAPE_INSTALLED_RENDER_SCRIPT, MOSHAPE_SOURCE_RENDER_SCRIPT);
+        shipped_script("render-rover.py");
   }
   const bool figures = !values.count("no-figures");
   if (figures && report_options.figures_script.empty()) {
     streams.err << "moshape report: cannot find report-figures.py (looked at "
-                << MOSHAPE_INSTALLED_REPORT_SCRIPT << " and " << MOSHAPE_SOURCE_REPORT_SCRIPT
+                << join(script_locations("report-figures.py"), " and ")
                 << "); no figures drawn\n";
   }
   const ReportOutcome outcome = write_report(directories[0], report_options);

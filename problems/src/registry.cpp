@@ -30,6 +30,7 @@ std::vector<std::string> hook_names(const ProblemDomain& domain) {
   if (domain.agent_blocks) hooks.push_back("agent blocks (sbx-per-agent)");
   if (domain.extra_outputs) hooks.push_back("extra run files");
   if (domain.descriptors) hooks.push_back("behaviour descriptors");
+  if (domain.outcomes) hooks.push_back("trial outcomes");
   return hooks;
 }
 

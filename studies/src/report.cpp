@@ -19,11 +19,9 @@
 #include <moshape/core/spec.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/core/version.hpp>
-#include <moshape/problems/rover/scenario.hpp>
-#include <moshape/studies/escape.hpp>
 #include <moshape/studies/output_files.hpp>
 #include <moshape/studies/single_run.hpp>
-#include <moshape/studies/statistics.hpp>
+#include <moshape/statistics/statistics.hpp>
 
 #include "report_model.hpp"
 
@@ -167,6 +165,8 @@ std::vector<ReportProblem> load_problems(const fs::path& directory, const Study&
       problem.senses = built.senses();
       problem.reference_point = c.settings.reference_point;
       problem.scenario = c.settings.scenario;
+      const ProblemDomain& domain = run_problem_domain(c.settings, registries.problems);
+      if (domain.outcomes) problem.outcomes = domain.outcomes(built);
       problems.push_back(std::move(problem));
       found = problems.end() - 1;
     }
@@ -477,34 +477,25 @@ std::string header_section(const fs::path& directory, const Study& study,
   return md.str();
 }
 
-// Rover problems whose scenario has far POIs (escape.hpp): per variant, the trials whose final
-// front holds a member paid by a far POI, with a Wilson 95 % interval. "" for other problems.
-std::string escape_section(const ReportProblem& problem, StatsTable& stats) {
-  if (problem.scenario.empty()) return "";
-  const rover::RoverScenario scenario = rover::load_rover_scenario(problem.scenario);
-  const std::vector<std::size_t> far = far_pois(scenario);
-  if (far.empty()) return "";
-  std::vector<std::string> names;
-  for (std::size_t p : far)
-    names.push_back(scenario.pois[p].name);
+// One yes/no criterion of the problem's domain (TrialOutcome, e.g. the rover's escape from the
+// local optimum): per variant, the trials that achieved it, with a Wilson 95 % interval.
+std::string outcome_section(const ReportProblem& problem, const TrialOutcome& outcome,
+                            StatsTable& stats) {
   std::ostringstream md;
-  md << "### Escape from the local optimum\n\n"
-     << "A trial escapes when its final front holds a member paid at least once by a far POI ("
-     << join(names) << ": the POIs whose name starts with `far`), its payments recomputed from "
-     << "the member's path in trajectories.csv by the rover library's reward rule. Interval: "
-        "Wilson score, 95 %.\n\n"
-     << "| variant | trials | escaped | escape rate | 95 % interval | front members paid by a far "
-        "POI |\n|---|---|---|---|---|---|\n";
+  md << "### " << outcome.title << "\n\n"
+     << outcome.explanation << " Interval: Wilson score, 95 %.\n\n"
+     << "| variant | trials | " << outcome.achieved_column << " | " << outcome.rate_column
+     << " | 95 % interval | " << outcome.members_column << " |\n|---|---|---|---|---|---|\n";
   for (const ReportVariant& variant : problem.variants) {
     const std::string& label = variant.configuration->variant;
-    std::size_t escaped = 0, members = 0, paid = 0;
+    std::size_t achieved = 0, members = 0, meeting = 0;
     std::string failure;
     for (const ReportTrial& trial : variant.trials) {
       try {
-        const TrialEscape escape = trial_escape(trial.directory.string(), scenario);
-        escaped += escape.escaped() ? 1 : 0;
-        members += escape.members;
-        paid += escape.escaped_members;
+        const FrontVerdict verdict = outcome.judge(trial.directory.string());
+        achieved += verdict.achieved ? 1 : 0;
+        members += verdict.members;
+        meeting += verdict.members_meeting;
       } catch (const Error& error) {
         failure = error.what();
         break;
@@ -515,15 +506,16 @@ std::string escape_section(const ReportProblem& problem, StatsTable& stats) {
          << " | not computed: " << cell(failure) << " | | | |\n";
       continue;
     }
-    const Proportion rate = wilson_interval(escaped, variant.trials.size());
-    md << "| " << cell(label) << " | " << rate.trials << " | " << escaped << " | "
+    const Proportion rate = wilson_interval(achieved, variant.trials.size());
+    md << "| " << cell(label) << " | " << rate.trials << " | " << achieved << " | "
        << shown(rate.rate, 3) << " | [" << shown(rate.low, 3) << ", " << shown(rate.high, 3)
-       << "] | " << paid << " of " << members << " |\n";
-    stats.add(problem.name, label, "", "escape_trials", static_cast<double>(rate.trials));
-    stats.add(problem.name, label, "", "escape_count", static_cast<double>(escaped));
-    stats.add(problem.name, label, "", "escape_rate", rate.rate);
-    stats.add(problem.name, label, "", "escape_wilson_low", rate.low, "Wilson score, 95 %");
-    stats.add(problem.name, label, "", "escape_wilson_high", rate.high, "Wilson score, 95 %");
+       << "] | " << meeting << " of " << members << " |\n";
+    const std::string& key = outcome.name;
+    stats.add(problem.name, label, "", key + "_trials", static_cast<double>(rate.trials));
+    stats.add(problem.name, label, "", key + "_count", static_cast<double>(achieved));
+    stats.add(problem.name, label, "", key + "_rate", rate.rate);
+    stats.add(problem.name, label, "", key + "_wilson_low", rate.low, "Wilson score, 95 %");
+    stats.add(problem.name, label, "", key + "_wilson_high", rate.high, "Wilson score, 95 %");
   }
   md << "\n";
   return md.str();
@@ -661,7 +653,8 @@ ReportOutcome write_report(const std::string& directory, const ReportOptions& op
     } else if (!friedman.skipped.empty()) {
       md << "Friedman test: not computed, " << friedman.skipped << ".\n\n";
     }
-    md << escape_section(problem, stats);
+    for (const TrialOutcome& outcome : problem.outcomes)
+      md << outcome_section(problem, outcome, stats);
     if (!logs_entropy(problem)) {
       md << "The trials logged no behaviour entropy (the entropy column of generations.csv is "
             "nan), so there is no entropy figure.\n\n";

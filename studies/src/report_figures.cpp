@@ -12,10 +12,10 @@
 #include <moshape/core/errors.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/problems/rover/scenario.hpp>
-#include <moshape/studies/eaf.hpp>
+#include <moshape/statistics/eaf.hpp>
 #include <moshape/studies/output_files.hpp>
 #include <moshape/studies/process.hpp>
-#include <moshape/studies/statistics.hpp>
+#include <moshape/statistics/statistics.hpp>
 
 #include "report_model.hpp"
 

@@ -38,6 +38,7 @@ struct ReportProblem {
   std::vector<Sense> senses;
   std::vector<double> reference_point;  // the problem's own sense; empty if unknown
   std::string scenario;                 // rover problems: the scenario file
+  std::vector<TrialOutcome> outcomes;   // its domain's yes/no criteria (TrialOutcome)
   std::vector<ReportVariant> variants;  // in configuration order
   std::size_t baseline = 0;             // index into variants
   std::size_t best = npos;  // the non-baseline variant of highest mean hypervolume, or npos

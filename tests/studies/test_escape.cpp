@@ -1,6 +1,7 @@
 // Escape rate: far POIs, per-POI payments recomputed by the rover library's reward rule, a
 // trial's front read from trajectories.csv, and the Wilson interval.
-#include <moshape/studies/escape.hpp>
+#include <moshape/problems/rover/escape.hpp>
+#include <moshape/statistics/statistics.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -14,7 +14,7 @@
 #include <moshape/core/errors.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/studies/process.hpp>
-#include <moshape/studies/statistics.hpp>
+#include <moshape/statistics/statistics.hpp>
 #include <moshape/studies/study.hpp>
 
 #include "study_test_support.hpp"

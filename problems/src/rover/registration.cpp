@@ -3,6 +3,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include <moshape/core/text.hpp>
+#include <moshape/problems/rover/escape.hpp>
 #include <moshape/problems/rover/rover.hpp>
 
 namespace moshape::rover {
@@ -67,6 +69,32 @@ std::vector<BehaviourDescriptor> team_descriptors(const Problem& problem) {
   return {final_positions, mean_positions};
 }
 
+// Escape from the local optimum (escape.hpp), for scenarios that name far POIs.
+std::vector<TrialOutcome> escape_outcomes(const Problem& problem) {
+  const RoverScenario& scenario = rover_of(problem).scenario();
+  const std::vector<std::size_t> far = far_pois(scenario);
+  if (far.empty()) return {};
+  std::vector<std::string> names;
+  for (std::size_t p : far)
+    names.push_back(scenario.pois[p].name);
+  TrialOutcome escape;
+  escape.name = "escape";
+  escape.title = "Escape from the local optimum";
+  escape.explanation =
+      "A trial escapes when its final front holds a member paid at least once by a far POI (" +
+      join(names) +
+      ": the POIs whose name starts with `far`), its payments recomputed from the member's "
+      "path in trajectories.csv by the rover library's reward rule.";
+  escape.achieved_column = "escaped";
+  escape.rate_column = "escape rate";
+  escape.members_column = "front members paid by a far POI";
+  escape.judge = [scenario](const std::string& directory) {
+    const TrialEscape trial = trial_escape(directory, scenario);
+    return FrontVerdict{trial.escaped(), trial.members, trial.escaped_members};
+  };
+  return {escape};
+}
+
 }  // namespace
 
 void register_rover_problem(ProblemRegistry& registry) {
@@ -90,6 +118,7 @@ void register_rover_problem(ProblemRegistry& registry) {
   };
   domain.extra_outputs = trajectories;
   domain.descriptors = team_descriptors;
+  domain.outcomes = escape_outcomes;
   registry.add(std::move(domain));
 }
 

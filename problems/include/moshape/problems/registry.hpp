@@ -5,8 +5,9 @@
 /// A ProblemDomain says how a kind of problem is built from its typed parameters and what it
 /// adds to a run beyond evaluation — the domain hooks: its default hypervolume reference point,
 /// its agents' genome blocks (per-agent crossover), extra files about the final front
-/// (trajectories.csv), and behaviour descriptors (fixed-length vectors with finite bounds, for
-/// archive methods such as MOME). Every hook is optional; a run that needs a missing one is
+/// (trajectories.csv), behaviour descriptors (fixed-length vectors with finite bounds, for
+/// archive methods such as MOME) and the yes/no outcomes a report judges its trials by (the
+/// rover domain's escape from the local optimum). Every hook is optional; a run that needs a missing one is
 /// refused naming the problem and the hook.
 
 #include <functional>
@@ -48,6 +49,30 @@ struct BehaviourDescriptor {
   std::function<Vector(const Vector& genome, const Evaluation& evaluation)> describe;
 };
 
+/// One trial judged by a yes/no criterion on its final front (TrialOutcome::judge).
+struct FrontVerdict {
+  bool achieved = false;            ///< some front member meets the criterion
+  std::size_t members = 0;          ///< front members looked at
+  std::size_t members_meeting = 0;  ///< of which meet it
+};
+
+/// A yes/no criterion a domain judges its trials by, beyond the objectives (the rover domain:
+/// escape from the local optimum, a front member paid by a POI behind the wall). A report gives
+/// each criterion of a problem a table: per variant the trials, how many achieved it, the rate
+/// with a Wilson 95 % interval and the front members meeting it; stats.csv rows
+/// NAME_trials, NAME_count, NAME_rate, NAME_wilson_low and NAME_wilson_high (NAME: `name`).
+struct TrialOutcome {
+  std::string name;             ///< in stats.csv, e.g. "escape"
+  std::string title;            ///< the report section's heading
+  std::string explanation;      ///< its paragraph: what counts and how it is computed
+  std::string achieved_column;  ///< e.g. "escaped"
+  std::string rate_column;      ///< e.g. "escape rate"
+  std::string members_column;   ///< e.g. "front members paid by a far POI"
+  /// Judges one finished trial from the files of its directory (extra_outputs' included);
+  /// throws Error when they cannot be read.
+  std::function<FrontVerdict(const std::string& trial_directory)> judge;
+};
+
 /// A kind of problem: its parameters, its factory and its hooks.
 struct ProblemDomain {
   std::string name;                       ///< the spec's name part; no ':' ',' '=' or blanks
@@ -67,6 +92,8 @@ struct ProblemDomain {
       extra_outputs;
   /// The behaviour descriptors a problem offers, the first being its default.
   std::function<std::vector<BehaviourDescriptor>(const Problem&)> descriptors;
+  /// The criteria its trials are judged by in a report (may be none for a given problem).
+  std::function<std::vector<TrialOutcome>(const Problem&)> outcomes;
 };
 
 /// Problem domains by name: builds problems from spec strings, checking every parameter.

@@ -1,4 +1,4 @@
-#include <moshape/studies/statistics.hpp>
+#include <moshape/statistics/statistics.hpp>
 
 #include <algorithm>
 #include <boost/accumulators/accumulators.hpp>
@@ -329,6 +329,35 @@ std::vector<double> holm_adjust(std::span<const double> p_values) {
     adjusted[order[j]] = running;
   }
   return adjusted;
+}
+
+Proportion wilson_interval(std::size_t successes, std::size_t trials, double confidence) {
+  if (successes > trials) {
+    throw InvalidArgument("wilson_interval: " + std::to_string(successes) + " successes of " +
+                          std::to_string(trials) + " trials; expected at most as many as trials");
+  }
+  if (!(confidence > 0.0 && confidence < 1.0)) {
+    throw InvalidArgument("wilson_interval: confidence " + std::to_string(confidence) +
+                          "; expected a value in (0, 1)");
+  }
+  Proportion result;
+  result.successes = successes;
+  result.trials = trials;
+  if (trials == 0) {
+    result.rate = result.low = result.high = std::numeric_limits<double>::quiet_NaN();
+    return result;
+  }
+  const double z = boost::math::quantile(boost::math::normal(), (1.0 + confidence) / 2.0);
+  const double n = static_cast<double>(trials);
+  const double p = static_cast<double>(successes) / n;
+  const double z2 = z * z;
+  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  result.rate = p;
+  // Exact at the ends (0 and 1 are inside the interval whenever they are the estimate).
+  result.low = successes == 0 ? 0.0 : std::max(0.0, centre - half);
+  result.high = successes == trials ? 1.0 : std::min(1.0, centre + half);
+  return result;
 }
 
 }  // namespace moshape

@@ -1,6 +1,6 @@
 // Escape from a rover scenario's local optimum: far POIs, per-POI payments of a path, the escape
 // of a trial's front and the Wilson interval of the rate (escape.hpp).
-#include <moshape/studies/escape.hpp>
+#include <moshape/problems/rover/escape.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,6 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
-
-#include <boost/math/distributions/normal.hpp>
 
 #include <moshape/core/errors.hpp>
 #include <moshape/problems/rover/world.hpp>
@@ -171,33 +169,5 @@ TrialEscape trial_escape(const std::string& trial_directory, const rover::RoverS
   return escape;
 }
 
-Proportion wilson_interval(std::size_t successes, std::size_t trials, double confidence) {
-  if (successes > trials) {
-    throw InvalidArgument("wilson_interval: " + std::to_string(successes) + " successes of " +
-                          std::to_string(trials) + " trials; expected at most as many as trials");
-  }
-  if (!(confidence > 0.0 && confidence < 1.0)) {
-    throw InvalidArgument("wilson_interval: confidence " + std::to_string(confidence) +
-                          "; expected a value in (0, 1)");
-  }
-  Proportion result;
-  result.successes = successes;
-  result.trials = trials;
-  if (trials == 0) {
-    result.rate = result.low = result.high = std::numeric_limits<double>::quiet_NaN();
-    return result;
-  }
-  const double z = boost::math::quantile(boost::math::normal(), (1.0 + confidence) / 2.0);
-  const double n = static_cast<double>(trials);
-  const double p = static_cast<double>(successes) / n;
-  const double z2 = z * z;
-  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
-  const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
-  result.rate = p;
-  // Exact at the ends (0 and 1 are inside the interval whenever they are the estimate).
-  result.low = successes == 0 ? 0.0 : std::max(0.0, centre - half);
-  result.high = successes == trials ? 1.0 : std::min(1.0, centre + half);
-  return result;
-}
 
 }  // namespace moshape

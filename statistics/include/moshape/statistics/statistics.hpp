@@ -81,4 +81,17 @@ std::string a12_magnitude(double a12);
 /// in m. Values must lie in [0, 1].
 std::vector<double> holm_adjust(std::span<const double> p_values);
 
+/// A binomial proportion with its Wilson score interval (Wilson 1927): centre and half-width
+/// from z = the standard normal's (1 + confidence) / 2 quantile (boost::math::normal). With no
+/// trials the rate and bounds are NaN.
+struct Proportion {
+  std::size_t successes = 0;  ///< trials that succeeded
+  std::size_t trials = 0;     ///< trials in all
+  double rate = 0.0;          ///< successes / trials
+  double low = 0.0;           ///< lower end of the interval
+  double high = 0.0;          ///< upper end of the interval
+};
+/// The proportion successes / trials with its Wilson interval at `confidence`.
+Proportion wilson_interval(std::size_t successes, std::size_t trials, double confidence = 0.95);
+
 }  // namespace moshape

@@ -1,4 +1,4 @@
-#include <moshape/studies/eaf.hpp>
+#include <moshape/statistics/eaf.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// Escape from the local optimum of a rover scenario: whether a trial's final front holds a
-/// member that is paid by a "far" POI, and the rate of such trials over a configuration's seeds
-/// with a Wilson score interval.
+/// member that is paid by a "far" POI. The rover domain offers it as a trial outcome
+/// (registry.hpp), which a report gives as a rate over a configuration's seeds with a Wilson
+/// score interval (statistics.hpp).
 ///
 /// The far POIs of a scenario are those whose name starts with "far" (exp1-wall.yaml and its
 /// difficulty sweep name the POIs behind the wall far-a and far-b); a scenario without such POIs
@@ -51,18 +52,5 @@ struct TrialEscape {
 };
 /// Reads DIRECTORY/trajectories.csv.
 TrialEscape trial_escape(const std::string& trial_directory, const rover::RoverScenario& scenario);
-
-/// A binomial proportion with its Wilson score interval (Wilson 1927): centre and half-width
-/// from z = the standard normal's (1 + confidence) / 2 quantile (boost::math::normal). With no
-/// trials the rate and bounds are NaN.
-struct Proportion {
-  std::size_t successes = 0;  ///< trials that succeeded
-  std::size_t trials = 0;     ///< trials in all
-  double rate = 0.0;          ///< successes / trials
-  double low = 0.0;           ///< lower end of the interval
-  double high = 0.0;          ///< upper end of the interval
-};
-/// The proportion successes / trials with its Wilson interval at `confidence`.
-Proportion wilson_interval(std::size_t successes, std::size_t trials, double confidence = 0.95);
 
 }  // namespace moshape

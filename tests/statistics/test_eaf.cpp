@@ -1,5 +1,5 @@
 // Attainment surfaces and EAF differences of hand-made runs, against values worked by hand.
-#include <moshape/studies/eaf.hpp>
+#include <moshape/statistics/eaf.hpp>
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 //           correction=True, method="exact" | "approx"), friedmanchisquare, numpy mean/std;
 //           these follow R's corrections formula for formula;
 //  [hand]   worked by hand in the comment beside the test.
-#include <moshape/studies/statistics.hpp>
+#include <moshape/statistics/statistics.hpp>
 
 #include <gtest/gtest.h>
 
