@@ -57,7 +57,9 @@ add_subdirectory(shaping)
 add_subdirectory(problems)
 moshape_library_properties(moshape_rover)  # defined in problems/rover without the helper
 add_subdirectory(algorithms)
+add_subdirectory(runs)
 add_subdirectory(studies)
+add_subdirectory(reports)
 add_subdirectory(cli)
 
 if(MOSHAPE_BUILD_TESTS OR MOSHAPE_BUILD_BENCHMARKS OR MOSHAPE_BUILD_DOCS)

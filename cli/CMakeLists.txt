@@ -3,7 +3,7 @@
 file(GLOB MOSHAPE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 add_library(moshape_cli_lib STATIC ${MOSHAPE_CLI_SOURCES})
 target_include_directories(moshape_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(moshape_cli_lib PUBLIC moshape::studies PRIVATE Boost::program_options)
+target_link_libraries(moshape_cli_lib PUBLIC moshape::reports PRIVATE Boost::program_options)
 # The drawing scripts are found relative to the running binary (commands/scripts.hpp): the
 # install puts them in <prefix>/share/moshape beside <prefix>/bin, and the build tree gets a copy
 # at the same place relative to its programs (<build>/share/moshape beside <build>/cli and

@@ -3,7 +3,7 @@ file(GLOB MOSHAPE_DOC_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exa
 foreach(source ${MOSHAPE_DOC_EXAMPLES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(example_${name} ${source})
-  target_link_libraries(example_${name} PRIVATE moshape::studies)
+  target_link_libraries(example_${name} PRIVATE moshape::reports)
   moshape_set_warnings(example_${name})
   add_test(NAME example_${name} COMMAND example_${name})
   set_tests_properties(example_${name} PROPERTIES LABELS docs)
@@ -12,7 +12,7 @@ endforeach()
 # The downstream project's run-API program, also built in the tree (a quick check before the
 # install test below).
 add_executable(example_downstream_run_api ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run_api.cpp)
-target_link_libraries(example_downstream_run_api PRIVATE moshape::studies)
+target_link_libraries(example_downstream_run_api PRIVATE moshape::runs)
 moshape_set_warnings(example_downstream_run_api)
 add_test(NAME example_downstream_run_api COMMAND example_downstream_run_api)
 set_tests_properties(example_downstream_run_api PROPERTIES LABELS docs)

@@ -1,11 +1,10 @@
-# moshape::studies: run configurations, single runs with their output files (and, later,
-# study specs, resumable runners and reports).
+# moshape::studies: comparative studies — specs and their grids, the resumable runner, trial
+# dispatch over threads and MPI ranks, the summary.
 find_package(yaml-cpp REQUIRED)
 moshape_add_library(studies SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src
   INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(moshape_studies
-  PUBLIC moshape::algorithms moshape::problems moshape::rover moshape::shaping moshape::statistics
-  PRIVATE yaml-cpp)
+  PUBLIC moshape::runs PRIVATE yaml-cpp)
 
 # MPI for studies spread over ranks (`mpirun -np N moshape study ...`): on by default when found.
 # Only MPI's C interface is used (from C++), not the deprecated C++ bindings.

@@ -38,7 +38,9 @@ moshape_add_tests(shaping LIBS moshape::shaping)
 moshape_add_tests(problems LIBS moshape::problems)
 moshape_add_tests(rover LIBS moshape::rover moshape::algorithms)
 moshape_add_tests(algorithms LIBS moshape::algorithms moshape::problems)
-moshape_add_tests(studies LIBS moshape::studies)
+moshape_add_tests(runs LIBS moshape::runs)
+moshape_add_tests(studies LIBS moshape::reports)
+moshape_add_tests(reports LIBS moshape::reports)
 moshape_add_tests(cli LIBS moshape_cli_lib)
 
 # Plug-ins the plugin test loads: one compatible; one recording a foreign moshape ABI version;
@@ -65,7 +67,7 @@ endif()
 # A plug-in adding an algorithm and a problem (MOSHAPE_PLUGIN), which the registry tests run
 # through studies and reports next to the built-ins.
 add_library(test_plugin_components MODULE studies/plugins/components.cpp)
-target_link_libraries(test_plugin_components PRIVATE moshape::studies)
+target_link_libraries(test_plugin_components PRIVATE moshape::runs)
 moshape_set_warnings(test_plugin_components)
 if(TARGET test_registries)
   add_dependencies(test_registries test_plugin_components test_plugin_rules)

@@ -10,7 +10,7 @@
 
 #include <functional>
 #include <moshape/cli/cli.hpp>
-#include <moshape/studies/registries.hpp>
+#include <moshape/runs/registries.hpp>
 
 namespace moshape::cli {
 

@@ -15,7 +15,7 @@
 #include <moshape/core/errors.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/problems/rover/rover.hpp>
-#include <moshape/studies/process.hpp>
+#include <moshape/reports/process.hpp>
 
 #include "options.hpp"
 #include "scripts.hpp"

@@ -4,8 +4,8 @@
 #include <ostream>
 
 #include <moshape/core/errors.hpp>
-#include <moshape/studies/process.hpp>
-#include <moshape/studies/report.hpp>
+#include <moshape/reports/process.hpp>
+#include <moshape/reports/report.hpp>
 
 #include <moshape/core/text.hpp>
 

@@ -9,7 +9,7 @@
 #include <moshape/core/errors.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/shaping/plugin.hpp>
-#include <moshape/studies/single_run.hpp>
+#include <moshape/runs/single_run.hpp>
 
 #include "options.hpp"
 

@@ -9,7 +9,7 @@ target_link_libraries(downstream PRIVATE moshape::core)
 # [tutorial:find-package]
 # [tutorial:run-target]
 add_executable(downstream_run run_api.cpp)
-target_link_libraries(downstream_run PRIVATE moshape::studies)
+target_link_libraries(downstream_run PRIVATE moshape::runs)
 # [tutorial:run-target]
 # The plug-in links the installed shared moshape::shaping, the very library the host has loaded.
 if(NOT moshape_SHARED_LIBS)

@@ -10,7 +10,7 @@
 #include <moshape/core/pareto.hpp>
 #include <moshape/problems/synthetic.hpp>
 #include <moshape/shaping/registry.hpp>
-#include <moshape/studies/single_run.hpp>
+#include <moshape/runs/single_run.hpp>
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include <moshape/studies/single_run.hpp>
+#include <moshape/runs/single_run.hpp>
 #include <moshape/studies/study.hpp>
 
 namespace moshape::detail {

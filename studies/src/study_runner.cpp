@@ -23,12 +23,12 @@
 #include <moshape/core/errors.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/core/version.hpp>
-#include <moshape/studies/output_files.hpp>
-#include <moshape/studies/single_run.hpp>
+#include <moshape/runs/output_files.hpp>
+#include <moshape/runs/single_run.hpp>
 #include <moshape/studies/study.hpp>
 
 #include "study_detail.hpp"
-#include "yaml_settings.hpp"
+#include <moshape/runs/yaml_settings.hpp>
 
 namespace moshape {
 namespace {

@@ -14,11 +14,11 @@
 #include <moshape/core/spec.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/core/version.hpp>
-#include <moshape/studies/single_run.hpp>
+#include <moshape/runs/single_run.hpp>
 #include <moshape/studies/study.hpp>
 
 #include "study_detail.hpp"
-#include "yaml_settings.hpp"
+#include <moshape/runs/yaml_settings.hpp>
 
 namespace moshape {
 namespace {

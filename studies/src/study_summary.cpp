@@ -17,8 +17,8 @@
 #include <moshape/core/errors.hpp>
 #include <moshape/core/spec.hpp>
 #include <moshape/core/text.hpp>
-#include <moshape/studies/output_files.hpp>
-#include <moshape/studies/single_run.hpp>
+#include <moshape/runs/output_files.hpp>
+#include <moshape/runs/single_run.hpp>
 #include <moshape/studies/study.hpp>
 
 namespace moshape {

@@ -11,7 +11,7 @@ endfunction()
 
 moshape_add_fuzzer(fuzz_point_sets LIBS moshape::core)
 moshape_add_fuzzer(fuzz_rover_scenario LIBS moshape::rover)
-moshape_add_fuzzer(fuzz_run_config LIBS moshape::studies)
+moshape_add_fuzzer(fuzz_run_config LIBS moshape::runs)
 moshape_add_fuzzer(fuzz_study_spec LIBS moshape::studies)
 moshape_add_fuzzer(fuzz_specs LIBS moshape::algorithms moshape::shaping)
 add_custom_target(fuzzers DEPENDS fuzz_point_sets fuzz_rover_scenario fuzz_run_config

@@ -2,7 +2,7 @@
 // A config that reads must also write back and read again.
 #include <sstream>
 
-#include <moshape/studies/run_config.hpp>
+#include <moshape/runs/run_config.hpp>
 
 #include "fuzz_support.hpp"
 

@@ -2,7 +2,7 @@
 // RLIMIT_FSIZE (and ignores SIGXFSZ, so a write past it fails with EFBIG instead of killing the
 // process), then runs into a directory. The run must fail naming the file, leave no run
 // directory (nor a staging one), and an earlier run beside it must be untouched.
-#include <moshape/studies/single_run.hpp>
+#include <moshape/runs/single_run.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // The registries of algorithms and problems, plug-ins adding to them, and what stays compatible:
 // the configuration ids of the shipped specs and study directories written before them.
-#include <moshape/studies/registries.hpp>
+#include <moshape/runs/registries.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -13,8 +13,8 @@
 #include <moshape/algorithms/conformance.hpp>
 #include <moshape/core/errors.hpp>
 #include <moshape/problems/conformance.hpp>
-#include <moshape/studies/report.hpp>
-#include <moshape/studies/single_run.hpp>
+#include <moshape/reports/report.hpp>
+#include <moshape/runs/single_run.hpp>
 #include <moshape/studies/study.hpp>
 
 #include "studies/study_test_support.hpp"

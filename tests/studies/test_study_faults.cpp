@@ -3,7 +3,7 @@
 // the study goes on.
 #include <moshape/studies/study.hpp>
 
-#include "study_test_support.hpp"
+#include "studies/study_test_support.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -13,7 +13,7 @@
 #include <moshape/core/hypervolume.hpp>
 #include <moshape/core/pareto.hpp>
 #include <moshape/core/text.hpp>
-#include <moshape/studies/registries.hpp>
+#include <moshape/runs/registries.hpp>
 
 namespace {
 

@@ -52,7 +52,7 @@
 #include <string>
 #include <vector>
 
-#include <moshape/studies/run_config.hpp>
+#include <moshape/runs/run_config.hpp>
 
 namespace moshape {
 

@@ -14,10 +14,10 @@
 
 #include <moshape/core/errors.hpp>
 #include <moshape/problems/rover/rover.hpp>
-#include <moshape/studies/report.hpp>
+#include <moshape/reports/report.hpp>
 #include <moshape/studies/study.hpp>
 
-#include "study_test_support.hpp"
+#include "studies/study_test_support.hpp"
 
 #include "rover/scripted.hpp"
 

@@ -35,7 +35,7 @@
 
 #include <moshape/algorithms/algorithm.hpp>
 #include <moshape/algorithms/refinement.hpp>
-#include <moshape/studies/run_config.hpp>
+#include <moshape/runs/run_config.hpp>
 
 namespace moshape {
 

@@ -18,7 +18,7 @@
 
 #include <moshape/algorithms/algorithm.hpp>
 #include <moshape/core/problem.hpp>
-#include <moshape/studies/registries.hpp>
+#include <moshape/runs/registries.hpp>
 
 namespace moshape {
 

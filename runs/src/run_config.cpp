@@ -1,4 +1,4 @@
-#include <moshape/studies/run_config.hpp>
+#include <moshape/runs/run_config.hpp>
 
 #include <yaml-cpp/yaml.h>
 
@@ -27,7 +27,7 @@
 #include <moshape/problems/rover/rover.hpp>
 
 #include "run_specs.hpp"
-#include "yaml_settings.hpp"
+#include <moshape/runs/yaml_settings.hpp>
 
 namespace moshape {
 namespace {

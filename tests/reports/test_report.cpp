@@ -1,6 +1,6 @@
 // The report of a study directory: the smoke study's tables and figures, a partial study, a
 // three-variant study with Friedman's test, baselines and output folders.
-#include <moshape/studies/report.hpp>
+#include <moshape/reports/report.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -13,11 +13,11 @@
 
 #include <moshape/core/errors.hpp>
 #include <moshape/core/text.hpp>
-#include <moshape/studies/process.hpp>
+#include <moshape/reports/process.hpp>
 #include <moshape/statistics/statistics.hpp>
 #include <moshape/studies/study.hpp>
 
-#include "study_test_support.hpp"
+#include "studies/study_test_support.hpp"
 
 namespace moshape {
 namespace {

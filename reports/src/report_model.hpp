@@ -10,8 +10,8 @@
 #include <vector>
 
 #include <moshape/core/types.hpp>
-#include <moshape/studies/report.hpp>
-#include <moshape/studies/single_run.hpp>
+#include <moshape/reports/report.hpp>
+#include <moshape/runs/single_run.hpp>
 #include <moshape/studies/study.hpp>
 
 namespace moshape::detail {

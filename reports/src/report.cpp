@@ -1,6 +1,6 @@
 // moshape report: reads a study directory, computes the tables and tests, writes stats.csv and
 // report.md (figures: report_figures.cpp).
-#include <moshape/studies/report.hpp>
+#include <moshape/reports/report.hpp>
 
 #include <unistd.h>
 
@@ -19,8 +19,8 @@
 #include <moshape/core/spec.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/core/version.hpp>
-#include <moshape/studies/output_files.hpp>
-#include <moshape/studies/single_run.hpp>
+#include <moshape/runs/output_files.hpp>
+#include <moshape/runs/single_run.hpp>
 #include <moshape/statistics/statistics.hpp>
 
 #include "report_model.hpp"

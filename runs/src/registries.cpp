@@ -1,4 +1,4 @@
-#include <moshape/studies/registries.hpp>
+#include <moshape/runs/registries.hpp>
 
 #include <dlfcn.h>
 

@@ -1,4 +1,4 @@
-#include <moshape/studies/output_files.hpp>
+#include <moshape/runs/output_files.hpp>
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -1,4 +1,4 @@
-#include <moshape/studies/run_config.hpp>
+#include <moshape/runs/run_config.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include <moshape/core/errors.hpp>
-#include <moshape/studies/single_run.hpp>
+#include <moshape/runs/single_run.hpp>
 
 namespace moshape {
 namespace {

@@ -1,6 +1,6 @@
 // Child processes for the shipped scripts (see process.hpp).
 
-#include <moshape/studies/process.hpp>
+#include <moshape/reports/process.hpp>
 
 #include <fcntl.h>
 #include <spawn.h>

@@ -1,6 +1,6 @@
 // Child processes for the shipped scripts: exit status and signal, captured stderr, stdout to a
 // file, a program that cannot be started, and the one-line failure message.
-#include <moshape/studies/process.hpp>
+#include <moshape/reports/process.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 
 #include <moshape/core/errors.hpp>
 
-#include "study_test_support.hpp"
+#include "studies/study_test_support.hpp"
 
 namespace moshape {
 namespace {

@@ -1,4 +1,4 @@
-#include <moshape/studies/single_run.hpp>
+#include <moshape/runs/single_run.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include <moshape/core/errors.hpp>
-#include <moshape/studies/output_files.hpp>
+#include <moshape/runs/output_files.hpp>
 
 namespace moshape {
 namespace {

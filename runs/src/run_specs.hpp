@@ -6,7 +6,7 @@
 
 #include <moshape/algorithms/registry.hpp>
 #include <moshape/problems/registry.hpp>
-#include <moshape/studies/run_config.hpp>
+#include <moshape/runs/run_config.hpp>
 
 namespace moshape::detail {
 

@@ -1,4 +1,4 @@
-#include <moshape/studies/single_run.hpp>
+#include <moshape/runs/single_run.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -19,10 +19,10 @@
 #include <moshape/core/text.hpp>
 #include <moshape/core/version.hpp>
 #include <moshape/shaping/plugin.hpp>
-#include <moshape/studies/output_files.hpp>
+#include <moshape/runs/output_files.hpp>
 
 #include "run_specs.hpp"
-#include "yaml_settings.hpp"
+#include <moshape/runs/yaml_settings.hpp>
 
 namespace moshape {
 namespace {

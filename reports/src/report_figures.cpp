@@ -13,8 +13,8 @@
 #include <moshape/core/text.hpp>
 #include <moshape/problems/rover/scenario.hpp>
 #include <moshape/statistics/eaf.hpp>
-#include <moshape/studies/output_files.hpp>
-#include <moshape/studies/process.hpp>
+#include <moshape/runs/output_files.hpp>
+#include <moshape/reports/process.hpp>
 #include <moshape/statistics/statistics.hpp>
 
 #include "report_model.hpp"
