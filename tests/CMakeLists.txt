@@ -69,6 +69,11 @@ endif()
 add_library(test_plugin_components MODULE studies/plugins/components.cpp)
 target_link_libraries(test_plugin_components PRIVATE moshape::runs)
 moshape_set_warnings(test_plugin_components)
+if(TARGET test_cli_registries)
+  add_dependencies(test_cli_registries test_plugin_components)
+  target_compile_definitions(test_cli_registries PRIVATE
+    MOSHAPE_TEST_PLUGIN_COMPONENTS="$<TARGET_FILE:test_plugin_components>")
+endif()
 if(TARGET test_registries)
   add_dependencies(test_registries test_plugin_components test_plugin_rules)
   target_compile_definitions(test_registries PRIVATE

@@ -19,7 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-
 }  // namespace
 
 int run_report(const std::vector<std::string>& args, Streams streams) {
@@ -52,16 +51,13 @@ int run_report(const std::vector<std::string>& args, Streams streams) {
   if (values.count("out")) report_options.out = values["out"].as<std::string>();
   report_options.python = script_interpreter();
   if (!values.count("no-figures")) {  // else both stay empty: no figures
-    report_options.figures_script =
-        shipped_script("report-figures.py");
-    report_options.render_script =
-        shipped_script("render-rover.py");
+    report_options.figures_script = shipped_script("report-figures.py");
+    report_options.render_script = shipped_script("render-rover.py");
   }
   const bool figures = !values.count("no-figures");
   if (figures && report_options.figures_script.empty()) {
     streams.err << "moshape report: cannot find report-figures.py (looked at "
-                << join(script_locations("report-figures.py"), " and ")
-                << "); no figures drawn\n";
+                << join(script_locations("report-figures.py"), " and ") << "); no figures drawn\n";
   }
   const ReportOutcome outcome = write_report(directories[0], report_options);
   if (figures && !report_options.figures_script.empty() && !outcome.figure_problems.empty())

@@ -8,8 +8,8 @@
 
 #include <moshape/core/errors.hpp>
 #include <moshape/core/text.hpp>
-#include <moshape/shaping/plugin.hpp>
 #include <moshape/runs/single_run.hpp>
+#include <moshape/shaping/plugin.hpp>
 
 #include "options.hpp"
 

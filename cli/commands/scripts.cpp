@@ -21,8 +21,7 @@ std::vector<std::string> script_locations(const std::string& name) {
   std::vector<std::string> places;
   const fs::path folder = binary_folder();
   if (!folder.empty()) {
-    places.push_back(
-        (folder / MOSHAPE_SCRIPTS_FROM_BINARY / name).lexically_normal().string());
+    places.push_back((folder / MOSHAPE_SCRIPTS_FROM_BINARY / name).lexically_normal().string());
   }
   places.push_back((fs::path(MOSHAPE_SOURCE_SCRIPTS) / name).string());
   return places;

@@ -12,9 +12,9 @@
 #include <moshape/core/errors.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/problems/rover/scenario.hpp>
-#include <moshape/statistics/eaf.hpp>
-#include <moshape/runs/output_files.hpp>
 #include <moshape/reports/process.hpp>
+#include <moshape/runs/output_files.hpp>
+#include <moshape/statistics/eaf.hpp>
 #include <moshape/statistics/statistics.hpp>
 
 #include "report_model.hpp"

@@ -26,8 +26,8 @@
 #include <moshape/core/version.hpp>
 #include <moshape/problems/rover/rover.hpp>
 
-#include "run_specs.hpp"
 #include <moshape/runs/yaml_settings.hpp>
+#include "run_specs.hpp"
 
 namespace moshape {
 namespace {

@@ -18,11 +18,11 @@
 #include <moshape/core/pareto.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/core/version.hpp>
-#include <moshape/shaping/plugin.hpp>
 #include <moshape/runs/output_files.hpp>
+#include <moshape/shaping/plugin.hpp>
 
-#include "run_specs.hpp"
 #include <moshape/runs/yaml_settings.hpp>
+#include "run_specs.hpp"
 
 namespace moshape {
 namespace {

@@ -17,8 +17,8 @@
 #include <moshape/runs/single_run.hpp>
 #include <moshape/studies/study.hpp>
 
-#include "study_detail.hpp"
 #include <moshape/runs/yaml_settings.hpp>
+#include "study_detail.hpp"
 
 namespace moshape {
 namespace {
@@ -357,7 +357,7 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registri
   load_run_plugins(plugin_holder, registries);
 
   if (!root["problems"]) throw ParseError(path, 1, "study spec: missing key 'problems'");
-  const std::vector<Entry> problems = entries(root["problems"], path, "problems");
+  const std::vector<Entry> problems = entries(root["problems"], path, "problems", "problem");
   check_unique(problems, problem_label, path, "problems");
   std::vector<Entry> algorithms;
   if (root["algorithms"]) {

@@ -1,6 +1,9 @@
 #pragma once
-// Runs the moshape command line in-process and captures what it prints.
+// Runs the moshape command line in-process and captures what it prints; reads the files it
+// wrote.
 
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -25,6 +28,14 @@ inline CliResult run(std::vector<std::string> args, const std::string& stdin_tex
   result.out = out.str();
   result.err = err.str();
   return result;
+}
+
+// The whole of a file ("" when it cannot be read).
+inline std::string slurp(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 }  // namespace moshape::cli::testing

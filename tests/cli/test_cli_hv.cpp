@@ -141,7 +141,8 @@ TEST(CliHv, HelpDocumentsEveryOption) {
 TEST(Cli, TopLevelHelpListsCommandsAndUnknownCommandFails) {
   const auto help = run({"--help"});
   EXPECT_EQ(help.status, 0);
-  for (const char* command : {"hv", "entropy", "generate", "run", "shapers"}) {
+  for (const char* command :
+       {"hv", "entropy", "generate", "run", "shapers", "algorithms", "problems"}) {
     EXPECT_THAT(help.out, HasSubstr(command));
   }
   const auto unknown = run({"frobnicate"});

@@ -225,7 +225,7 @@ TEST_F(Registry, PluginComponentsRunInAStudyAndAReportNextToBuiltIns) {
 
 TEST_F(Registry, AnAlgorithmGridStudyRunsOneConfigurationPerValue) {
   const std::string spec = write("grid.yaml",
-                                 "problems: [{problem: zdt1, variables: 4}]\n"
+                                 "problems: ['zdt1:variables=4']\n"
                                  "algorithms: ['nsga2:survival=[crowding,pruning-crowding]']\n"
                                  "budget: {generations: 3}\n"
                                  "seeds: [1]\n"
@@ -233,6 +233,9 @@ TEST_F(Registry, AnAlgorithmGridStudyRunsOneConfigurationPerValue) {
   const StudyOutcome outcome = study(spec, "grid");
   EXPECT_EQ(outcome.trials, 2u);
   const Study read = read_study((root_ / "grid").string());
+  EXPECT_EQ(read.configurations[0].problem, "zdt1:variables=4");
+  EXPECT_EQ(read.configurations[0].settings.problem, "zdt1");
+  EXPECT_EQ(read.configurations[0].settings.variables, 4u);
   EXPECT_EQ(read.configurations[0].algorithm, "nsga2:survival=crowding");
   EXPECT_EQ(read.configurations[1].algorithm, "nsga2:survival=pruning-crowding");
   EXPECT_EQ(read.configurations[1].settings.algorithm,

@@ -7,8 +7,8 @@
 /// its agents' genome blocks (per-agent crossover), extra files about the final front
 /// (trajectories.csv), behaviour descriptors (fixed-length vectors with finite bounds, for
 /// archive methods such as MOME) and the yes/no outcomes a report judges its trials by (the
-/// rover domain's escape from the local optimum). Every hook is optional; a run that needs a missing one is
-/// refused naming the problem and the hook.
+/// rover domain's escape from the local optimum). Every hook is optional; a run that needs a
+/// missing one is refused naming the problem and the hook.
 
 #include <functional>
 #include <map>

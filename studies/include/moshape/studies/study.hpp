@@ -6,8 +6,9 @@
 /// The study spec (YAML; unknown keys are errors naming file, line and key):
 /// \verbatim
 ///   name: demo                          # optional; default: the spec file's stem
-///   problems:                           # each: `scenario:` or `problem:`, a `name:` label and
-///     - name: exp1                      #   any run setting (reference_point, variables, ...)
+///   problems:                           # each: a problem spec ("dtlz2:objectives=4"), or a map:
+///     - name: exp1                      #   `scenario:` or `problem:`, a `name:` label and any
+///                                       #   run setting (reference_point, variables, ...)
 ///       scenario: ../../problems/rover/scenarios/exp1-wall.yaml   # relative to the spec
 ///       reference_point: [-1, -1]
 ///   algorithms:                         # optional; each an algorithm spec (a grid such as
