@@ -3,7 +3,7 @@
 
 Usage: report-figures.py FIGURES.json --out-dir DIR
 
-FIGURES.json is what `moshape report` writes (studies/src/report_figures.cpp): a list of figures,
+FIGURES.json is what `moshape report` writes (reports/src/report_figures.cpp): a list of figures,
 each with its file name, kind, title, axis labels and every number it plots. Statistics (means,
 standard-error bands, attainment surfaces, EAF differences) are computed by moshape in C++; this
 script only draws them. Kinds:
