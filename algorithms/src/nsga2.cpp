@@ -215,44 +215,123 @@ std::vector<std::size_t> nsga2_survivors(const ObjectiveMatrix& points, std::siz
   return survivors;
 }
 
-RunResult Nsga2::run(const Problem& problem, const Shaper& prototype, const RunLimits& limits,
-                     std::uint64_t seed, const Observer& observer) const {
-  const std::size_t size = settings_.population;
-  detail::check_run_arguments("nsga2", problem, limits, size);
-  detail::RunContext context(problem, prototype, limits, seed, observer, settings_.threads,
-                             settings_.executor);
+namespace {
 
-  detail::Population population = context.initial_population(size);
-  CrowdedRanking ranking = crowded_ranking(context.shape(population, 0));
-  context.observe(0, population.raw, population.behaviours);
+// NSGA-II driven a generation at a time: the population with its ranking (whose crowding
+// distances the next tournaments see) and the run's context.
+class Nsga2Optimizer final : public Optimizer {
+ public:
+  Nsga2Optimizer(const Nsga2Settings& settings, std::string description, const Problem& problem,
+                 const Shaper& prototype, const RunLimits& limits, std::uint64_t seed)
+      : settings_(settings),
+        description_(std::move(description)),
+        context_(problem, prototype, limits, seed, settings.threads, settings.executor),
+        seed_(seed) {}
 
-  std::size_t generation = 0;
-  while (context.may_run(generation + 1, size)) {
-    ++generation;
-    const std::vector<std::size_t> winners = tournament_winners(ranking, context.engine());
+  void begin(const InitialPopulation& initial) {
+    population_ = context_.initial_population(settings_.population, initial, "nsga2");
+    ranking_ = crowded_ranking(context_.shape(population_, 0));
+  }
+
+  void resume(BinaryReader& in, const Problem& problem) {
+    context_.restore(in);
+    generation_ = in.u64();
+    population_ = detail::restore_population(in, problem);
+    ranking_.rank.clear();
+    for (std::uint64_t rank : in.u64s())
+      ranking_.rank.push_back(rank);
+    ranking_.crowding = in.f64s();
+    if (ranking_.rank.size() != population_.size() ||
+        ranking_.crowding.size() != population_.size() ||
+        population_.size() != settings_.population) {
+      in.fail("a saved NSGA-II population of " + std::to_string(population_.size()) + " with " +
+              std::to_string(ranking_.rank.size()) + " ranks; expected " +
+              std::to_string(settings_.population) + " of each");
+    }
+  }
+
+  bool done() const override { return !context_.may_run(generation_ + 1, settings_.population); }
+
+  void step() override {
+    if (done()) throw Error("nsga2: step() after the run's limits were reached");
+    const std::size_t size = settings_.population;
+    ++generation_;
+    const std::vector<std::size_t> winners = tournament_winners(ranking_, context_.engine());
     std::size_t next = 0;
     std::vector<Vector> children = detail::make_offspring(
-        population.genomes, size, [&] { return winners[next++ % winners.size()]; },
-        settings_.variation, context.bounds(), context.engine());
+        population_.genomes, size, [&] { return winners[next++ % winners.size()]; },
+        settings_.variation, context_.bounds(), context_.engine());
     // Genomes and behaviours are moved, never copied, from generation to generation.
     detail::Population merged =
-        detail::concatenate(std::move(population), context.evaluate(std::move(children)));
-    if (detail::RunContext::refinement_due(settings_.refinement, generation)) {
-      detail::Population refined = context.refine(*settings_.refinement, merged, generation);
+        detail::concatenate(std::move(population_), context_.evaluate(std::move(children)));
+    if (detail::RunContext::refinement_due(settings_.refinement, generation_)) {
+      detail::Population refined = context_.refine(*settings_.refinement, merged, generation_);
       merged = detail::concatenate(std::move(merged), std::move(refined));
     }
-    const ObjectiveMatrix shaped = context.shape(merged, generation);
+    const ObjectiveMatrix shaped = context_.shape(merged, generation_);
     const std::vector<std::size_t> survivors =
         nsga2_survivors(shaped, size, settings_.survival, settings_.duplicates);
-    population = detail::select(std::move(merged), survivors);
+    population_ = detail::select(std::move(merged), survivors);
     // Crowding recomputed on the survivors: after pruning, the distances among those left, as
     // in pymoo's pruning survival.
-    ranking = crowded_ranking(detail::select_rows(shaped, survivors));
-    context.observe(generation, population.raw, population.behaviours);
+    ranking_ = crowded_ranking(detail::select_rows(shaped, survivors));
   }
-  RunResult result = detail::to_result(std::move(population), context.evaluations(), generation);
-  result.refinement = context.refinement_report();
-  return result;
+
+  std::size_t generation() const override { return generation_; }
+  OptimizerPopulation population() const override {
+    return detail::to_optimizer_population(population_);
+  }
+  GenerationStats stats() const override {
+    return context_.stats(generation_, population_.raw, population_.behaviours);
+  }
+  RunResult result() const override {
+    RunResult result = detail::to_result(population_, context_.evaluations(), generation_);
+    result.refinement = context_.refinement_report();
+    return result;
+  }
+
+  void save(std::ostream& out) const override {
+    BinaryWriter writer(out);
+    detail::save_header(writer, description_, seed_);
+    context_.save(writer);
+    writer.u64(generation_);
+    detail::save_population(writer, population_);
+    writer.u64s(std::vector<std::uint64_t>(ranking_.rank.begin(), ranking_.rank.end()));
+    writer.f64s(ranking_.crowding);
+  }
+
+ private:
+  Nsga2Settings settings_;
+  std::string description_;
+  detail::RunContext context_;
+  std::uint64_t seed_;
+  std::size_t generation_ = 0;
+  detail::Population population_;
+  CrowdedRanking ranking_;
+};
+
+}  // namespace
+
+std::unique_ptr<Optimizer> Nsga2::start(const Problem& problem, const Shaper& prototype,
+                                        const RunLimits& limits, std::uint64_t seed,
+                                        const InitialPopulation& initial) const {
+  detail::check_run_arguments("nsga2", problem, limits, settings_.population);
+  auto optimizer =
+      std::make_unique<Nsga2Optimizer>(settings_, description(), problem, prototype, limits, seed);
+  optimizer->begin(initial);
+  return optimizer;
+}
+
+std::unique_ptr<Optimizer> Nsga2::restore(const Problem& problem, const Shaper& prototype,
+                                          const RunLimits& limits, std::istream& in,
+                                          const std::string& source) const {
+  detail::check_run_arguments("nsga2", problem, limits, settings_.population);
+  BinaryReader reader(in, source);
+  const std::uint64_t seed = detail::restore_header(reader, description());
+  auto optimizer =
+      std::make_unique<Nsga2Optimizer>(settings_, description(), problem, prototype, limits, seed);
+  optimizer->resume(reader, problem);
+  return optimizer;
 }
 
 }  // namespace moshape

@@ -1,6 +1,7 @@
 #include "run_support.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <iterator>
@@ -11,6 +12,7 @@
 #include <moshape/core/hypervolume.hpp>
 #include <moshape/core/pareto.hpp>
 #include <moshape/core/text.hpp>
+#include <moshape/shaping/state.hpp>
 
 namespace moshape::detail {
 
@@ -25,6 +27,8 @@ Population concatenate(const Population& first, const Population& second) {
   merged.behaviours = first.behaviours;
   merged.behaviours.insert(merged.behaviours.end(), second.behaviours.begin(),
                            second.behaviours.end());
+  merged.ids = first.ids;
+  merged.ids.insert(merged.ids.end(), second.ids.begin(), second.ids.end());
   return merged;
 }
 
@@ -41,6 +45,8 @@ Population concatenate(Population&& first, Population&& second) {
   merged.behaviours.reserve(merged.behaviours.size() + second.behaviours.size());
   std::move(second.behaviours.begin(), second.behaviours.end(),
             std::back_inserter(merged.behaviours));
+  merged.ids = std::move(first.ids);
+  merged.ids.insert(merged.ids.end(), second.ids.begin(), second.ids.end());
   return merged;
 }
 
@@ -58,6 +64,7 @@ Population select(const Population& population, const std::vector<std::size_t>& 
   for (const std::size_t i : indices) {
     selected.genomes.push_back(population.genomes[i]);
     selected.behaviours.push_back(population.behaviours[i]);
+    selected.ids.push_back(population.ids[i]);
   }
   return selected;
 }
@@ -73,13 +80,16 @@ Population select(Population&& population, const std::vector<std::size_t>& indic
   selected.raw = select_rows(population.raw, indices);
   selected.genomes = std::move(population.genomes);
   selected.behaviours = std::move(population.behaviours);
+  selected.ids = std::move(population.ids);
   for (std::size_t r = 0; r < indices.size(); ++r) {
     if (indices[r] == r) continue;
     selected.genomes[r] = std::move(selected.genomes[indices[r]]);
     selected.behaviours[r] = std::move(selected.behaviours[indices[r]]);
+    selected.ids[r] = selected.ids[indices[r]];
   }
   selected.genomes.resize(indices.size());
   selected.behaviours.resize(indices.size());
+  selected.ids.resize(indices.size());
   return selected;
 }
 
@@ -91,6 +101,43 @@ RunResult to_result(Population population, std::size_t evaluations, std::size_t 
   result.evaluations = evaluations;
   result.generations = generations;
   return result;
+}
+
+OptimizerPopulation to_optimizer_population(const Population& population) {
+  return OptimizerPopulation{population.genomes, population.raw, population.behaviours,
+                             population.ids};
+}
+
+void save_population(BinaryWriter& out, const Population& population) {
+  out.vectors(population.genomes);
+  out.matrix(population.raw);
+  out.sample_sets(population.behaviours);
+  out.u64s(population.ids);
+}
+
+Population restore_population(BinaryReader& in, const Problem& problem) {
+  Population population;
+  population.genomes = in.vectors();
+  population.raw = in.matrix();
+  population.behaviours = in.sample_sets();
+  population.ids = in.u64s();
+  const std::size_t size = population.genomes.size();
+  if (static_cast<std::size_t>(population.raw.rows()) != size ||
+      population.behaviours.size() != size || population.ids.size() != size ||
+      (size > 0 && static_cast<std::size_t>(population.raw.cols()) != problem.objective_count())) {
+    in.fail("a saved population of " + std::to_string(size) + " genomes, " +
+            std::to_string(population.raw.rows()) + " x " + std::to_string(population.raw.cols()) +
+            " objectives, " + std::to_string(population.behaviours.size()) + " behaviours and " +
+            std::to_string(population.ids.size()) + " ids; expected one of each per genome and " +
+            std::to_string(problem.objective_count()) + " objectives");
+  }
+  for (const Vector& genome : population.genomes) {
+    if (genome.size() != problem.dimension()) {
+      in.fail("a saved genome of " + std::to_string(genome.size()) + " values; problem '" +
+              problem.name() + "' has " + std::to_string(problem.dimension()));
+    }
+  }
+  return population;
 }
 
 void check_run_arguments(const std::string& who, const Problem& problem, const RunLimits& limits,
@@ -150,31 +197,65 @@ void check_finite_selection(const std::string& who, const ObjectiveMatrix& shape
 }
 
 RunContext::RunContext(const Problem& problem, const Shaper& prototype, const RunLimits& limits,
-                       std::uint64_t seed, const Observer& observer, std::size_t threads,
+                       std::uint64_t seed, std::size_t threads,
                        std::shared_ptr<const Executor> executor)
     : problem_(problem),
       shaper_(prototype.clone()),
       limits_(limits),
-      observer_(observer),
       evaluator_(make_evaluator(problem, threads, std::move(executor))),
       engine_(make_engine(seed, 0)),
       seed_(seed),
       start_(std::chrono::steady_clock::now()) {}
 
-Population RunContext::initial_population(std::size_t size) {
-  // The problem's own sampler when it has one (a policy network's initialisation), else
-  // uniform in the bounds; serial draws from the run's engine.
-  std::vector<Vector> genomes;
-  genomes.reserve(size);
+Population RunContext::initial_population(std::size_t size, const InitialPopulation& initial,
+                                          const std::string& who) {
+  if (initial.genomes.empty()) {
+    // The problem's own sampler when it has one (a policy network's initialisation), else
+    // uniform in the bounds; serial draws from the run's engine.
+    std::vector<Vector> genomes;
+    genomes.reserve(size);
+    for (std::size_t i = 0; i < size; ++i)
+      genomes.push_back(problem_.sample_initial(engine_));
+    return evaluate(std::move(genomes));
+  }
+  if (initial.genomes.size() != size) {
+    throw InvalidArgument(who + ": the initial population has " +
+                          std::to_string(initial.genomes.size()) + " genomes; expected " +
+                          std::to_string(size) + " (the population size)");
+  }
+  for (const Vector& genome : initial.genomes) {
+    if (genome.size() != problem_.dimension()) {
+      throw InvalidArgument(who + ": an initial genome has " + std::to_string(genome.size()) +
+                            " values; problem '" + problem_.name() + "' has " +
+                            std::to_string(problem_.dimension()));
+    }
+  }
+  const bool evaluated = initial.objectives.rows() > 0 || !initial.behaviours.empty();
+  if (!evaluated) return evaluate(initial.genomes);
+  if (static_cast<std::size_t>(initial.objectives.rows()) != size ||
+      static_cast<std::size_t>(initial.objectives.cols()) != problem_.objective_count() ||
+      initial.behaviours.size() != size) {
+    throw InvalidArgument(who + ": an evaluated initial population needs " + std::to_string(size) +
+                          " x " + std::to_string(problem_.objective_count()) + " objectives and " +
+                          std::to_string(size) + " behaviours; got " +
+                          std::to_string(initial.objectives.rows()) + " x " +
+                          std::to_string(initial.objectives.cols()) + " and " +
+                          std::to_string(initial.behaviours.size()));
+  }
+  Population population{initial.genomes, initial.objectives, initial.behaviours, {}};
   for (std::size_t i = 0; i < size; ++i)
-    genomes.push_back(problem_.sample_initial(engine_));
-  return evaluate(std::move(genomes));
+    population.ids.push_back(next_id_++);
+  return population;
 }
 
 Population RunContext::evaluate(std::vector<Vector> genomes) {
   EvaluatedPopulation evaluated = evaluator_.evaluate(genomes);
   evaluations_ += genomes.size();
-  return Population{std::move(genomes), std::move(evaluated.raw), std::move(evaluated.behaviours)};
+  std::vector<std::uint64_t> ids(genomes.size());
+  for (std::uint64_t& id : ids)
+    id = next_id_++;
+  return Population{std::move(genomes), std::move(evaluated.raw), std::move(evaluated.behaviours),
+                    std::move(ids)};
 }
 
 bool RunContext::may_run(std::size_t generation, std::size_t offspring) const {
@@ -220,9 +301,8 @@ ObjectiveMatrix RunContext::shape(const Population& population, std::size_t gene
   return shaped;
 }
 
-void RunContext::observe(std::size_t generation, const ObjectiveMatrix& raw,
-                         const std::vector<SampleMatrix>& behaviours) const {
-  if (!observer_) return;
+GenerationStats RunContext::stats(std::size_t generation, const ObjectiveMatrix& raw,
+                                  const std::vector<SampleMatrix>& behaviours) const {
   GenerationStats stats;
   stats.generation = generation;
   stats.evaluations = evaluations_;
@@ -230,13 +310,14 @@ void RunContext::observe(std::size_t generation, const ObjectiveMatrix& raw,
                           ? std::numeric_limits<double>::quiet_NaN()
                           : hypervolume(raw, limits_.reference_point);
   stats.front_size = distinct_non_dominated(raw).members.size();  // distinct points
-  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  stats.seconds = seconds_before_ +
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   stats.refinement_evaluations = refinement_.evaluations;
   stats.refinement_nonfinite = refinement_.nonfinite;
   if (limits_.behaviour_entropy != 0 && generation % limits_.behaviour_entropy == 0) {
     stats.entropy = mean_knn_entropy(behaviours);
   }
-  observer_(stats);
+  return stats;
 }
 
 bool RunContext::refinement_due(const std::optional<RefinementSettings>& settings,
@@ -266,8 +347,77 @@ Population RunContext::refine(const RefinementSettings& settings, const Populati
     points.raw.row(static_cast<Eigen::Index>(i)) = round.points[i].raw.transpose();
     points.genomes.push_back(std::move(round.points[i].genome));
     points.behaviours.push_back(std::move(round.points[i].behaviour));
+    points.ids.push_back(next_id_++);
   }
   return points;
+}
+
+namespace {
+constexpr const char* optimizer_magic = "moshape optimizer state 1";
+}  // namespace
+
+void save_header(BinaryWriter& out, const std::string& description, std::uint64_t seed) {
+  out.text(optimizer_magic);
+  out.text(description);
+  out.u64(seed);
+}
+
+std::uint64_t restore_header(BinaryReader& in, const std::string& description) {
+  if (in.text() != optimizer_magic) in.fail("not a saved moshape optimizer");
+  const std::string saved = in.text();
+  if (saved != description) {
+    in.fail("saved by algorithm '" + saved + "'; this one is '" + description + "'");
+  }
+  return in.u64();
+}
+
+void RunContext::save(BinaryWriter& out) const {
+  const ShaperState* state = shaper_state(*shaper_);
+  if (state == nullptr) {
+    throw Error("shaping rule '" + shaper_->spec() +
+                "' cannot save its state (it implements neither ShaperState nor "
+                "StatelessShaper, shaping/state.hpp); a run of it cannot be saved or resumed");
+  }
+  for (std::uint64_t word : engine_.state())
+    out.u64(word);
+  out.u64(evaluations_);
+  out.u64(next_id_);
+  out.u64(refinement_.evaluations);
+  out.u64(refinement_.members);
+  out.u64(refinement_.improved);
+  out.u64(refinement_.nonfinite);
+  out.f64(seconds_before_ +
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+  out.text(shaper_->spec());
+  state->save_state(out);
+}
+
+void RunContext::restore(BinaryReader& in) {
+  std::array<std::uint64_t, 4> words{};
+  for (std::uint64_t& word : words)
+    word = in.u64();
+  try {
+    engine_ = Engine::from_state(words);
+  } catch (const InvalidArgument& error) {
+    in.fail(error.what());
+  }
+  evaluations_ = in.u64();
+  next_id_ = in.u64();
+  refinement_.evaluations = in.u64();
+  refinement_.members = in.u64();
+  refinement_.improved = in.u64();
+  refinement_.nonfinite = in.u64();
+  seconds_before_ = in.f64();
+  start_ = std::chrono::steady_clock::now();
+  const std::string spec = in.text();
+  if (spec != shaper_->spec()) {
+    in.fail("saved with shaping rule '" + spec + "'; this run's is '" + shaper_->spec() + "'");
+  }
+  ShaperState* state = shaper_state(*shaper_);
+  if (state == nullptr) {
+    in.fail("shaping rule '" + spec + "' cannot restore a saved state (shaping/state.hpp)");
+  }
+  state->restore_state(in);
 }
 
 std::vector<Vector> make_offspring(const std::vector<Vector>& parents, std::size_t count,

@@ -1,6 +1,6 @@
 #pragma once
 // Machinery NSGA-II and SPEA2 share (private to moshape_algorithms): the population record,
-// the run context (budget, evaluation, shaping, observer) and offspring production.
+// the run context (budget, evaluation, shaping, statistics, saved state) and offspring production.
 
 #include <chrono>
 #include <cstddef>
@@ -16,6 +16,7 @@
 #include <moshape/algorithms/executor.hpp>
 #include <moshape/algorithms/refinement.hpp>
 #include <moshape/algorithms/variation.hpp>
+#include <moshape/core/binary_io.hpp>
 #include <moshape/core/random.hpp>
 
 namespace moshape::detail {
@@ -24,6 +25,7 @@ struct Population {
   std::vector<Vector> genomes;
   ObjectiveMatrix raw;  // internal (minimised) sense
   std::vector<SampleMatrix> behaviours;
+  std::vector<std::uint64_t> ids;  // row identities (OptimizerPopulation::ids)
 
   std::size_t size() const { return genomes.size(); }
 };
@@ -35,6 +37,10 @@ Population concatenate(Population&& first, Population&& second);
 Population select(Population&& population, const std::vector<std::size_t>& indices);
 ObjectiveMatrix select_rows(const ObjectiveMatrix& matrix, const std::vector<std::size_t>& rows);
 RunResult to_result(Population population, std::size_t evaluations, std::size_t generations);
+OptimizerPopulation to_optimizer_population(const Population& population);
+void save_population(BinaryWriter& out, const Population& population);
+// Reads what save_population wrote, checking it against `problem` (genome size, objectives).
+Population restore_population(BinaryReader& in, const Problem& problem);
 
 // Checks the arguments of a run that the settings alone cannot: the reference point's size and
 // an evaluation budget that holds the initial population. `who` prefixes messages.
@@ -48,20 +54,22 @@ std::string in_run_refinement_error(const std::string& who,
 std::string refinement_description(const std::optional<RefinementSettings>& settings);
 
 // One run's state that is not the algorithm's own: the engine every variation and selection
-// draw comes from (serially), the evaluation counter, the run's own clone of the shaper and
-// the observer. Evaluation runs on `executor` when given, else on `threads` threads of its own.
+// draw comes from (serially), the evaluation counter, the run's own clone of the shaper, its
+// limits and clock. Evaluation runs on `executor` when given, else on `threads` threads of its
+// own. `problem` must outlive it.
 class RunContext {
  public:
   RunContext(const Problem& problem, const Shaper& prototype, const RunLimits& limits,
-             std::uint64_t seed, const Observer& observer, std::size_t threads,
-             std::shared_ptr<const Executor> executor);
+             std::uint64_t seed, std::size_t threads, std::shared_ptr<const Executor> executor);
 
   Engine& engine() { return engine_; }
   const Bounds& bounds() const { return problem_.bounds(); }
   std::size_t evaluations() const { return evaluations_; }
+  const RunLimits& limits() const { return limits_; }
 
-  // Genomes uniform in the bounds, evaluated.
-  Population initial_population(std::size_t size);
+  // The first population: `initial` as InitialPopulation says (of `size` genomes).
+  Population initial_population(std::size_t size, const InitialPopulation& initial,
+                                const std::string& who);
   Population evaluate(std::vector<Vector> genomes);
 
   // Whether generation `generation` (1-based), which evaluates `offspring` genomes, fits in
@@ -71,10 +79,9 @@ class RunContext {
   // The shaper's selection objectives of `population`, checked for shape and finiteness.
   ObjectiveMatrix shape(const Population& population, std::size_t generation);
 
-  // Reports raw statistics of `raw` (and, when due, the mean entropy of `behaviours`) to the
-  // observer (nothing is computed without one).
-  void observe(std::size_t generation, const ObjectiveMatrix& raw,
-               const std::vector<SampleMatrix>& behaviours) const;
+  // Raw statistics of `raw` (and, when due, the mean entropy of `behaviours`).
+  GenerationStats stats(std::size_t generation, const ObjectiveMatrix& raw,
+                        const std::vector<SampleMatrix>& behaviours) const;
 
   // Whether `settings` asks for a refinement round at `generation` (>= 1).
   static bool refinement_due(const std::optional<RefinementSettings>& settings,
@@ -85,20 +92,33 @@ class RunContext {
                     std::size_t generation);
   const RefinementReport& refinement_report() const { return refinement_; }
 
+  // The context's state (engine, counters, compute seconds so far, the shaper's memory); throws
+  // Error when the shaping rule cannot save its state.
+  void save(BinaryWriter& out) const;
+  // Continues a saved state of a run with the same seed.
+  void restore(BinaryReader& in);
+
  private:
   double progress(std::size_t generation) const;
 
   const Problem& problem_;
   std::unique_ptr<Shaper> shaper_;
-  const RunLimits& limits_;
-  const Observer& observer_;
+  RunLimits limits_;
   PopulationEvaluator evaluator_;
   Engine engine_;
   std::size_t evaluations_ = 0;
+  std::uint64_t next_id_ = 0;
   std::uint64_t seed_;
   RefinementReport refinement_;
   std::chrono::steady_clock::time_point start_;
+  double seconds_before_ = 0.0;  // compute time of earlier attempts (a restored run)
 };
+
+// The magic of a saved optimizer and the first things it records, checked by restore_header.
+void save_header(BinaryWriter& out, const std::string& description, std::uint64_t seed);
+// Reads and checks them: the same kind of data, saved by an algorithm of this description.
+// Returns the seed.
+std::uint64_t restore_header(BinaryReader& in, const std::string& description);
 
 // Throws InvalidArgument naming `who` (e.g. "shaper 'none'"), the generation, the first
 // individual (row) and selection objective (column), both 0-based, whose value is not finite.

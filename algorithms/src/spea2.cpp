@@ -206,48 +206,125 @@ std::vector<std::size_t> spea2_environmental_selection(const ObjectiveMatrix& po
   return selection_with(DistanceMatrix(points), fitness, archive_size);
 }
 
-RunResult Spea2::run(const Problem& problem, const Shaper& prototype, const RunLimits& limits,
-                     std::uint64_t seed, const Observer& observer) const {
-  const std::size_t size = settings_.population;
-  const std::size_t archive_size = settings_.archive_size();
-  // k = sqrt of the sample size |population| + |archive| (Zitzler et al. 2001).
-  const auto k =
-      static_cast<std::size_t>(std::floor(std::sqrt(static_cast<double>(size + archive_size))));
-  detail::check_run_arguments("spea2", problem, limits, size);
-  detail::RunContext context(problem, prototype, limits, seed, observer, settings_.threads,
-                             settings_.executor);
+namespace {
 
-  // `candidates` is population + archive, the set fitness is assigned on (no archive yet).
-  detail::Population candidates = context.initial_population(size);
-  std::size_t generation = 0;
-  detail::Population archive;
-  std::vector<double> archive_fitness;
-  while (true) {
-    const ObjectiveMatrix shaped = context.shape(candidates, generation);
-    const DistanceMatrix distances(shaped);
-    const std::vector<double> fitness = fitness_with(shaped, distances, k);
-    const std::vector<std::size_t> kept = selection_with(distances, fitness, archive_size);
-    archive = detail::select(candidates, kept);
-    archive_fitness.clear();
-    for (const std::size_t i : kept)
-      archive_fitness.push_back(fitness[i]);
-    context.observe(generation, archive.raw, archive.behaviours);
+// SPEA2 driven a generation at a time: the archive with the fitness its tournaments use, and the
+// run's context. A generation evaluates offspring of the archive, assigns fitness on offspring
+// + archive, and selects the next archive from them.
+class Spea2Optimizer final : public Optimizer {
+ public:
+  Spea2Optimizer(const Spea2Settings& settings, std::string description, const Problem& problem,
+                 const Shaper& prototype, const RunLimits& limits, std::uint64_t seed)
+      : settings_(settings),
+        description_(std::move(description)),
+        context_(problem, prototype, limits, seed, settings.threads, settings.executor),
+        seed_(seed),
+        archive_size_(settings.archive_size()),
+        // k = sqrt of the sample size |population| + |archive| (Zitzler et al. 2001).
+        k_(static_cast<std::size_t>(
+            std::floor(std::sqrt(static_cast<double>(settings.population + archive_size_))))) {}
 
-    if (!context.may_run(generation + 1, size)) break;
-    ++generation;
-    const std::vector<Vector> children = detail::make_offspring(
-        archive.genomes, size,
-        [&] { return fitness_tournament(archive_fitness, context.engine()); }, settings_.variation,
-        context.bounds(), context.engine());
-    candidates = detail::concatenate(context.evaluate(children), archive);
-    if (detail::RunContext::refinement_due(settings_.refinement, generation)) {
-      candidates = detail::concatenate(
-          candidates, context.refine(*settings_.refinement, candidates, generation));
+  void begin(const InitialPopulation& initial) {
+    // The first candidates are the initial population alone (no archive yet).
+    select_archive(context_.initial_population(settings_.population, initial, "spea2"));
+  }
+
+  void resume(BinaryReader& in, const Problem& problem) {
+    context_.restore(in);
+    generation_ = in.u64();
+    archive_ = detail::restore_population(in, problem);
+    archive_fitness_ = in.f64s();
+    if (archive_fitness_.size() != archive_.size() || archive_.size() > archive_size_) {
+      in.fail("a saved SPEA2 archive of " + std::to_string(archive_.size()) + " members with " +
+              std::to_string(archive_fitness_.size()) + " fitness values; expected at most " +
+              std::to_string(archive_size_) + " of each");
     }
   }
-  RunResult result = detail::to_result(std::move(archive), context.evaluations(), generation);
-  result.refinement = context.refinement_report();
-  return result;
+
+  bool done() const override { return !context_.may_run(generation_ + 1, settings_.population); }
+
+  void step() override {
+    if (done()) throw Error("spea2: step() after the run's limits were reached");
+    ++generation_;
+    const std::vector<Vector> children = detail::make_offspring(
+        archive_.genomes, settings_.population,
+        [&] { return fitness_tournament(archive_fitness_, context_.engine()); },
+        settings_.variation, context_.bounds(), context_.engine());
+    detail::Population candidates = detail::concatenate(context_.evaluate(children), archive_);
+    if (detail::RunContext::refinement_due(settings_.refinement, generation_)) {
+      candidates = detail::concatenate(
+          candidates, context_.refine(*settings_.refinement, candidates, generation_));
+    }
+    select_archive(candidates);
+  }
+
+  std::size_t generation() const override { return generation_; }
+  OptimizerPopulation population() const override {
+    return detail::to_optimizer_population(archive_);
+  }
+  GenerationStats stats() const override {
+    return context_.stats(generation_, archive_.raw, archive_.behaviours);
+  }
+  RunResult result() const override {
+    RunResult result = detail::to_result(archive_, context_.evaluations(), generation_);
+    result.refinement = context_.refinement_report();
+    return result;
+  }
+
+  void save(std::ostream& out) const override {
+    BinaryWriter writer(out);
+    detail::save_header(writer, description_, seed_);
+    context_.save(writer);
+    writer.u64(generation_);
+    detail::save_population(writer, archive_);
+    writer.f64s(archive_fitness_);
+  }
+
+ private:
+  void select_archive(const detail::Population& candidates) {
+    const ObjectiveMatrix shaped = context_.shape(candidates, generation_);
+    const DistanceMatrix distances(shaped);
+    const std::vector<double> fitness = fitness_with(shaped, distances, k_);
+    const std::vector<std::size_t> kept = selection_with(distances, fitness, archive_size_);
+    archive_ = detail::select(candidates, kept);
+    archive_fitness_.clear();
+    for (const std::size_t i : kept)
+      archive_fitness_.push_back(fitness[i]);
+  }
+
+  Spea2Settings settings_;
+  std::string description_;
+  detail::RunContext context_;
+  std::uint64_t seed_;
+  std::size_t archive_size_;
+  std::size_t k_;
+  std::size_t generation_ = 0;
+  detail::Population archive_;
+  std::vector<double> archive_fitness_;
+};
+
+}  // namespace
+
+std::unique_ptr<Optimizer> Spea2::start(const Problem& problem, const Shaper& prototype,
+                                        const RunLimits& limits, std::uint64_t seed,
+                                        const InitialPopulation& initial) const {
+  detail::check_run_arguments("spea2", problem, limits, settings_.population);
+  auto optimizer =
+      std::make_unique<Spea2Optimizer>(settings_, description(), problem, prototype, limits, seed);
+  optimizer->begin(initial);
+  return optimizer;
+}
+
+std::unique_ptr<Optimizer> Spea2::restore(const Problem& problem, const Shaper& prototype,
+                                          const RunLimits& limits, std::istream& in,
+                                          const std::string& source) const {
+  detail::check_run_arguments("spea2", problem, limits, settings_.population);
+  BinaryReader reader(in, source);
+  const std::uint64_t seed = detail::restore_header(reader, description());
+  auto optimizer =
+      std::make_unique<Spea2Optimizer>(settings_, description(), problem, prototype, limits, seed);
+  optimizer->resume(reader, problem);
+  return optimizer;
 }
 
 }  // namespace moshape

@@ -9,6 +9,16 @@
 
 namespace moshape {
 
+Xoshiro256pp Xoshiro256pp::from_state(const std::array<std::uint64_t, 4>& state) {
+  if (state[0] == 0 && state[1] == 0 && state[2] == 0 && state[3] == 0) {
+    throw InvalidArgument("xoshiro256++ state is all zero; expected a state an engine had");
+  }
+  Xoshiro256pp engine;
+  for (int i = 0; i < 4; ++i)
+    engine.state_[i] = state[static_cast<std::size_t>(i)];
+  return engine;
+}
+
 std::uint64_t mix_seed(std::uint64_t value) {
   value += 0x9e3779b97f4a7c15ULL;
   value = (value ^ (value >> 30)) * 0xbf58476d1ce4e5b9ULL;

@@ -9,6 +9,7 @@
 
 #include <moshape/shaping/builtin.hpp>
 #include <moshape/shaping/entropy_parameters.hpp>
+#include <moshape/shaping/state.hpp>
 
 namespace moshape {
 namespace {
@@ -94,7 +95,7 @@ class EntropyCache {
   Map previous_;
 };
 
-class EntropyBonus final : public Shaper {
+class EntropyBonus final : public Shaper, public StatelessShaper {
  public:
   EntropyBonus(std::string spec, double beta, BetaSchedule schedule, EntropySettings settings)
       : spec_(std::move(spec)), beta_(beta), schedule_(schedule), settings_(settings) {}

@@ -2,11 +2,12 @@
 // (maximised), the alternative to the entropy bonus that the paper argues against.
 #include <moshape/shaping/builtin.hpp>
 #include <moshape/shaping/entropy_parameters.hpp>
+#include <moshape/shaping/state.hpp>
 
 namespace moshape {
 namespace {
 
-class EntropyObjective final : public Shaper {
+class EntropyObjective final : public Shaper, public StatelessShaper {
  public:
   EntropyObjective(std::string spec, EntropySettings settings)
       : spec_(std::move(spec)), settings_(settings) {}

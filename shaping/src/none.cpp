@@ -1,10 +1,11 @@
 // Shaping rule "none": selection sees the raw objectives.
 #include <moshape/shaping/builtin.hpp>
+#include <moshape/shaping/state.hpp>
 
 namespace moshape {
 namespace {
 
-class NoShaping final : public Shaper {
+class NoShaping final : public Shaper, public StatelessShaper {
  public:
   std::string spec() const override { return "none"; }
   ObjectiveMatrix shape(const PopulationView& population) override { return population.raw; }

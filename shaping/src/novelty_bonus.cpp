@@ -8,6 +8,7 @@
 
 #include <moshape/core/errors.hpp>
 #include <moshape/shaping/builtin.hpp>
+#include <moshape/shaping/state.hpp>
 
 namespace moshape {
 namespace {
@@ -18,7 +19,7 @@ Descriptor flatten(const SampleMatrix& behaviour) {
   return Eigen::Map<const Descriptor>(behaviour.data(), behaviour.size());
 }
 
-class NoveltyBonus final : public Shaper {
+class NoveltyBonus final : public Shaper, public ShaperState {
  public:
   NoveltyBonus(std::string spec, int k, double weight, std::size_t archive_size,
                std::size_t archive_add)
@@ -40,6 +41,24 @@ class NoveltyBonus final : public Shaper {
   }
 
   std::unique_ptr<Shaper> clone() const override { return std::make_unique<NoveltyBonus>(*this); }
+
+  // The archive is all it remembers: its behaviours, oldest first.
+  void save_state(BinaryWriter& out) const override {
+    out.u64(archive_.size());
+    for (const Descriptor& past : archive_)
+      out.vector(past.transpose());
+  }
+  void restore_state(BinaryReader& in) override {
+    std::deque<Descriptor> archive;
+    const std::uint64_t size = in.u64();
+    if (size > archive_size_) {
+      in.fail("novelty-bonus archive of " + std::to_string(size) + " behaviours; this rule keeps " +
+              std::to_string(archive_size_));
+    }
+    for (std::uint64_t i = 0; i < size; ++i)
+      archive.push_back(in.vector().transpose());
+    archive_ = std::move(archive);
+  }
 
  private:
   std::vector<Descriptor> descriptors_of(const std::vector<SampleMatrix>& behaviours) const {

@@ -1,11 +1,17 @@
 #pragma once
 /// \file
 /// The interface every multi-objective algorithm implements, and what a run takes and returns.
+/// An algorithm either runs to completion (run()) or, better, is driven a generation at a time:
+/// start() gives an Optimizer with step(), done(), population(), stats() and save(), and
+/// restore() continues a saved one exactly — pymoo's ask/tell and pagmo2's evolve(population)
+/// are the models. run() is then a loop over step(); NSGA-II and SPEA2 work this way.
 
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <iosfwd>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -70,6 +76,55 @@ struct RunResult {
   RefinementReport refinement{};           ///< included in `evaluations`
 };
 
+/// An evaluated population as an optimizer holds it (NSGA-II's population, SPEA2's archive).
+struct OptimizerPopulation {
+  std::vector<Vector> genomes{};           ///< decision vectors
+  ObjectiveMatrix objectives{};            ///< raw objectives, internal (minimised) sense
+  std::vector<SampleMatrix> behaviours{};  ///< one per genome
+  /// Row identities: the order in which the run evaluated (or was given) each individual,
+  /// 0, 1, ...; an individual keeps its identity for as long as it survives.
+  std::vector<std::uint64_t> ids{};
+};
+
+/// How a run's first population is made.
+struct InitialPopulation {
+  /// Empty: the problem's sample_initial(), drawn from the run's engine. Else exactly the
+  /// algorithm's population size of genomes, evaluated by the run (and counted)...
+  std::vector<Vector> genomes{};
+  /// ...unless these hold their evaluation too (one row / one matrix per genome, objectives in
+  /// the internal, minimised sense): used as given, not evaluated again and not counted, as when
+  /// a population migrates between islands.
+  ObjectiveMatrix objectives{};
+  std::vector<SampleMatrix> behaviours{};  ///< see objectives
+};
+
+/// A run in progress, driven one generation at a time. The problem and the shaper prototype
+/// given to Algorithm::start() must outlive it; it owns everything else (its own clone of the
+/// shaper, every random stream, the counters). Deterministic: the same calls give the same
+/// states for any thread count.
+class Optimizer {
+ public:
+  virtual ~Optimizer() = default;
+  /// Whether the limits allow no further generation.
+  virtual bool done() const = 0;
+  /// One generation: variation, evaluation, shaping and selection. Throws Error when done().
+  virtual void step() = 0;
+  /// Generations completed after the initial population (generation 0).
+  virtual std::size_t generation() const = 0;
+  /// The current population (NSGA-II) or archive (SPEA2).
+  virtual OptimizerPopulation population() const = 0;
+  /// The current generation's raw statistics, as run()'s observer sees them (the entropy when
+  /// RunLimits::behaviour_entropy asks for it at this generation).
+  virtual GenerationStats stats() const = 0;
+  /// What run() would return if the run ended here.
+  virtual RunResult result() const = 0;
+  /// The whole state (population, archive, rankings, the shaper's state, every random stream,
+  /// counters, compute seconds so far) in moshape's binary format (core/binary_io.hpp):
+  /// Algorithm::restore() continues it exactly. Throws Error when the run's shaping rule cannot
+  /// save its state (shaping/state.hpp).
+  virtual void save(std::ostream& out) const = 0;
+};
+
 /// A multi-objective optimiser whose selection sees shaped objectives.
 class Algorithm {
  public:
@@ -82,8 +137,23 @@ class Algorithm {
   /// novelty archive) starts every run from the prototype's state and the prototype is never
   /// changed: one shaper serves any number of runs, also at the same time. Statistics and the
   /// result use raw objectives. Throws InvalidArgument when a selection objective is not finite.
+  /// The default is a loop over start()'s step(), the observer called after generation 0 and
+  /// after every step.
   virtual RunResult run(const Problem& problem, const Shaper& prototype, const RunLimits& limits,
-                        std::uint64_t seed, const Observer& observer) const = 0;
+                        std::uint64_t seed, const Observer& observer = {}) const;
+
+  /// The run as an Optimizer at generation 0 (`initial`: see InitialPopulation). The default
+  /// throws InvalidArgument: an algorithm that implements only run() cannot be stepped, saved
+  /// or resumed.
+  virtual std::unique_ptr<Optimizer> start(const Problem& problem, const Shaper& prototype,
+                                           const RunLimits& limits, std::uint64_t seed,
+                                           const InitialPopulation& initial = {}) const;
+  /// An Optimizer continuing one that save() wrote, on the same problem, shaper and limits.
+  /// Throws InvalidArgument naming `source` when the data is truncated, was saved by another
+  /// algorithm or settings, or does not fit the problem. The default refuses like start().
+  virtual std::unique_ptr<Optimizer> restore(const Problem& problem, const Shaper& prototype,
+                                             const RunLimits& limits, std::istream& in,
+                                             const std::string& source) const;
 };
 
 }  // namespace moshape

@@ -74,8 +74,13 @@ class Nsga2 final : public Algorithm {
   explicit Nsga2(Nsga2Settings settings = {});                 ///< validates
   const Nsga2Settings& settings() const { return settings_; }  ///< as validated
   std::string description() const override;
-  RunResult run(const Problem& problem, const Shaper& prototype, const RunLimits& limits,
-                std::uint64_t seed, const Observer& observer = {}) const override;
+  std::unique_ptr<Optimizer> start(const Problem& problem, const Shaper& prototype,
+                                   const RunLimits& limits, std::uint64_t seed,
+                                   const InitialPopulation& initial = {}) const override;
+  std::unique_ptr<Optimizer> restore(const Problem& problem, const Shaper& prototype,
+                                     const RunLimits& limits, std::istream& in,
+                                     const std::string& source) const override;
+  using Algorithm::run;
 
  private:
   Nsga2Settings settings_;

@@ -42,8 +42,13 @@ class Spea2 final : public Algorithm {
   explicit Spea2(Spea2Settings settings = {});                 ///< validates
   const Spea2Settings& settings() const { return settings_; }  ///< as validated
   std::string description() const override;
-  RunResult run(const Problem& problem, const Shaper& prototype, const RunLimits& limits,
-                std::uint64_t seed, const Observer& observer = {}) const override;
+  std::unique_ptr<Optimizer> start(const Problem& problem, const Shaper& prototype,
+                                   const RunLimits& limits, std::uint64_t seed,
+                                   const InitialPopulation& initial = {}) const override;
+  std::unique_ptr<Optimizer> restore(const Problem& problem, const Shaper& prototype,
+                                     const RunLimits& limits, std::istream& in,
+                                     const std::string& source) const override;
+  using Algorithm::run;
 
  private:
   Spea2Settings settings_;

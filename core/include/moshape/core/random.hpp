@@ -3,6 +3,7 @@
 /// Explicitly seeded random engines. There is no global engine: every draw comes from an engine
 /// derived from the run's seed and passed by reference.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -34,6 +35,14 @@ class Xoshiro256pp {
     state_[3] = rotl(state_[3], 45);
     return result;
   }
+
+  /// The whole state, for checkpoints; from_state() gives an engine that continues exactly.
+  std::array<std::uint64_t, 4> state() const {
+    return {state_[0], state_[1], state_[2], state_[3]};
+  }
+  /// The engine whose state() is `state`. An all-zero state is refused (InvalidArgument): the
+  /// generator would draw zeros forever.
+  static Xoshiro256pp from_state(const std::array<std::uint64_t, 4>& state);
 
   /// Same state: the two will draw the same sequence.
   friend bool operator==(const Xoshiro256pp&, const Xoshiro256pp&) = default;
