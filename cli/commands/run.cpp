@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <iomanip>
 #include <optional>
 #include <ostream>
@@ -12,6 +13,7 @@
 #include <moshape/shaping/plugin.hpp>
 
 #include "options.hpp"
+#include "signals.hpp"
 
 namespace po = boost::program_options;
 
@@ -154,9 +156,20 @@ int run_run(const std::vector<std::string>& args, Streams streams) {
   for (const std::string& warning : run.warnings)
     streams.err << "moshape run: warning: " << warning << '\n';
   ProgressLine progress(streams.err, config.generations);
-  const SingleRunOutcome outcome =
-      run_into_directory(run, values["out"].as<std::string>(),
-                         streams.interactive ? Observer(std::ref(progress)) : Observer{});
+  const std::string out = values["out"].as<std::string>();
+  const RunCheckpoints checkpoints{checkpoint_path(out), run.config.checkpoint_every,
+                                   &cancel_on_signals()};
+  if (std::filesystem::exists(checkpoints.path) && !std::filesystem::exists(out))
+    streams.err << "moshape run: resuming from " << checkpoints.path << '\n';
+  SingleRunOutcome outcome;
+  try {
+    outcome = run_into_directory(
+        run, out, streams.interactive ? Observer(std::ref(progress)) : Observer{}, 1, checkpoints);
+  } catch (const RunCancelled& cancelled) {
+    if (streams.interactive) progress.finish();
+    streams.err << "moshape run: " << cancelled.what() << '\n';
+    return cancelled_status;
+  }
   if (streams.interactive) progress.finish();
   const GenerationStats& last = outcome.generations.back();
   streams.out << std::setprecision(17) << "hypervolume " << last.hypervolume << "\nfront_size "

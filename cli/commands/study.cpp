@@ -6,6 +6,7 @@
 #include <moshape/studies/study.hpp>
 
 #include "options.hpp"
+#include "signals.hpp"
 
 namespace po = boost::program_options;
 
@@ -49,6 +50,7 @@ int run_study(const std::vector<std::string>& args, Streams streams) {
   study_options.dry_run = values.count("dry-run") > 0;
   study_options.progress = &streams.err;
   study_options.interactive = streams.interactive;
+  study_options.cancel = &cancel_on_signals();
   const std::string directory = values["out"].as<std::string>();
   const StudyOutcome outcome = moshape::run_study(specs[0], directory, study_options, streams.out);
   if (outcome.rank != 0 || study_options.dry_run) return outcome.failed > 0 ? 1 : 0;
@@ -59,6 +61,12 @@ int run_study(const std::vector<std::string>& args, Streams streams) {
     streams.err << "moshape study: " << outcome.failed << " of " << outcome.ran
                 << " trials failed; see " << directory << "/failures.csv\n";
     return 1;
+  }
+  if (outcome.cancelled > 0) {
+    streams.err << "moshape study: cancelled; " << outcome.cancelled
+                << " trials did not finish (those that had started left their checkpoints, "
+                   "trials/<id>/seed-<r>.checkpoint); run the same command again to resume\n";
+    return cancelled_status;
   }
   return 0;
 }

@@ -136,6 +136,22 @@ bool holds_anything(const fs::path& path) {
   return !fs::is_directory(status) || !fs::is_empty(path, error);
 }
 
+namespace {
+
+// The staging directories of `name` that killed processes left in `parent`: once the target is
+// in place, none of them can ever be committed.
+void remove_stale_staging(const fs::path& parent, const std::string& name) {
+  const std::string prefix = "." + name + ".partial-";
+  std::error_code error;
+  for (const fs::directory_entry& entry : fs::directory_iterator(parent, error)) {
+    if (entry.path().filename().string().rfind(prefix, 0) != 0) continue;
+    std::error_code ignored;
+    fs::remove_all(entry.path(), ignored);
+  }
+}
+
+}  // namespace
+
 StagedDirectory::StagedDirectory(std::string target) : target_(std::move(target)) {
   const std::string who = "output directory '" + target_ + "'";
   if (target_.empty()) throw Error("output directory '' is empty; expected a path");
@@ -207,6 +223,8 @@ void StagedDirectory::commit() {
   committed_ = true;
   fs::path parent = target.parent_path();
   sync_directory(parent.empty() ? fs::path(".") : parent);
+  remove_stale_staging(parent.empty() ? fs::path(".") : parent,
+                       (target.has_filename() ? target : target.parent_path()).filename().string());
 }
 
 std::string csv_field(const std::string& text) {

@@ -230,6 +230,11 @@ std::vector<RunField> make_fields() {
   fields.push_back(count_field("threads",
                                "evaluation threads (0 = all); results do not depend on it",
                                &RunConfig::threads, false));
+  fields.push_back(count_field("checkpoint_every",
+                               "save the whole run to DIR.checkpoint every N generations (0 = "
+                               "only when interrupted); the same command resumes from it; "
+                               "results do not depend on it",
+                               &RunConfig::checkpoint_every, false));
   {
     RunField f;
     f.key = "reference_point";
@@ -260,9 +265,10 @@ std::vector<RunField> make_fields() {
 }
 
 // Settings added after runs were recorded: at their defaults they are left out of
-// run_identity(), so the runs and studies made before them keep their identities.
+// run_identity(), so the runs and studies made before them keep their identities, and a
+// run.yaml that moshape wrote before them is complete without them.
 bool added_later(const std::string& key) {
-  return key == "duplicates";
+  return key == "duplicates" || key == "checkpoint_every";
 }
 
 // The values the legacy settings had when they were settings of every run: an algorithm that
@@ -471,7 +477,8 @@ RunConfig read_run_config(const std::string& path) {
   if (written_by_moshape) {
     std::vector<std::string> missing;
     for (const RunField& field : run_fields()) {
-      if (!given.count(field.key) && !field.legacy) missing.push_back(field.key);
+      if (!given.count(field.key) && !field.legacy && !added_later(field.key))
+        missing.push_back(field.key);
     }
     if (!missing.empty()) {
       throw ParseError(path, 1,

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include <moshape/core/binary_io.hpp>
 #include <moshape/core/entropy.hpp>
 #include <moshape/core/errors.hpp>
 #include <moshape/core/hypervolume.hpp>
@@ -20,6 +21,7 @@
 #include <moshape/core/version.hpp>
 #include <moshape/runs/output_files.hpp>
 #include <moshape/shaping/plugin.hpp>
+#include <moshape/shaping/state.hpp>
 
 #include <moshape/runs/yaml_settings.hpp>
 #include "run_specs.hpp"
@@ -316,9 +318,9 @@ ResolvedRun resolve_run(const RunConfig& config, const Registries& registries) {
   return run;
 }
 
-SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress,
-                             std::size_t entropy_every) {
-  const auto start = std::chrono::steady_clock::now();
+namespace {
+
+SingleRunOutcome outcome_header(const ResolvedRun& run) {
   SingleRunOutcome outcome;
   outcome.resolved = run.config;
   outcome.identity = run.identity;
@@ -326,16 +328,14 @@ SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress,
   outcome.scenario_digest = run.scenario_digest;
   outcome.objective_names = run.objective_names;
   outcome.senses = run.senses;
-  // The algorithm and refine_result shape with clones of their own, so every execution starts
-  // from the prototype's state.
+  return outcome;
+}
+
+// What follows the algorithm's last generation: the after-run refinement (one more log row),
+// the final population's entropy, the domain's extra files. `seconds`: compute time so far.
+void finish_outcome(const ResolvedRun& run, SingleRunOutcome& outcome, const Observer& progress,
+                    const std::function<double()>& seconds) {
   const Shaper& shaper = *run.shaper;
-  RunLimits limits = run.limits;
-  limits.behaviour_entropy = entropy_every;
-  outcome.result = run.algorithm->run(*run.problem, shaper, limits, run.config.seed,
-                                      [&](const GenerationStats& stats) {
-                                        outcome.generations.push_back(stats);
-                                        if (progress) progress(stats);
-                                      });
   if (run.after_run_refinement) {
     const std::size_t evaluations = run.config.evaluations;
     const std::optional<std::size_t> budget =
@@ -343,10 +343,8 @@ SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress,
                         : std::nullopt;
     outcome.result = refine_result(*run.problem, std::move(outcome.result),
                                    *run.after_run_refinement, run.config.seed, &shaper, budget);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     outcome.generations.push_back(refined_row(outcome.generations.back(), outcome.result,
-                                              run.limits.reference_point, seconds));
+                                              run.limits.reference_point, seconds()));
     if (progress) progress(outcome.generations.back());
   }
   // The final population's diversity, whatever generations the log computed it for (the last
@@ -360,6 +358,26 @@ SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress,
         distinct_non_dominated(outcome.result.objectives).members;
     outcome.extra_files = run.domain->extra_outputs(*run.problem, outcome.result.genomes, front);
   }
+}
+
+}  // namespace
+
+SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress,
+                             std::size_t entropy_every) {
+  const auto start = std::chrono::steady_clock::now();
+  SingleRunOutcome outcome = outcome_header(run);
+  // The algorithm and refine_result shape with clones of their own, so every execution starts
+  // from the prototype's state.
+  RunLimits limits = run.limits;
+  limits.behaviour_entropy = entropy_every;
+  outcome.result = run.algorithm->run(*run.problem, *run.shaper, limits, run.config.seed,
+                                      [&](const GenerationStats& stats) {
+                                        outcome.generations.push_back(stats);
+                                        if (progress) progress(stats);
+                                      });
+  finish_outcome(run, outcome, progress, [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  });
   return outcome;
 }
 
@@ -385,23 +403,203 @@ void write_run_outputs(const std::string& directory, const SingleRunOutcome& out
   staged.commit();
 }
 
+std::string checkpoint_path(const std::string& run_directory) {
+  std::string path = fs::path(run_directory).lexically_normal().string();
+  while (path.size() > 1 && path.back() == '/')
+    path.pop_back();
+  return path + ".checkpoint";
+}
+
+RunCancelled::RunCancelled(std::size_t generation, std::string checkpoint)
+    : Error("cancelled after generation " + std::to_string(generation) +
+            (checkpoint.empty() ? std::string("; no checkpoint was written")
+                                : "; " + checkpoint + " resumes it (run it again)")),
+      generation_(generation),
+      checkpoint_(std::move(checkpoint)) {}
+
+namespace {
+
+constexpr const char* checkpoint_magic = "moshape run checkpoint 1";
+
+void save_stats(BinaryWriter& out, const GenerationStats& g) {
+  out.u64(g.generation);
+  out.u64(g.evaluations);
+  out.f64(g.hypervolume);
+  out.u64(g.front_size);
+  out.f64(g.seconds);
+  out.u64(g.refinement_evaluations);
+  out.u64(g.refinement_nonfinite);
+  out.f64(g.entropy);
+}
+
+GenerationStats restore_stats(BinaryReader& in) {
+  GenerationStats g;
+  g.generation = in.u64();
+  g.evaluations = in.u64();
+  g.hypervolume = in.f64();
+  g.front_size = in.u64();
+  g.seconds = in.f64();
+  g.refinement_evaluations = in.u64();
+  g.refinement_nonfinite = in.u64();
+  g.entropy = in.f64();
+  return g;
+}
+
+// The checkpoint: who wrote it, of which run, the log so far, then the optimizer's state; written
+// whole to a temporary file and renamed over the previous one.
+void write_checkpoint(const std::string& path, const ResolvedRun& run,
+                      const std::vector<GenerationStats>& log, const Optimizer& optimizer) {
+  std::ostringstream bytes(std::ios::binary);
+  BinaryWriter out(bytes);
+  out.text(checkpoint_magic);
+  out.text(version_string);
+  out.text(run.identity);
+  out.u64(log.size());
+  for (const GenerationStats& g : log)
+    save_stats(out, g);
+  optimizer.save(bytes);
+  replace_whole_file(path, bytes.str());
+}
+
+// The run the checkpoint at `path` holds: its log and the optimizer continuing it. Anything but
+// a complete checkpoint of this very run is refused, naming the file and what is wrong.
+std::unique_ptr<Optimizer> read_checkpoint(const std::string& path, const ResolvedRun& run,
+                                           const RunLimits& limits,
+                                           std::vector<GenerationStats>& log) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw Error(path + ": cannot open the checkpoint for reading");
+  const std::string advice = "; delete it to start the run afresh";
+  try {
+    BinaryReader in(file, path);
+    if (in.text() != checkpoint_magic) in.fail("not a moshape run checkpoint");
+    const std::string version = in.text();
+    if (version != version_string) {
+      throw InvalidArgument(path + ": written by moshape " + version + ", this is moshape " +
+                            version_string + "; a checkpoint resumes only with the moshape " +
+                            "that wrote it");
+    }
+    const std::string identity = in.text();
+    if (identity != run.identity) {
+      throw InvalidArgument(path + ": a checkpoint of run " + identity + ", not of this run (" +
+                            run.identity + ")");
+    }
+    log.clear();
+    const std::uint64_t rows = in.u64();
+    for (std::uint64_t i = 0; i < rows; ++i)
+      log.push_back(restore_stats(in));  // a damaged count ends at the file's end, refused
+    auto optimizer = run.algorithm->restore(*run.problem, *run.shaper, limits, file, path);
+    if (log.empty() || log.back().generation != optimizer->generation()) {
+      throw InvalidArgument(
+          path + ": its log ends at generation " +
+          (log.empty() ? std::string("none") : std::to_string(log.back().generation)) +
+          " but its state is at generation " + std::to_string(optimizer->generation()));
+    }
+    return optimizer;
+  } catch (const InvalidArgument& error) {
+    throw InvalidArgument(std::string(error.what()) + advice);
+  }
+}
+
+// Whether checkpoints can hold the run's state: an algorithm that steps, a shaping rule that
+// says what it remembers.
+bool can_checkpoint(const ResolvedRun& run) {
+  return run.algorithm->steps() && shaper_state(*run.shaper->clone()) != nullptr;
+}
+
+// The run driven a generation at a time, with its checkpoints: fills the outcome's log (through
+// `record`) and result.
+void step_with_checkpoints(const ResolvedRun& run, const RunLimits& limits,
+                           const RunCheckpoints& checkpoints, SingleRunOutcome& outcome,
+                           const std::function<void(const GenerationStats&)>& record) {
+  const bool resume = !checkpoints.path.empty() && fs::exists(checkpoints.path);
+  std::unique_ptr<Optimizer> optimizer;
+  if (resume) {
+    std::vector<GenerationStats> saved;
+    optimizer = read_checkpoint(checkpoints.path, run, limits, saved);
+    for (const GenerationStats& stats : saved)
+      record(stats);
+  } else {
+    optimizer = run.algorithm->start(*run.problem, *run.shaper, limits, run.config.seed);
+    record(optimizer->stats());
+  }
+  while (!optimizer->done()) {
+    if (checkpoints.cancel != nullptr && checkpoints.cancel->requested()) {
+      const bool saved = !checkpoints.path.empty() && can_checkpoint(run);
+      if (saved) write_checkpoint(checkpoints.path, run, outcome.generations, *optimizer);
+      throw RunCancelled(optimizer->generation(), saved ? checkpoints.path : std::string());
+    }
+    optimizer->step();
+    record(optimizer->stats());
+    if (!checkpoints.path.empty() && checkpoints.every > 0 &&
+        optimizer->generation() % checkpoints.every == 0 && !optimizer->done()) {
+      write_checkpoint(checkpoints.path, run, outcome.generations, *optimizer);
+    }
+  }
+  outcome.result = optimizer->result();
+}
+
+// Refuses checkpoints every N generations that the run cannot give, before anything is written.
+void check_checkpoints(const ResolvedRun& run, const RunCheckpoints& checkpoints) {
+  if (checkpoints.every == 0) return;
+  if (!run.algorithm->steps()) {
+    throw InvalidArgument("checkpoint_every = " + std::to_string(checkpoints.every) +
+                          " needs an algorithm that steps; '" + run.algorithm->description() +
+                          "' implements only run(); expected checkpoint_every = 0");
+  }
+  if (!can_checkpoint(run)) {
+    throw InvalidArgument("checkpoint_every = " + std::to_string(checkpoints.every) +
+                          " needs a shaping rule that can save its state; '" + run.shaper->spec() +
+                          "' implements neither ShaperState nor StatelessShaper "
+                          "(shaping/state.hpp); expected checkpoint_every = 0");
+  }
+}
+
+}  // namespace
+
 SingleRunOutcome run_into_directory(const ResolvedRun& run, const std::string& directory,
-                                    const Observer& progress, std::size_t log_every) {
+                                    const Observer& progress, std::size_t log_every,
+                                    const RunCheckpoints& checkpoints) {
+  check_checkpoints(run, checkpoints);
+  // An algorithm that only runs to completion cannot be checkpointed or cancelled mid-way.
+  const bool stepping =
+      run.algorithm->steps() && (!checkpoints.path.empty() || checkpoints.cancel != nullptr);
   StagedDirectory staged(directory);
   OutputFile log(staged.path() / "generations.csv");
   log.write(std::string(generations_header) + '\n');
   ThinnedLog thinned(log, log_every);
-  SingleRunOutcome outcome = execute_run(
-      run,
-      [&](const GenerationStats& stats) {
-        thinned.add(stats);
-        if (progress) progress(stats);
-      },
-      log_every);
+  SingleRunOutcome outcome;
+  if (!stepping) {
+    outcome = execute_run(
+        run,
+        [&](const GenerationStats& stats) {
+          thinned.add(stats);
+          if (progress) progress(stats);
+        },
+        log_every);
+  } else {
+    outcome = outcome_header(run);
+    RunLimits limits = run.limits;
+    limits.behaviour_entropy = log_every;
+    step_with_checkpoints(run, limits, checkpoints, outcome, [&](const GenerationStats& stats) {
+      outcome.generations.push_back(stats);
+      thinned.add(stats);
+      if (progress) progress(stats);
+    });
+    const double before = outcome.generations.back().seconds;
+    const auto start = std::chrono::steady_clock::now();
+    finish_outcome(run, outcome, progress, [&] {
+      return before +
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    });
+  }
   thinned.finish(outcome.generations.back(), run.after_run_refinement.has_value());
   log.close();
   write_result_files(staged.path(), outcome);
   staged.commit();
+  if (!checkpoints.path.empty()) {
+    std::error_code ignored;
+    fs::remove(checkpoints.path, ignored);  // the run is in place: its checkpoint has done its work
+  }
   return outcome;
 }
 

@@ -27,8 +27,8 @@
 #include <moshape/runs/single_run.hpp>
 #include <moshape/studies/study.hpp>
 
-#include "study_detail.hpp"
 #include <moshape/runs/yaml_settings.hpp>
+#include "study_detail.hpp"
 
 namespace moshape {
 namespace {
@@ -476,11 +476,26 @@ StudyOutcome run_study(const std::string& spec, const std::string& directory,
   outcome.rank = world.rank;
   outcome.trials = study.configurations.size() * study.seeds.size();
   outcome.finished = outcome.trials - todo.size();
+  // Trials stopped by a cancel request (not started, or stopped with their checkpoint): neither
+  // finished nor failed. One flag per trial, each written by the one worker that runs it.
+  std::vector<std::uint8_t> cancelled(todo.size(), 0);
   const auto run_trial = [&](std::size_t index) -> std::string {
+    if (options.cancel != nullptr && options.cancel->requested()) {
+      cancelled[index] = 1;
+      return "";
+    }
     const Trial& trial = todo[index];
     const StudyConfiguration& c = study.configurations[trial.configuration];
     const ResolvedRun run = with_seed(prepared.resolved[trial.configuration], trial.seed);
-    run_into_directory(run, (dir / trial_path(c.id, trial.seed)).string(), {}, study.log_every);
+    // A trial's checkpoint lies beside its directory: trials/<id>/seed-<r>.checkpoint.
+    const std::string trial_dir = (dir / trial_path(c.id, trial.seed)).string();
+    const RunCheckpoints checkpoints{checkpoint_path(trial_dir), run.config.checkpoint_every,
+                                     options.cancel};
+    try {
+      run_into_directory(run, trial_dir, {}, study.log_every, checkpoints);
+    } catch (const RunCancelled&) {
+      cancelled[index] = 1;
+    }
     return "";
   };
   Progress progress(root ? options.progress : nullptr, options.interactive, outcome.trials,
@@ -490,6 +505,7 @@ StudyOutcome run_study(const std::string& spec, const std::string& directory,
   detail::TrialEvents events;
   events.started = [&](std::size_t) { progress.started(); };
   events.finished = [&](std::size_t index, const std::string& failure) {
+    if (cancelled[index]) return;
     progress.finished(!failure.empty());
     ++ran;
     if (failure.empty()) return;
@@ -509,6 +525,8 @@ StudyOutcome run_study(const std::string& spec, const std::string& directory,
   progress.tick();
   detail::dispatch_trials(todo.size(), jobs, run_trial, events);
   outcome.failed = detail::sum_over_ranks(root ? failures.size() : 0);
+  outcome.cancelled = detail::sum_over_ranks(
+      static_cast<std::size_t>(std::count(cancelled.begin(), cancelled.end(), 1)));
   outcome.ran = detail::sum_over_ranks(root ? ran : 0);
   std::string finish_problem;
   if (root) {

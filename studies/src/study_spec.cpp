@@ -25,9 +25,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> spec_keys = {"name",    "problems",  "algorithms", "shaping",
-                                            "refine",  "budget",    "seeds",      "baseline",
-                                            "plugins", "log_every", "settings"};
+const std::vector<std::string> spec_keys = {
+    "name",  "problems", "algorithms", "shaping",   "refine",           "budget",
+    "seeds", "baseline", "plugins",    "log_every", "checkpoint_every", "settings"};
 const std::vector<std::string> resolved_keys = {
     "moshape_version", "name", "seeds", "baseline", "log_every", "plugins", "configurations"};
 
@@ -411,6 +411,7 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registri
   }
   const YAML::Node settings = root["settings"];
   if (settings) check_keys(settings, run_field_keys(), path, "settings");
+  const YAML::Node checkpoint_every = root["checkpoint_every"];
 
   std::set<std::string> ids;
   for (const Entry& problem : problems) {
@@ -422,6 +423,9 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registri
                                            ? setting(problem.settings, "scenario")
                                            : (settings ? setting(settings, "scenario") : "");
           RunConfig config = scenario.empty() ? RunConfig{} : RunConfig::rover_defaults("");
+          if (checkpoint_every) {
+            detail::apply_run_setting(config, "checkpoint_every", checkpoint_every, path);
+          }
           if (settings) apply_map(config, settings, path);
           apply_map(config, problem.settings, path);
           apply_map(config, algorithm.settings, path);

@@ -142,6 +142,9 @@ class Algorithm {
   virtual RunResult run(const Problem& problem, const Shaper& prototype, const RunLimits& limits,
                         std::uint64_t seed, const Observer& observer = {}) const;
 
+  /// Whether start() and restore() work (false for an algorithm that implements only run()).
+  virtual bool steps() const { return false; }
+
   /// The run as an Optimizer at generation 0 (`initial`: see InitialPopulation). The default
   /// throws InvalidArgument: an algorithm that implements only run() cannot be stepped, saved
   /// or resumed.

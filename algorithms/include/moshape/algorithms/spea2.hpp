@@ -48,6 +48,7 @@ class Spea2 final : public Algorithm {
   std::unique_ptr<Optimizer> restore(const Problem& problem, const Shaper& prototype,
                                      const RunLimits& limits, std::istream& in,
                                      const std::string& source) const override;
+  bool steps() const override { return true; }
   using Algorithm::run;
 
  private:

@@ -63,7 +63,8 @@ class StagedDirectory {
   const std::string& target() const { return target_; }  ///< where commit() puts it, as given
 
   /// Syncs the staging directory and renames it to the target; throws Error when the target
-  /// appeared meanwhile (nothing is replaced) or the rename fails.
+  /// appeared meanwhile (nothing is replaced) or the rename fails. Then removes the staging
+  /// directories of the same target that killed processes left behind.
   void commit();
 
  private:

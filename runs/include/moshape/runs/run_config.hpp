@@ -67,6 +67,9 @@ struct RunConfig {
 
   std::uint64_t seed = 1;   ///< the run's only source of randomness
   std::size_t threads = 1;  ///< evaluation threads, 0 = all; results do not depend on it
+  /// Generations between checkpoints of a run into a directory (single_run.hpp), 0 = none;
+  /// like `threads`, it does not change results and is outside the run's identity.
+  std::size_t checkpoint_every = 0;
 
   /// Hypervolume reference point in the problem's own sense; empty = the problem's default.
   std::vector<double> reference_point;

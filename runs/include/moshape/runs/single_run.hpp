@@ -27,7 +27,17 @@
 /// The files are written into a staging directory (StagedDirectory) that is renamed into place
 /// only when complete, so an interrupted or failed run leaves no half-written output, and an
 /// existing run is never overwritten.
+///
+/// Checkpoints (run_into_directory with RunCheckpoints): DIR.checkpoint, beside the run
+/// directory DIR — a fixed place no clean-up removes — holds the whole state of the run every
+/// `every` generations and when it is cancelled: the moshape version, the run's identity, the
+/// generations log so far and the optimizer's state (population, archive, the shaping rule's
+/// memory, every random stream, counters, compute seconds). It is replaced atomically and
+/// deleted only once DIR is in place. Running the same run into DIR again resumes from it and
+/// gives the files of an uninterrupted run byte for byte but for the seconds column, which sums
+/// the compute time of all attempts.
 
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
@@ -106,13 +116,58 @@ SingleRunOutcome execute_run(const RunConfig& config, ShaperRegistry& registry,
 /// Writes the outcome into `directory` (which must not exist or be empty), all at once.
 void write_run_outputs(const std::string& directory, const SingleRunOutcome& outcome);
 
+/// A request to stop runs between generations (SIGINT, SIGTERM, a Python KeyboardInterrupt).
+/// Thread-safe and lock-free, so a signal handler may set it.
+class CancelToken {
+ public:
+  void request() noexcept { requested_.store(true); }  ///< asks every run that checks it to stop
+  bool requested() const noexcept { return requested_.load(); }  ///< whether it was asked
+  void reset() noexcept { requested_.store(false); }             ///< forgets the request
+
+ private:
+  std::atomic<bool> requested_{false};
+};
+
+/// Where and how often a run saves itself, and what may stop it early.
+struct RunCheckpoints {
+  std::string path;       ///< the checkpoint file (checkpoint_path()); empty = none at all
+  std::size_t every = 0;  ///< generations between checkpoints; 0 = only when cancelled
+  const CancelToken* cancel = nullptr;  ///< checked between generations; may be null
+};
+
+/// DIR.checkpoint for the run directory DIR (a study's trials/ID/seed-R.checkpoint).
+std::string checkpoint_path(const std::string& run_directory);
+
+/// Thrown by run_into_directory() when its cancel token was set: the run stopped between two
+/// generations, wrote its checkpoint (when it has a path) and nothing else.
+class RunCancelled : public Error {
+ public:
+  /// `generation`: the last completed one.
+  RunCancelled(std::size_t generation, std::string checkpoint);
+  std::size_t generation() const { return generation_; }         ///< last completed
+  const std::string& checkpoint() const { return checkpoint_; }  ///< "" when none written
+
+ private:
+  std::size_t generation_;
+  std::string checkpoint_;
+};
+
 /// Claims `directory` first (so a bad --out fails before the run), executes the run streaming
 /// generations.csv into the staging directory, writes the other files and puts the directory in
 /// place. Returns the outcome.
 /// `log_every` thins generations.csv to every log_every-th generation (the last one always
 /// logged); the outcome keeps every generation.
+///
+/// With `checkpoints`, the run is driven a generation at a time (Algorithm::start): it resumes
+/// from checkpoints.path when that file exists — refusing, with the file's name, one of another
+/// moshape version or run identity, or a truncated one, and leaving it in place — saves itself
+/// there every `every` generations, and on a cancel request saves itself and throws
+/// RunCancelled. `every` needs an algorithm that steps and a shaping rule that can save its
+/// state (both refused by name otherwise); an algorithm that only runs to completion is run as
+/// before, uncancellable, when `every` is 0.
 SingleRunOutcome run_into_directory(const ResolvedRun& run, const std::string& directory,
-                                    const Observer& progress = {}, std::size_t log_every = 1);
+                                    const Observer& progress = {}, std::size_t log_every = 1,
+                                    const RunCheckpoints& checkpoints = {});
 
 /// Reads a generations.csv back (as run_into_directory and write_run_outputs write it). Throws
 /// ParseError naming the file and line of anything else.

@@ -24,6 +24,9 @@
 ///   plugins: [librules.so]              # plug-ins (rules, algorithms, problems), relative to
 ///                                       #   the spec
 ///   log_every: 10                       # generations.csv every 10th generation (and the last)
+///   checkpoint_every: 500               # each trial saves itself every 500 generations
+///                                       #   (trials/<id>/seed-<r>.checkpoint); rerunning the
+///                                       #   command resumes killed trials mid-way
 ///   settings: {threads: 1}              # run settings for every configuration
 /// \endverbatim
 /// A configuration starts from `moshape run`'s defaults (the paper's Table 1 for scenarios), then
@@ -40,6 +43,8 @@
 ///   scenarios/            a copy of every scenario file (<stem>-<digest>.yaml)
 ///   trials/<id>/seed-<r>/ one finished trial: the files of `moshape run` (single_run.hpp),
 ///                         each directory appearing atomically when complete
+///   trials/<id>/seed-<r>.checkpoint  an unfinished trial's saved state (checkpoint_every, or a
+///                         cancelled study), deleted when the trial's directory is in place
 ///   summary.csv           one row per finished trial (summary_columns()), rebuilt from trials/
 ///   failures.csv          config,problem,variant,seed,message of the trials that threw in the
 ///                         last invocation (absent when none did)
@@ -54,6 +59,7 @@
 #include <vector>
 
 #include <moshape/runs/run_config.hpp>
+#include <moshape/runs/single_run.hpp>
 
 namespace moshape {
 
@@ -135,14 +141,19 @@ struct StudyOptions {
   /// Progress lines; `interactive` redraws one line instead of printing one every few seconds.
   std::ostream* progress = nullptr;
   bool interactive = false;  ///< see progress
+  /// Checked between every trial's generations: on a request, running trials stop with their
+  /// checkpoints (trials/ID/seed-R.checkpoint), no new one starts, and run_study returns
+  /// with StudyOutcome::cancelled set. May be null.
+  const CancelToken* cancel = nullptr;
 };
 
 /// What run_study() did, and the summary it rebuilt.
 struct StudyOutcome {
-  std::size_t trials = 0;    ///< in the study
-  std::size_t finished = 0;  ///< before this invocation
-  std::size_t ran = 0;       ///< by this invocation (this rank's share under MPI on rank 0: all)
-  std::size_t failed = 0;    ///< trials that threw in this invocation (listed in failures.csv)
+  std::size_t trials = 0;     ///< in the study
+  std::size_t finished = 0;   ///< before this invocation
+  std::size_t ran = 0;        ///< by this invocation (this rank's share under MPI on rank 0: all)
+  std::size_t failed = 0;     ///< trials that threw in this invocation (listed in failures.csv)
+  std::size_t cancelled = 0;  ///< trials a cancel request stopped or kept from starting
   std::vector<TrialSummary> summary;  ///< rank 0 only
   int rank = 0;                       ///< this process's MPI rank (0 without MPI)
 };
@@ -160,7 +171,7 @@ std::string study_overview(const Study& study, const std::vector<TrialSummary>& 
 StudyOutcome run_study(const std::string& spec, const std::string& directory,
                        const StudyOptions& options, std::ostream& out);
 
-/// Trial path relative to the study directory: `trials/<id>/seed-<r>`.
+/// Trial path relative to the study directory: `trials/ID/seed-R`.
 std::string trial_path(const std::string& config, std::uint64_t seed);
 
 }  // namespace moshape
