@@ -3,8 +3,11 @@
 // of Table 1 settings on exp1-wall.yaml (the target: at most 5 s on one core).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <exception>
+#include <filesystem>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -13,6 +16,7 @@
 #include <moshape/core/entropy.hpp>
 #include <moshape/core/problem.hpp>
 #include <moshape/problems/rover/rover.hpp>
+#include <moshape/runs/output_files.hpp>
 #include <moshape/shaping/registry.hpp>
 
 namespace {
@@ -199,6 +203,42 @@ void BM_RoverGeneration(benchmark::State& state) {
   run_trial(state, 100);
 }
 BENCHMARK(BM_RoverGeneration)->Unit(benchmark::kMillisecond);
+
+// One checkpoint of a Table 1 run (entropy-bonus shaping) at generation 20, as
+// run_into_directory writes it: the optimizer's whole state serialised, then replaced atomically
+// on disk (a temporary file, fsync, rename). `share_of_500_generations` divides its time by that
+// of 500 generations of the same run, measured beside it (one checkpoint per 500 generations).
+void BM_RoverCheckpoint(benchmark::State& state) {
+  const moshape::Nsga2 nsga2 = table1_nsga2();
+  moshape::RunLimits limits;
+  limits.generations = 10000;
+  const auto shaper = moshape::builtin_shaper_registry().make("entropy-bonus:beta=0.05,k=5");
+  const auto optimizer = nsga2.start(exp1(), *shaper, limits, 1);
+  for (int g = 0; g < 10; ++g)
+    optimizer->step();
+  const auto before = std::chrono::steady_clock::now();
+  for (int g = 0; g < 10; ++g)
+    optimizer->step();
+  const double generation_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count() / 10.0;
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / "moshape-bench-rover.checkpoint";
+  std::size_t bytes = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    std::ostringstream out(std::ios::binary);
+    optimizer->save(out);
+    bytes = out.str().size();
+    moshape::replace_whole_file(path, out.str());
+  }
+  const double checkpoint_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
+      static_cast<double>(state.iterations());
+  std::filesystem::remove(path);
+  state.counters["bytes"] = static_cast<double>(bytes);
+  state.counters["share_of_500_generations"] = checkpoint_seconds / (500.0 * generation_seconds);
+}
+BENCHMARK(BM_RoverCheckpoint)->Unit(benchmark::kMillisecond);
 
 // The target: one 10,000-generation trial, one iteration.
 void BM_RoverTrial10k(benchmark::State& state) {

@@ -202,7 +202,7 @@ RunContext::RunContext(const Problem& problem, const Shaper& prototype, const Ru
     : problem_(problem),
       shaper_(prototype.clone()),
       limits_(limits),
-      evaluator_(make_evaluator(problem, threads, std::move(executor))),
+      evaluator_(make_evaluator(problem_, threads, std::move(executor))),
       engine_(make_engine(seed, 0)),
       seed_(seed),
       start_(std::chrono::steady_clock::now()) {}

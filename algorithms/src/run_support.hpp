@@ -55,8 +55,9 @@ std::string refinement_description(const std::optional<RefinementSettings>& sett
 
 // One run's state that is not the algorithm's own: the engine every variation and selection
 // draw comes from (serially), the evaluation counter, the run's own clone of the shaper, its
-// limits and clock. Evaluation runs on `executor` when given, else on `threads` threads of its
-// own. `problem` must outlive it.
+// limits and clock, and its own copy of the problem (so an Optimizer outlives what it was started
+// with: `start(RoverProblem(...), ...)` converts to a temporary Problem). Evaluation runs on
+// `executor` when given, else on `threads` threads of its own.
 class RunContext {
  public:
   RunContext(const Problem& problem, const Shaper& prototype, const RunLimits& limits,
@@ -101,7 +102,7 @@ class RunContext {
  private:
   double progress(std::size_t generation) const;
 
-  const Problem& problem_;
+  const Problem problem_;  // before evaluator_, which refers to it
   std::unique_ptr<Shaper> shaper_;
   RunLimits limits_;
   PopulationEvaluator evaluator_;

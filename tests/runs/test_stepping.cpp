@@ -241,6 +241,22 @@ TEST_P(SteppingOf, StartsFromGivenOrEvaluatedGenomes) {
                   HasSubstr("the initial population has 3 genomes; expected 12")));
 }
 
+// The optimizer owns a copy of the problem and a clone of the shaper: it outlives temporaries
+// it was started with (a user type converted to a Problem on the call).
+TEST_P(SteppingOf, OutlivesTheArgumentsItWasStartedWith) {
+  AlgorithmContext context;
+  context.population = 12;
+  const auto algorithm = builtin_algorithm_registry().make(GetParam(), context);
+  RunLimits limits;
+  limits.generations = 4;
+  std::unique_ptr<Optimizer> optimizer =
+      algorithm->start(builtin_problem_registry().make("dtlz2"),
+                       *builtin_shaper_registry().make("entropy-bonus:beta=0.1,k=3"), limits, 3);
+  drive(*optimizer, 10);
+  EXPECT_EQ(optimizer->generation(), 4u);
+  EXPECT_EQ(optimizer->population().objectives.cols(), 3);
+}
+
 INSTANTIATE_TEST_SUITE_P(Builtins, SteppingOf, ::testing::Values("nsga2", "spea2"));
 
 TEST(Stepping, AStatefulShaperIsSavedAndARuleWithoutStateIsRefused) {

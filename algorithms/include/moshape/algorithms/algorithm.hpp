@@ -98,10 +98,10 @@ struct InitialPopulation {
   std::vector<SampleMatrix> behaviours{};  ///< see objectives
 };
 
-/// A run in progress, driven one generation at a time. The problem and the shaper prototype
-/// given to Algorithm::start() must outlive it; it owns everything else (its own clone of the
-/// shaper, every random stream, the counters). Deterministic: the same calls give the same
-/// states for any thread count.
+/// A run in progress, driven one generation at a time. It owns everything it uses (a copy of the
+/// problem, its own clone of the shaper, every random stream, the counters), so it may outlive
+/// the arguments of Algorithm::start(). Deterministic: the same calls give the same states for
+/// any thread count.
 class Optimizer {
  public:
   virtual ~Optimizer() = default;
