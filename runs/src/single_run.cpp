@@ -500,6 +500,19 @@ std::unique_ptr<Optimizer> read_checkpoint(const std::string& path, const Resolv
   }
 }
 
+// The run is in place: its checkpoint has done its work, and so have the temporaries of
+// checkpoints that killed attempts were writing (replace_whole_file's ".<name>.tmp-XXXXXX").
+void remove_checkpoint(const std::string& path) {
+  std::error_code ignored;
+  fs::remove(path, ignored);
+  const fs::path file(path);
+  const fs::path folder = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+  const std::string prefix = "." + file.filename().string() + ".tmp-";
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder, ignored)) {
+    if (entry.path().filename().string().rfind(prefix, 0) == 0) fs::remove(entry.path(), ignored);
+  }
+}
+
 // Whether checkpoints can hold the run's state: an algorithm that steps, a shaping rule that
 // says what it remembers.
 bool can_checkpoint(const ResolvedRun& run) {
@@ -596,10 +609,7 @@ SingleRunOutcome run_into_directory(const ResolvedRun& run, const std::string& d
   log.close();
   write_result_files(staged.path(), outcome);
   staged.commit();
-  if (!checkpoints.path.empty()) {
-    std::error_code ignored;
-    fs::remove(checkpoints.path, ignored);  // the run is in place: its checkpoint has done its work
-  }
+  if (!checkpoints.path.empty()) remove_checkpoint(checkpoints.path);
   return outcome;
 }
 

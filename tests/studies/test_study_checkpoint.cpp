@@ -16,6 +16,8 @@
 #include <sstream>
 #include <thread>
 
+#include <moshape/core/random.hpp>
+
 #include "studies/study_test_support.hpp"
 
 namespace moshape {
@@ -84,6 +86,39 @@ TEST_F(StudyCheckpoint, KilledAtSixtyPercentOfALongTrialItResumesFromTheCheckpoi
   ASSERT_TRUE(fs::exists(checkpoint));
   EXPECT_EQ(run("killed").ran, 1u);
   EXPECT_FALSE(fs::exists(checkpoint));
+  EXPECT_EQ(contents(root_ / "clean"), contents(root_ / "killed"));
+}
+
+// Killed with SIGKILL at 5 random moments (a fixed-seed engine, each in the first sixth of the
+// clean study's time, so each lands), every attempt resuming the trial from its checkpoint.
+TEST_F(StudyCheckpoint, KilledAtRandomMomentsItEndsWithTheUninterruptedFiles) {
+  const auto started = std::chrono::steady_clock::now();
+  run("clean");
+  const double clean_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  Engine engine = make_engine(41);
+  std::size_t landed = 0;
+  for (int k = 0; k < 5; ++k) {
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      try {
+        run("killed");
+      } catch (...) {
+        _exit(2);
+      }
+      _exit(0);
+    }
+    std::this_thread::sleep_for(
+        std::chrono::duration<double>(clean_seconds * uniform(engine, 0.03, 0.16)));
+    int status = 0;
+    if (waitpid(child, &status, WNOHANG) != 0) break;  // it finished first
+    kill(child, SIGKILL);
+    waitpid(child, &status, 0);
+    ++landed;
+  }
+  EXPECT_EQ(landed, 5u);
+  run("killed");
   EXPECT_EQ(contents(root_ / "clean"), contents(root_ / "killed"));
 }
 

@@ -33,9 +33,9 @@
 /// `every` generations and when it is cancelled: the moshape version, the run's identity, the
 /// generations log so far and the optimizer's state (population, archive, the shaping rule's
 /// memory, every random stream, counters, compute seconds). It is replaced atomically and
-/// deleted only once DIR is in place. Running the same run into DIR again resumes from it and
-/// gives the files of an uninterrupted run byte for byte but for the seconds column, which sums
-/// the compute time of all attempts.
+/// deleted only once DIR is in place (with the temporaries killed attempts left beside it).
+/// Running the same run into DIR again resumes from it and gives the files of an uninterrupted
+/// run byte for byte but for the seconds column, which sums the compute time of all attempts.
 
 #include <atomic>
 #include <memory>
