@@ -6,6 +6,7 @@
 #include <map>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/core/version.hpp>
 
 namespace moshape::cli {
 namespace {
@@ -31,10 +32,21 @@ const std::map<std::string, Command>& commands() {
   return table;
 }
 
+std::string compiler_name() {
+#if defined(__clang__)
+  return "clang " __clang_version__;
+#elif defined(__GNUC__)
+  return "g++ " __VERSION__;
+#else
+  return "an unknown compiler";
+#endif
+}
+
 void print_usage(std::ostream& out) {
   out << "moshape: multi-objective evolutionary search with swappable fitness shaping\n\n"
          "usage: moshape <command> [options] [FILE...]\n"
-         "       moshape <command> --help\n\ncommands:\n";
+         "       moshape <command> --help\n"
+         "       moshape --version\n\ncommands:\n";
   for (const auto& [name, command] : commands()) {
     out << "  " << name << std::string(12 - name.size(), ' ') << command.summary << '\n';
   }
@@ -46,6 +58,12 @@ int run_cli(const std::vector<std::string>& args, Streams streams) {
   if (args.size() < 2 || args[1] == "--help" || args[1] == "-h" || args[1] == "help") {
     print_usage(streams.out);
     return args.size() < 2 ? 1 : 0;
+  }
+  if (args[1] == "--version" || args[1] == "version") {
+    // What a bug report needs: the version, its plug-in ABI tag and the compiler.
+    streams.out << "moshape " << version_string << " (plug-in ABI " << MOSHAPE_ABI_VERSION << ", "
+                << compiler_name() << ")\n";
+    return 0;
   }
   const auto found = commands().find(args[1]);
   if (found == commands().end()) {

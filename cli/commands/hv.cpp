@@ -1,10 +1,12 @@
 // moshape hv: exact hypervolume of point sets.
 
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <iomanip>
 #include <limits>
 #include <ostream>
+#include <sstream>
 
 #include <moshape/core/errors.hpp>
 #include <moshape/core/hypervolume.hpp>
@@ -45,6 +47,14 @@ void check_dimension(const PointSet& set, const std::string& source, const Vecto
                      "point has " + std::to_string(set.points.cols()) +
                          " values but the reference point has " + std::to_string(reference.size()));
   }
+}
+
+// Finite points and reference, but a volume beyond double's range (say 1e308 squared).
+[[noreturn]] void refuse_overflow(const std::string& source, const PointSet& set,
+                                  const std::string& what) {
+  throw Error(source + ":" + std::to_string(set.first_line) + ": computing the " + what +
+              " of this set overflows a double; expected objectives and a reference point whose "
+              "box volumes stay below about 1.8e308 (rescale them)");
 }
 
 // True when some point is strictly better than the reference in every (minimised) objective,
@@ -115,7 +125,9 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
 
   std::chrono::duration<double> seconds{0};
   std::clock_t cpu_ticks = 0;
-  streams.out << std::setprecision(17);
+  // Every value is computed before any is printed: a set that fails prints nothing.
+  std::ostringstream results;
+  results << std::setprecision(17);
   for (const InputSets& input : inputs) {
     for (const PointSet& set : input.sets) {
       const auto start = std::chrono::steady_clock::now();
@@ -124,18 +136,21 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
         const Vector values_per_point = hypervolume_contributions(set.points, reference);
         seconds += std::chrono::steady_clock::now() - start;
         cpu_ticks += std::clock() - cpu_start;
+        if (!values_per_point.allFinite()) refuse_overflow(input.source, set, "contributions");
         for (Eigen::Index i = 0; i < values_per_point.size(); ++i) {
-          streams.out << values_per_point[i] << '\n';
+          results << values_per_point[i] << '\n';
         }
-        streams.out << '\n';
+        results << '\n';
       } else {
         const double value = hypervolume(set.points, reference, algorithm);
         seconds += std::chrono::steady_clock::now() - start;
         cpu_ticks += std::clock() - cpu_start;
-        streams.out << value << '\n';
+        if (!std::isfinite(value)) refuse_overflow(input.source, set, "hypervolume");
+        results << value << '\n';
       }
     }
   }
+  streams.out << results.str();
   if (values["time"].as<bool>()) {
     streams.err << "seconds: " << seconds.count() << '\n'
                 << "cpu_seconds: " << static_cast<double>(cpu_ticks) / CLOCKS_PER_SEC << '\n';

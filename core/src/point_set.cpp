@@ -1,6 +1,7 @@
 #include <moshape/core/point_set.hpp>
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -131,8 +132,18 @@ Vector parse_point(const std::string& text, const std::string& option) {
   while (in >> token) {
     double value = 0.0;
     if (!parse_number(token, value)) {
+      // from_chars says which: a number beyond double's range, or not a number at all.
+      const char* first = token.data() + (!token.empty() && token[0] == '+' ? 1 : 0);
+      const bool out_of_range = std::from_chars(first, token.data() + token.size(), value).ec ==
+                                std::errc::result_out_of_range;
+      throw InvalidArgument(invalid_text(
+          "", option, text,
+          point_rule + (out_of_range ? " within double's range ('" + token + "' is out of range)"
+                                     : " ('" + token + "' is not a number)")));
+    }
+    if (!std::isfinite(value)) {
       throw InvalidArgument(
-          invalid_text("", option, text, point_rule + " ('" + token + "' is not a number)"));
+          invalid_text("", option, text, point_rule + " ('" + token + "' is not finite)"));
     }
     values.push_back(value);
   }

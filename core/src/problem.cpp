@@ -5,7 +5,7 @@
 namespace moshape {
 
 Problem::Problem(const Problem& other)
-    : impl_(other.impl_->clone()),
+    : impl_(other.impl_ ? other.impl_->clone() : nullptr),
       name_(other.name_),
       bounds_(other.bounds_),
       senses_(other.senses_),
@@ -64,9 +64,18 @@ void Problem::check_output(const Evaluation& result) const {
   }
 }
 
+const detail::ProblemInterface& Problem::held() const {
+  if (!impl_) {
+    throw InvalidArgument(
+        "an empty Problem (one that was moved from) was asked to evaluate or sample; expected "
+        "a Problem holding a problem");
+  }
+  return *impl_;
+}
+
 Evaluation Problem::evaluate(const Vector& x) const {
   check_input(x);
-  Evaluation result = impl_->evaluate(x);
+  Evaluation result = held().evaluate(x);
   check_output(result);
   return result;
 }
@@ -74,7 +83,7 @@ Evaluation Problem::evaluate(const Vector& x) const {
 std::vector<Evaluation> Problem::evaluate_batch(std::span<const Vector> xs) const {
   for (const Vector& x : xs)
     check_input(x);
-  std::vector<Evaluation> results = impl_->evaluate_batch(xs);
+  std::vector<Evaluation> results = held().evaluate_batch(xs);
   if (results.size() != xs.size()) {
     throw InvalidArgument("problem '" + name_ + "': evaluate_batch returned " +
                           std::to_string(results.size()) + " evaluations for " +
@@ -86,7 +95,7 @@ std::vector<Evaluation> Problem::evaluate_batch(std::span<const Vector> xs) cons
 }
 
 Vector Problem::sample_initial(Engine& engine) const {
-  Vector x = impl_->sample_initial(engine, bounds_);
+  Vector x = held().sample_initial(engine, bounds_);
   if (x.size() != dimension()) {
     throw InvalidArgument("problem '" + name_ + "': sample_initial returned " +
                           std::to_string(x.size()) + " entries, expected " +

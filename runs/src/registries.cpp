@@ -69,8 +69,14 @@ void load_plugin(const std::string& path, Registries& registries) {
   for (const std::string& loaded : registries.loaded_plugins) {
     if (loaded == canonical) return;
   }
-  // RTLD_LOCAL keeps one plug-in's symbols from resolving another's.
-  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  // RTLD_LOCAL keeps one plug-in's symbols from resolving another's. A file that exists is
+  // opened by its absolute path: dlopen would look a bare name ("librules.so") up in the
+  // system's library paths only, never in the current directory.
+  std::error_code missing;
+  const std::string file = std::filesystem::is_regular_file(path, missing)
+                               ? std::filesystem::absolute(path).string()
+                               : path;
+  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
     const char* why = dlerror();
     throw Error(who(path) + "cannot be loaded: " + (why ? why : "unknown reason"));

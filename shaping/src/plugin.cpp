@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 
 #include <exception>
+#include <filesystem>
 #include <optional>
 #include <vector>
 
@@ -107,8 +108,14 @@ std::vector<std::string> rules_to_merge(const std::string& path, const ShaperReg
 }  // namespace
 
 void load_shaping_plugin(const std::string& path, ShaperRegistry& registry) {
-  // RTLD_LOCAL keeps one plug-in's symbols from resolving another's.
-  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  // RTLD_LOCAL keeps one plug-in's symbols from resolving another's. A file that exists is
+  // opened by its absolute path: dlopen would look a bare name ("librules.so") up in the
+  // system's library paths only, never in the current directory.
+  std::error_code missing;
+  const std::string file = std::filesystem::is_regular_file(path, missing)
+                               ? std::filesystem::absolute(path).string()
+                               : path;
+  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
     const char* why = dlerror();
     throw Error(who(path) + "cannot be loaded: " + (why ? why : "unknown reason"));

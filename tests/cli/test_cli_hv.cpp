@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <moshape/core/version.hpp>
+
 #include "cli/cli_test_support.hpp"
 
 namespace moshape::cli {
@@ -136,6 +138,32 @@ TEST(CliHv, HelpDocumentsEveryOption) {
        {"--reference", "--maximise", "--time", "--contributions", "--algorithm"}) {
     EXPECT_THAT(result.out, HasSubstr(option));
   }
+}
+
+TEST(CliHv, AVolumeBeyondDoublesRangeOrAnOutOfRangeReferenceIsRefused) {
+  const auto overflow = run({"hv", "-r", "1e308 1e308"}, "0 0\n\n1 1\n");
+  EXPECT_EQ(overflow.status, 1);
+  EXPECT_EQ(overflow.out, "");  // not even the sets before it
+  EXPECT_THAT(overflow.err,
+              HasSubstr("<stdin>:1: computing the hypervolume of this set overflows a double"));
+  const auto contributions = run({"hv", "-r", "1e308 1e308", "--contributions"}, "0 0\n");
+  EXPECT_THAT(contributions.err,
+              HasSubstr("computing the contributions of this set overflows a double"));
+  const auto huge = run({"hv", "-r", "1e400 1"}, "0 0\n");
+  EXPECT_EQ(huge.status, 1);
+  EXPECT_THAT(huge.err, HasSubstr("--reference = '1e400 1' is invalid; expected numbers separated "
+                                  "by blanks or commas within double's range ('1e400' is out of "
+                                  "range)"));
+}
+
+TEST(Cli, VersionNamesTheVersionAndTheCompiler) {
+  for (const char* flag : {"--version", "version"}) {
+    const auto result = run({flag});
+    EXPECT_EQ(result.status, 0);
+    EXPECT_THAT(result.out, ::testing::StartsWith(std::string("moshape ") + MOSHAPE_VERSION_STRING +
+                                                  " (plug-in ABI "));
+  }
+  EXPECT_THAT(run({"--help"}).out, HasSubstr("moshape --version"));
 }
 
 TEST(Cli, TopLevelHelpListsCommandsAndUnknownCommandFails) {

@@ -3,9 +3,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "cli/cli_test_support.hpp"
 
@@ -96,6 +102,54 @@ TEST_F(CliRegistries, RunsAPluginAlgorithmOnAPluginProblem) {
   // Without the plug-in the names are unknown, and the message lists what exists.
   const auto missing = run({"run", "--problem", "two-spheres", "--out", (dir_ / "c").string()});
   EXPECT_THAT(missing.err, HasSubstr("problem = 'two-spheres' is unknown; expected one of:"));
+}
+
+}  // namespace
+}  // namespace moshape::cli
+
+namespace moshape::cli {
+namespace {
+
+// Ctrl-C (SIGINT) on `moshape run`: it stops at the next generation, says what it kept and how
+// to resume, and exits 130; the same command then resumes and ends with the files of a run that
+// was never interrupted.
+TEST_F(CliRegistries, InterruptedRunSaysWhatItKeptAndResumes) {
+  const std::string scenario = std::string(MOSHAPE_ROVER_SCENARIOS) + "/exp1-wall.yaml";
+  const std::vector<std::string> args = {
+      "run", "--scenario", scenario, "--generations", "3000", "--checkpoint-every",
+      "50",  "--seed",     "2",      "--out"};
+  auto with_out = [&](const std::string& out) {
+    std::vector<std::string> all = args;
+    all.push_back((dir_ / out).string());
+    return all;
+  };
+  ASSERT_EQ(run(with_out("clean")).status, 0);
+  const fs::path err = dir_ / "stderr.txt";
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const auto result = run(with_out("cut"));
+    std::ofstream(err) << result.err;
+    _exit(result.status);
+  }
+  // The first checkpoint shows the run is under way (its signal handlers are in place).
+  const fs::path checkpoint = fs::path(dir_ / "cut").string() + ".checkpoint";
+  for (int i = 0; i < 6000 && !fs::exists(checkpoint); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(fs::exists(checkpoint));
+  kill(child, SIGINT);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_THAT(slurp(err), HasSubstr("moshape run: cancelled after generation "));
+  EXPECT_THAT(slurp(err), HasSubstr((dir_ / "cut").string() + ".checkpoint resumes it"));
+  EXPECT_FALSE(fs::exists(dir_ / "cut"));
+  const auto resumed = run(with_out("cut"));
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_THAT(resumed.err, HasSubstr("resuming from"));
+  EXPECT_EQ(slurp(dir_ / "clean/genomes.csv"), slurp(dir_ / "cut/genomes.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "cut.checkpoint"));
 }
 
 }  // namespace

@@ -180,3 +180,31 @@ TEST(ProblemSampling, TheProblemsOwnSamplerIsUsedAndChecked) {
 
 }  // namespace
 }  // namespace moshape
+
+namespace moshape {
+namespace {
+
+struct Tiny {
+  Bounds bounds() const { return {Vector::Zero(1), Vector::Ones(1)}; }
+  std::vector<Sense> senses() const { return {Sense::minimise}; }
+  Evaluation evaluate(const Vector& x) const { return {x, x.transpose()}; }
+};
+
+TEST(ProblemMovedFrom, IsEmptyCopiesAsEmptyAndRefusesToEvaluate) {
+  Problem problem = Tiny{};
+  Problem taken = std::move(problem);
+  EXPECT_FALSE(taken.empty());
+  EXPECT_TRUE(problem.empty());  // NOLINT(bugprone-use-after-move): the documented state
+  const Problem copy = problem;  // NOLINT(bugprone-use-after-move)
+  EXPECT_TRUE(copy.empty());
+  EXPECT_THAT([&] { copy.evaluate(Vector::Zero(copy.dimension())); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  ::testing::HasSubstr("an empty Problem (one that was moved from)")));
+  Engine engine = make_engine(1);
+  EXPECT_THROW(copy.sample_initial(engine), InvalidArgument);
+  problem = taken;
+  EXPECT_EQ(problem.evaluate(Vector::Constant(1, 0.5)).objectives(0), 0.5);
+}
+
+}  // namespace
+}  // namespace moshape

@@ -160,6 +160,25 @@ TEST_F(Registry, APluginAddsAnAlgorithmAndAProblemThatConform) {
                   HasSubstr("plugin '/nonexistent/libnothing.so': cannot be loaded")));
 }
 
+// A plug-in named by its bare file name in the current directory loads (dlopen alone would search
+// only the system's library paths).
+TEST_F(Registry, APluginInTheCurrentDirectoryLoadsByItsBareName) {
+  const fs::path plugin(MOSHAPE_TEST_PLUGIN_COMPONENTS);
+  const fs::path before = fs::current_path();
+  fs::copy_file(plugin, root_ / "libmine.so");
+  fs::current_path(root_);
+  Registries registries = builtin_registries();
+  std::string failure;
+  try {
+    load_plugin("libmine.so", registries);
+  } catch (const Error& error) {
+    failure = error.what();
+  }
+  fs::current_path(before);
+  EXPECT_EQ(failure, "");
+  EXPECT_TRUE(registries.problems.contains("two-spheres"));
+}
+
 TEST_F(Registry, CodeInTheProcessRegistersWithoutASharedLibrary) {
   Registries registries = builtin_registries();
   ProblemDomain line;

@@ -125,8 +125,16 @@ TEST_F(StudyCheckpoint, KilledAtRandomMomentsItEndsWithTheUninterruptedFiles) {
 TEST_F(StudyCheckpoint, ACancelledStudyReportsItAndResumes) {
   run("clean");
   CancelToken cancel;
+  // Cancelled once the trial has written its first checkpoint (it is surely under way).
   std::thread canceller([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(150));
+    for (int i = 0; i < 6000; ++i) {
+      try {
+        if (fs::exists(root_ / "cut" / "study.yaml") && fs::exists(checkpoint_of("cut"))) break;
+      } catch (const std::exception&) {
+        // study.yaml is being written: look again
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
     cancel.request();
   });
   const StudyOutcome cancelled = run("cut", &cancel);

@@ -170,10 +170,13 @@ class Problem {
       : impl_(std::make_unique<detail::ProblemModel<T>>(std::move(problem))) {
     cache_and_validate();
   }
-  Problem(const Problem& other);                     ///< copies the held problem
-  Problem& operator=(const Problem& other);          ///< copies the held problem
-  Problem(Problem&&) noexcept = default;             ///< leaves the source empty
-  Problem& operator=(Problem&&) noexcept = default;  ///< leaves the source empty
+  Problem(const Problem& other);             ///< copies the held problem
+  Problem& operator=(const Problem& other);  ///< copies the held problem
+  /// Leaves the source empty: it may be copied (giving another empty one), assigned to or
+  /// destroyed; evaluating or sampling it throws InvalidArgument.
+  Problem(Problem&&) noexcept = default;
+  Problem& operator=(Problem&&) noexcept = default;  ///< leaves the source empty (see above)
+  bool empty() const { return impl_ == nullptr; }    ///< a moved-from Problem
   ~Problem() = default;
 
   const std::string& name() const { return name_; }  ///< the problem's or "unnamed problem"
@@ -205,6 +208,7 @@ class Problem {
 
  private:
   void cache_and_validate();
+  const detail::ProblemInterface& held() const;  // throws InvalidArgument when empty
   void check_input(const Vector& x) const;
   void check_output(const Evaluation& result) const;
 
