@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/core/paths.hpp>
 
 namespace moshape::cli {
 
@@ -13,6 +14,7 @@ std::vector<InputSets> read_inputs(const std::vector<std::string>& files, Stream
       inputs.push_back({"<stdin>", read_point_sets(streams.in, "<stdin>")});
       continue;
     }
+    refuse_directory(file, "a file of point sets");
     std::ifstream in(file);
     if (!in) throw InvalidArgument(file + ": cannot open file for reading");
     inputs.push_back({file, read_point_sets(in, file)});

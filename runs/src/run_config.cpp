@@ -21,6 +21,7 @@
 #include <moshape/algorithms/registry.hpp>
 #include <moshape/algorithms/variation.hpp>
 #include <moshape/core/errors.hpp>
+#include <moshape/core/paths.hpp>
 #include <moshape/core/spec.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/core/version.hpp>
@@ -446,6 +447,7 @@ void write_run_config(std::ostream& out, const RunConfig& config, const RunRecor
 }
 
 RunConfig read_run_config(const std::string& path) {
+  refuse_directory(path, "a run configuration file (run.yaml)");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);

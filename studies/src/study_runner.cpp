@@ -21,6 +21,7 @@
 #include <thread>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/core/paths.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/core/version.hpp>
 #include <moshape/runs/output_files.hpp>
@@ -319,6 +320,7 @@ void refuse_trials_without_study_yaml(const fs::path& dir) {
 // scenarios, write study.yaml and remove what a killed invocation left. Returns the lock.
 std::unique_ptr<DirectoryLock> prepare_directory(const PreparedStudy& prepared, const fs::path& dir,
                                                  const StudyOptions& options) {
+  refuse_file(dir.string(), "a study directory (one that does not exist yet, or a study's)");
   fs::create_directories(dir);
   auto lock = std::make_unique<DirectoryLock>(dir);
   refuse_trials_without_study_yaml(dir);
@@ -407,14 +409,17 @@ void serialise_parallel_trials(std::vector<ResolvedRun>& resolved, const Registr
   }
 }
 
+// Lists what a run would do, refusing whatever the run would refuse (a file as DIR, trials
+// without study.yaml, a changed spec, additions without --extend).
 StudyOutcome dry_run(const PreparedStudy& prepared, const fs::path& dir, std::size_t workers,
-                     std::ostream& out) {
+                     bool extend, std::ostream& out) {
   const Study& study = prepared.study;
   StudyOutcome outcome;
   outcome.trials = study.configurations.size() * study.seeds.size();
+  refuse_file(dir.string(), "a study directory (one that does not exist yet, or a study's)");
   refuse_trials_without_study_yaml(dir);
   const bool exists = fs::exists(dir / "study.yaml");
-  if (exists) check_against(read_study(dir.string()), study, true);
+  if (exists) check_against(read_study(dir.string()), study, extend);
   const std::vector<Trial> todo = decode_trials(study, unfinished_trials(study, dir));
   const std::vector<TrialSummary> done =
       exists ? read_trial_summaries(dir.string(), study) : std::vector<TrialSummary>{};
@@ -452,7 +457,10 @@ StudyOutcome run_study(const std::string& spec, const std::string& directory,
   }
   if (options.dry_run) {
     StudyOutcome outcome;
-    if (root) outcome = dry_run(prepared, dir, jobs * static_cast<std::size_t>(world.size), out);
+    if (root) {
+      outcome =
+          dry_run(prepared, dir, jobs * static_cast<std::size_t>(world.size), options.extend, out);
+    }
     outcome.rank = world.rank;
     return outcome;
   }

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/core/paths.hpp>
 #include <moshape/core/spec.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/core/version.hpp>
@@ -549,6 +550,7 @@ Study read_resolved(const YAML::Node& root, const std::string& path) {
 }
 
 YAML::Node load(const std::string& path) {
+  refuse_directory(path, "a study spec file (YAML), or a study directory's study.yaml");
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
@@ -605,6 +607,7 @@ Study read_study_spec(const std::string& path, ShaperRegistry& registry) {
 }
 
 Study read_study(const std::string& directory) {
+  refuse_file(directory, "a study directory (made by `moshape study SPEC --out DIR`)");
   const std::string path = (fs::path(directory) / "study.yaml").string();
   const YAML::Node root = load(path);
   if (!root.IsMap()) throw ParseError(path, 1, "expected a resolved study (a map of keys)");
