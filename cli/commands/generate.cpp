@@ -1,5 +1,8 @@
 // moshape generate: reproducible point sets for benchmarks and demos.
 
+#include <unistd.h>
+
+#include <limits>
 #include <ostream>
 
 #include <moshape/core/benchmark_sets.hpp>
@@ -13,6 +16,26 @@ namespace po = boost::program_options;
 
 namespace moshape::cli {
 namespace {
+
+// The sets are held in memory before they are written: refuse, up front and by name, sizes that
+// cannot fit (instead of std::bad_alloc after a long wait).
+void check_memory(unsigned long long n, unsigned long long m, unsigned long long sets) {
+  const unsigned long long limit = static_cast<unsigned long long>(sysconf(_SC_PHYS_PAGES)) *
+                                   static_cast<unsigned long long>(sysconf(_SC_PAGE_SIZE));
+  const auto overflows = [](unsigned long long a, unsigned long long b) {
+    return b != 0 && a > std::numeric_limits<unsigned long long>::max() / b;
+  };
+  const bool huge = overflows(n, m) || overflows(n * m, sets) || overflows(n * m * sets, 8);
+  const unsigned long long bytes = huge ? 0 : n * m * sets * 8;
+  if (huge || bytes > limit) {
+    throw InvalidArgument("--points " + std::to_string(n) + " x --dimension " + std::to_string(m) +
+                          " x --sets " + std::to_string(sets) + " values need " +
+                          (huge ? std::string("more than 2^64 bytes")
+                                : std::to_string(bytes / (1ull << 20)) + " MiB") +
+                          " of memory, more than this machine's " +
+                          std::to_string(limit / (1ull << 20)) + " MiB; expected fewer points");
+  }
+}
 
 ObjectiveMatrix sample_set(const std::string& kind, Eigen::Index n, Eigen::Index m,
                            Engine& engine) {
@@ -59,6 +82,8 @@ int run_generate(const std::vector<std::string>& args, Streams streams) {
   const auto n = static_cast<Eigen::Index>(integer_value(values, "points", 1));
   const auto m = static_cast<Eigen::Index>(integer_value(values, "dimension", 1));
   const long long sets = integer_value(values, "sets", 1);
+  check_memory(static_cast<unsigned long long>(n), static_cast<unsigned long long>(m),
+               static_cast<unsigned long long>(sets));
   Engine engine = make_engine(unsigned_value(values, "seed"));
   std::vector<ObjectiveMatrix> output;
   for (long long s = 0; s < sets; ++s)

@@ -42,3 +42,21 @@ TEST(CliGenerate, BadArgumentsAreErrors) {
 
 }  // namespace
 }  // namespace moshape::cli
+
+namespace moshape::cli {
+namespace {
+
+TEST(CliGenerateMemory, SizesBeyondTheMachinesMemoryAreRefusedUpFront) {
+  const auto overflow = testing::run({"generate", "-n", "100000000000", "-m", "100000000"});
+  EXPECT_EQ(overflow.status, 1);
+  EXPECT_EQ(overflow.out, "");
+  EXPECT_THAT(overflow.err,
+              ::testing::HasSubstr("--points 100000000000 x --dimension 100000000 x --sets 1 "
+                                   "values need more than 2^64 bytes of memory"));
+  // Fits in 64 bits, not in any machine this runs on (2^61 bytes).
+  const auto huge = testing::run({"generate", "-n", "268435456", "-m", "1073741824"});
+  EXPECT_THAT(huge.err, ::testing::HasSubstr("MiB of memory, more than this machine's"));
+}
+
+}  // namespace
+}  // namespace moshape::cli
