@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job: builds the moshape command, runs the comparative study studies/specs/demo.yaml
 # (the paper's two rover experiments, no entropy bonus against beta = 0.05, 10 seeds of 2 000
-# generations: under a minute on 2 cores) and writes its report. The study resumes if it was
+# generations; its time is in the README) and writes its report. The study resumes if it was
 # interrupted; its directory is demo-output/demo-study.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib/setup.sh"

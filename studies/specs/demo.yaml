@@ -1,4 +1,4 @@
-# The paper's two experiments at a size for a first look (about 3-5 minutes on 2 cores): no
+# The paper's two experiments at a size for a first look (its time: see the README): no
 # bonus (beta = 0) against the paper's beta = 0.05, 10 seeds of 2 000 generations of the
 # Table 1 settings, reference point (-1, -1). The full protocol is paper.yaml.
 name: demo
