@@ -248,8 +248,32 @@ Population RunContext::initial_population(std::size_t size, const InitialPopulat
   return population;
 }
 
+namespace {
+
+// A problem's NaN or infinite objective is the problem's to answer for, not the shaping rule's
+// that would meet it next: named here, with the evaluation and the objective.
+void check_finite_objectives(const Problem& problem, const ObjectiveMatrix& raw,
+                             std::size_t first_evaluation) {
+  if (raw.allFinite()) return;
+  for (Eigen::Index i = 0; i < raw.rows(); ++i) {
+    for (Eigen::Index j = 0; j < raw.cols(); ++j) {
+      if (std::isfinite(raw(i, j))) continue;
+      const double value =
+          problem.senses()[static_cast<std::size_t>(j)] == Sense::maximise ? -raw(i, j) : raw(i, j);
+      throw InvalidArgument("problem '" + problem.name() + "': evaluation " +
+                            std::to_string(first_evaluation + static_cast<std::size_t>(i) + 1) +
+                            " of the run gave objective " + std::to_string(j + 1) + " (" +
+                            problem.objective_names()[static_cast<std::size_t>(j)] +
+                            ") = " + format_value(value) + "; expected finite objectives");
+    }
+  }
+}
+
+}  // namespace
+
 Population RunContext::evaluate(std::vector<Vector> genomes) {
   EvaluatedPopulation evaluated = evaluator_.evaluate(genomes);
+  check_finite_objectives(problem_, evaluated.raw, evaluations_);
   evaluations_ += genomes.size();
   std::vector<std::uint64_t> ids(genomes.size());
   for (std::uint64_t& id : ids)

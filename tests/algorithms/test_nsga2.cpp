@@ -474,3 +474,32 @@ TEST(Nsga2Duplicates, DescriptionNamesAndValidation) {
 
 }  // namespace
 }  // namespace moshape
+
+namespace moshape {
+namespace {
+
+// A problem that gives NaN is named as the culprit, not the shaping rule that meets it next.
+TEST(Nsga2Evaluation, ANonFiniteObjectiveOfTheProblemIsTheProblemsFault) {
+  struct Holes {
+    Bounds bounds() const { return {Vector::Zero(2), Vector::Ones(2)}; }
+    std::vector<Sense> senses() const { return {Sense::minimise, Sense::maximise}; }
+    std::string name() const { return "holes"; }
+    Evaluation evaluate(const Vector& x) const {
+      Evaluation e{Vector(2), x.transpose()};
+      e.objectives << x(0), x(1) > 0.9 ? std::numeric_limits<double>::quiet_NaN() : x(1);
+      return e;
+    }
+  };
+  const Problem problem = Holes{};
+  const auto none = builtin_shaper_registry().make("none");
+  RunLimits limits;
+  limits.generations = 50;
+  EXPECT_THAT(
+      [&] { Nsga2(Nsga2Settings{.population = 20}).run(problem, *none, limits, 1); },
+      ::testing::ThrowsMessage<InvalidArgument>(::testing::AllOf(
+          ::testing::HasSubstr("problem 'holes': evaluation "),
+          ::testing::HasSubstr("gave objective 2 (f2) = nan; expected finite objectives"))));
+}
+
+}  // namespace
+}  // namespace moshape

@@ -156,6 +156,21 @@ TEST(CliHv, AVolumeBeyondDoublesRangeOrAnOutOfRangeReferenceIsRefused) {
                                   "range)"));
 }
 
+TEST(CliHv, ANonFiniteCoordinateIsNamedBeforeAnythingIsPrinted) {
+  for (const char* bad : {"nan", "inf", "-inf"}) {
+    const auto result =
+        run({"hv", "-r", "2 2"}, std::string("0 1\n1 0\n\n0.5 0.5\n\n0 1\n1 ") + bad + "\n");
+    EXPECT_EQ(result.status, 1);
+    EXPECT_EQ(result.out, "");
+    EXPECT_THAT(result.err, HasSubstr(std::string("<stdin>:6: point 2 of the set starting here "
+                                                  "has objective 2 = ") +
+                                      bad + "; expected finite numbers"));
+    EXPECT_THAT(result.err, ::testing::Not(HasSubstr("hypervolume 0")));
+  }
+  const auto maximised = run({"hv", "-r", "0 0", "--maximise"}, "1 inf\n");
+  EXPECT_THAT(maximised.err, HasSubstr("objective 2 = inf"));
+}
+
 TEST(Cli, VersionNamesTheVersionAndTheCompiler) {
   for (const char* flag : {"--version", "version"}) {
     const auto result = run({flag});
