@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(moshape VERSION 0.1.0 LANGUAGES CXX)
+project(moshape VERSION 0.2.0 LANGUAGES CXX)
 
 option(MOSHAPE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MOSHAPE_BUILD_BENCHMARKS "Build the Google Benchmark binaries (and their smoke tests)" ON)

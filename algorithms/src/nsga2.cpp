@@ -281,9 +281,7 @@ class Nsga2Optimizer final : public Optimizer {
   OptimizerPopulation population() const override {
     return detail::to_optimizer_population(population_);
   }
-  GenerationStats stats() const override {
-    return context_.stats(generation_, population_.raw, population_.behaviours);
-  }
+  GenerationStats stats() const override { return context_.stats(generation_, population_); }
   RunResult result() const override {
     RunResult result = detail::to_result(population_, context_.evaluations(), generation_);
     result.refinement = context_.refinement_report();

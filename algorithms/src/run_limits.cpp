@@ -16,6 +16,13 @@ std::string RunLimits::validation_error() const {
              "] = " + std::to_string(reference_point[i]) + " is invalid; expected a finite value";
     }
   }
+  for (const ObjectiveMetric& metric : metrics) {
+    const std::string error = metric.spec.validation_error();
+    if (!error.empty()) return "run limits: " + error;
+    if (!metric.compute) {
+      return "run limits: metric '" + metric.spec.name + "' has no compute function";
+    }
+  }
   return {};
 }
 

@@ -299,9 +299,52 @@ double RunContext::progress(std::size_t generation) const {
   return std::clamp(fraction, 0.0, 1.0);
 }
 
+std::vector<std::size_t> RunContext::ages(const Population& population,
+                                          std::size_t generation) const {
+  std::vector<std::size_t> ages;
+  ages.reserve(population.size());
+  for (const std::uint64_t id : population.ids) {
+    const auto born = std::upper_bound(births_.begin(), births_.end(), id);
+    const auto birth = static_cast<std::size_t>(
+        std::max<std::ptrdiff_t>(0, std::distance(births_.begin(), born) - 1));
+    ages.push_back(generation > birth ? generation - birth : 0);
+  }
+  return ages;
+}
+
+namespace {
+
+// The estimate GenerationStats::entropy logs (the paper's proxy with k = 5); the search method
+// changes no value.
+bool logged_entropy_settings(const EntropySettings& settings) {
+  const EntropySettings logged;
+  return settings.k == logged.k && settings.estimator == logged.estimator &&
+         settings.floor == logged.floor;
+}
+
+}  // namespace
+
+void RunContext::keep_published_entropies(const Population& population) {
+  published_entropies_.clear();
+  const PublishedEntropies* published = shaper_->published_entropies();
+  if (published == nullptr || !logged_entropy_settings(published->settings) ||
+      static_cast<std::size_t>(published->values.size()) != population.size()) {
+    return;
+  }
+  published_entropies_.reserve(population.size());
+  for (std::size_t i = 0; i < population.size(); ++i)
+    published_entropies_.emplace(population.ids[i],
+                                 published->values[static_cast<Eigen::Index>(i)]);
+}
+
 ObjectiveMatrix RunContext::shape(const Population& population, std::size_t generation) {
-  const PopulationView view{population.raw, population.behaviours, problem_.senses(), generation,
-                            progress(generation)};
+  while (births_.size() <= generation)
+    births_.push_back(born_before_);
+  born_before_ = next_id_;
+  const std::vector<std::size_t> row_ages = ages(population, generation);
+  const PopulationView view{
+      population.raw,       population.behaviours, problem_.senses(), generation,
+      progress(generation), population.genomes,    population.ids,    row_ages};
   const std::string who = "shaper '" + shaper_->spec() + "'";
   ObjectiveMatrix shaped;
   try {
@@ -322,11 +365,30 @@ ObjectiveMatrix RunContext::shape(const Population& population, std::size_t gene
                           std::to_string(population.raw.cols()) + " raw ones");
   }
   check_finite_selection(who, shaped, generation);
+  keep_published_entropies(population);
   return shaped;
 }
 
-GenerationStats RunContext::stats(std::size_t generation, const ObjectiveMatrix& raw,
-                                  const std::vector<SampleMatrix>& behaviours) const {
+namespace {
+
+// The mean of the rows' published entropies, summed in row order as mean_knn_entropy() sums
+// (so the value is the same to the bit); NaN when one is missing.
+double mean_of_published(const std::unordered_map<std::uint64_t, double>& published,
+                         const std::vector<std::uint64_t>& ids) {
+  if (ids.empty() || published.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double sum = 0.0;
+  for (const std::uint64_t id : ids) {
+    const auto found = published.find(id);
+    if (found == published.end()) return std::numeric_limits<double>::quiet_NaN();
+    sum += found->second;
+  }
+  return sum / static_cast<double>(ids.size());
+}
+
+}  // namespace
+
+GenerationStats RunContext::stats(std::size_t generation, const Population& population) const {
+  const ObjectiveMatrix& raw = population.raw;
   GenerationStats stats;
   stats.generation = generation;
   stats.evaluations = evaluations_;
@@ -339,8 +401,16 @@ GenerationStats RunContext::stats(std::size_t generation, const ObjectiveMatrix&
   stats.refinement_evaluations = refinement_.evaluations;
   stats.refinement_nonfinite = refinement_.nonfinite;
   if (limits_.behaviour_entropy != 0 && generation % limits_.behaviour_entropy == 0) {
-    stats.entropy = mean_knn_entropy(behaviours);
+    stats.entropy = mean_of_published(published_entropies_, population.ids);
+    if (std::isnan(stats.entropy)) stats.entropy = mean_knn_entropy(population.behaviours);
   }
+  if (limits_.metrics_every != 0 && generation % limits_.metrics_every == 0) {
+    for (const ObjectiveMetric& metric : limits_.metrics)
+      stats.metrics[metric.spec.name] = metric.compute(raw);
+  }
+  // The rule's own values cost nothing to read, so every generation has them (the last one too).
+  for (const auto& [name, value] : shaper_->metric_values())
+    stats.metrics[name] = value;
   return stats;
 }
 
@@ -377,7 +447,7 @@ Population RunContext::refine(const RefinementSettings& settings, const Populati
 }
 
 namespace {
-constexpr const char* optimizer_magic = "moshape optimizer state 1";
+constexpr const char* optimizer_magic = "moshape optimizer state 2";
 }  // namespace
 
 void save_header(BinaryWriter& out, const std::string& description, std::uint64_t seed) {
@@ -412,6 +482,8 @@ void RunContext::save(BinaryWriter& out) const {
   out.u64(refinement_.nonfinite);
   out.f64(seconds_before_ +
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+  out.u64s(births_);
+  out.u64(born_before_);
   out.text(shaper_->spec());
   state->save_state(out);
 }
@@ -433,6 +505,9 @@ void RunContext::restore(BinaryReader& in) {
   refinement_.nonfinite = in.u64();
   seconds_before_ = in.f64();
   start_ = std::chrono::steady_clock::now();
+  births_ = in.u64s();
+  born_before_ = in.u64();
+  published_entropies_.clear();
   const std::string spec = in.text();
   if (spec != shaper_->spec()) {
     in.fail("saved with shaping rule '" + spec + "'; this run's is '" + shaper_->spec() + "'");

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <moshape/algorithms/algorithm.hpp>
@@ -80,9 +81,10 @@ class RunContext {
   // The shaper's selection objectives of `population`, checked for shape and finiteness.
   ObjectiveMatrix shape(const Population& population, std::size_t generation);
 
-  // Raw statistics of `raw` (and, when due, the mean entropy of `behaviours`).
-  GenerationStats stats(std::size_t generation, const ObjectiveMatrix& raw,
-                        const std::vector<SampleMatrix>& behaviours) const;
+  // Raw statistics of `population` and, when due, the mean entropy of its behaviours (the
+  // shaper's published estimates when it made them with the logged settings) and the declared
+  // metrics (RunLimits::metrics and the shaper's).
+  GenerationStats stats(std::size_t generation, const Population& population) const;
 
   // Whether `settings` asks for a refinement round at `generation` (>= 1).
   static bool refinement_due(const std::optional<RefinementSettings>& settings,
@@ -101,6 +103,10 @@ class RunContext {
 
  private:
   double progress(std::size_t generation) const;
+  // Generations each row has survived at `generation` (from births_).
+  std::vector<std::size_t> ages(const Population& population, std::size_t generation) const;
+  // Keeps the shaper's published entropies of `population` when they are the logged estimate.
+  void keep_published_entropies(const Population& population);
 
   const Problem problem_;  // before evaluator_, which refers to it
   std::unique_ptr<Shaper> shaper_;
@@ -113,6 +119,12 @@ class RunContext {
   RefinementReport refinement_;
   std::chrono::steady_clock::time_point start_;
   double seconds_before_ = 0.0;  // compute time of earlier attempts (a restored run)
+  // births_[g]: the first row identity evaluated in generation g (identities only grow), so a
+  // row's age needs no field of its own; born_before_: the first identity not yet shaped.
+  std::vector<std::uint64_t> births_;
+  std::uint64_t born_before_ = 0;
+  // The last shaping's published entropies by row identity (empty when it published none).
+  std::unordered_map<std::uint64_t, double> published_entropies_;
 };
 
 // The magic of a saved optimizer and the first things it records, checked by restore_header.

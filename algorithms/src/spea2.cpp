@@ -262,9 +262,7 @@ class Spea2Optimizer final : public Optimizer {
   OptimizerPopulation population() const override {
     return detail::to_optimizer_population(archive_);
   }
-  GenerationStats stats() const override {
-    return context_.stats(generation_, archive_.raw, archive_.behaviours);
-  }
+  GenerationStats stats() const override { return context_.stats(generation_, archive_); }
   RunResult result() const override {
     RunResult result = detail::to_result(archive_, context_.evaluations(), generation_);
     result.refinement = context_.refinement_report();

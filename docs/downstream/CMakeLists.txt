@@ -3,7 +3,7 @@
 cmake_minimum_required(VERSION 3.22)
 project(moshape_downstream LANGUAGES CXX)
 # [tutorial:find-package]
-find_package(moshape 0.1 REQUIRED)
+find_package(moshape 0.2 REQUIRED)
 add_executable(downstream main.cpp)
 target_link_libraries(downstream PRIVATE moshape::core)
 # [tutorial:find-package]

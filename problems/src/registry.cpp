@@ -31,6 +31,7 @@ std::vector<std::string> hook_names(const ProblemDomain& domain) {
   if (domain.extra_outputs) hooks.push_back("extra run files");
   if (domain.descriptors) hooks.push_back("behaviour descriptors");
   if (domain.outcomes) hooks.push_back("trial outcomes");
+  if (domain.metrics) hooks.push_back("metrics");
   return hooks;
 }
 
@@ -67,6 +68,7 @@ ProblemDomain synthetic_domain(const std::string& name) {
     return std::vector<double>(reference.data(), reference.data() + reference.size());
   };
   domain.descriptors = decision_descriptor;
+  domain.metrics = true_front_metrics;
   return domain;
 }
 

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cctype>
 
+#include <memory>
+
 #include <moshape/core/errors.hpp>
+#include <moshape/core/indicators.hpp>
+#include <moshape/core/pareto.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/problems/dtlz.hpp>
 #include <moshape/problems/zdt.hpp>
@@ -58,6 +62,39 @@ ObjectiveMatrix synthetic_pareto_front(const Problem& problem, std::size_t point
   if (const auto* dtlz = problem.extract<DtlzProblem>()) return dtlz->pareto_front(points);
   throw InvalidArgument("problem '" + problem.name() +
                         "' is not a synthetic problem, so it has no analytic Pareto front");
+}
+
+ObjectiveMatrix true_front_sample(const Problem& problem) {
+  return synthetic_pareto_front(problem, true_front_sample_points);
+}
+
+std::vector<ObjectiveMetric> true_front_metrics(const Problem& problem) {
+  // One sample per run, shared by the three metrics' functions (and their copies).
+  const auto front = std::make_shared<const ObjectiveMatrix>(true_front_sample(problem));
+  const auto of_front = [front](
+                            double (*indicator)(const ObjectiveMatrix&, const ObjectiveMatrix&)) {
+    return [front, indicator](const ObjectiveMatrix& raw) {
+      const std::vector<std::size_t> members = distinct_non_dominated(raw).members;
+      ObjectiveMatrix points(static_cast<Eigen::Index>(members.size()), raw.cols());
+      for (std::size_t i = 0; i < members.size(); ++i)
+        points.row(static_cast<Eigen::Index>(i)) = raw.row(static_cast<Eigen::Index>(members[i]));
+      return indicator(points, *front);
+    };
+  };
+  const std::string sample = "the true front's " + std::to_string(front->rows()) + "-point sample";
+  return {
+      {{"igd", "IGD: mean distance from " + sample + " to the nearest front member", Better::lower},
+       of_front(&igd)},
+      {{"igd_plus",
+        "IGD+: as IGD with only the amounts by which a member is worse counted (Ishibuchi et al. "
+        "2015)",
+        Better::lower},
+       of_front(&igd_plus)},
+      {{"epsilon",
+        "additive epsilon: the least shift that makes the front weakly dominate " + sample,
+        Better::lower},
+       of_front(&additive_epsilon)},
+  };
 }
 
 Vector synthetic_reference_point(const Problem& problem) {

@@ -37,6 +37,38 @@ std::vector<double> ReportVariant::hypervolumes() const {
   return values;
 }
 
+double ReportMeasure::final_value(const ReportTrial& trial) const {
+  if (!declared) return trial.summary.hypervolume;
+  const auto found = trial.summary.metrics.find(name);
+  return found == trial.summary.metrics.end() ? std::numeric_limits<double>::quiet_NaN()
+                                              : found->second;
+}
+
+double ReportMeasure::at(const GenerationStats& generation) const {
+  if (!declared) return generation.hypervolume;
+  const auto found = generation.metrics.find(name);
+  return found == generation.metrics.end() ? std::numeric_limits<double>::quiet_NaN()
+                                           : found->second;
+}
+
+std::vector<double> ReportVariant::finals(const ReportMeasure& measure) const {
+  std::vector<double> values;
+  for (const ReportTrial& trial : trials) {
+    const double value = measure.final_value(trial);
+    if (!std::isnan(value)) values.push_back(value);
+  }
+  return values;
+}
+
+std::vector<ReportMeasure> ReportProblem::measures() const {
+  std::vector<ReportMeasure> all = {{"hypervolume",
+                                     "hypervolume of the final non-dominated raw objectives",
+                                     Better::higher, false}};
+  for (const MetricSpec& metric : metrics)
+    all.push_back({metric.name, metric.description, metric.better, true});
+  return all;
+}
+
 const ReportTrial* ReportVariant::median_trial() const {
   if (trials.empty()) return nullptr;
   std::vector<const ReportTrial*> sorted;
@@ -68,6 +100,7 @@ std::string file_slug(const std::string& label) {
 namespace {
 
 namespace fs = std::filesystem;
+using detail::ReportMeasure;
 using detail::ReportProblem;
 using detail::ReportTrial;
 using detail::ReportVariant;
@@ -181,6 +214,11 @@ std::vector<ReportProblem> load_problems(const fs::path& directory, const Study&
       trial.log = read_generations((trial.directory / "generations.csv").string());
       trial.front = read_front(trial.directory / "front.csv", found->senses.size());
       flip_to_minimisation(trial.front, found->senses);
+      for (MetricSpec& metric : read_run_metrics(trial.directory.string())) {
+        const bool known = std::any_of(found->metrics.begin(), found->metrics.end(),
+                                       [&](const MetricSpec& m) { return m.name == metric.name; });
+        if (!known) found->metrics.push_back(std::move(metric));
+      }
       variant.trials.push_back(std::move(trial));
     }
     if (found->reference_point.empty() && !variant.trials.empty()) {
@@ -210,22 +248,39 @@ std::vector<ReportProblem> load_problems(const fs::path& directory, const Study&
   return problems;
 }
 
-// One variant against the baseline of its problem.
+// One variant against the baseline of its problem, by one measure.
 struct Comparison {
   std::size_t problem = 0;
   std::size_t variant = 0;
   std::string skipped;  // why there is no test, "" when there is
   TestResult mann_whitney;
-  double a12 = nan;
+  double a12 = nan;  // the probability that the variant is better (its measure's direction)
   std::optional<TestResult> wilcoxon;  // when the two share seeds
   double mann_whitney_holm = nan;
   double wilcoxon_holm = nan;
 };
 
-std::vector<Comparison> compare(const std::vector<ReportProblem>& problems) {
+// Values whose larger is better: a lower-is-better measure's negated, so A12 reads one way.
+std::vector<double> oriented(std::vector<double> values, Better better) {
+  if (better == Better::lower) {
+    for (double& value : values)
+      value = -value;
+  }
+  return values;
+}
+
+// Every variant against its problem's baseline by `measure` (a problem lacking the measure gets
+// no rows); Holm over all of them, one family per test.
+std::vector<Comparison> compare(const std::vector<ReportProblem>& problems,
+                                const std::string& measure_name) {
   std::vector<Comparison> comparisons;
   for (std::size_t p = 0; p < problems.size(); ++p) {
     const ReportProblem& problem = problems[p];
+    const std::vector<ReportMeasure> measures = problem.measures();
+    const auto measure =
+        std::find_if(measures.begin(), measures.end(),
+                     [&](const ReportMeasure& m) { return m.name == measure_name; });
+    if (measure == measures.end()) continue;
     for (std::size_t v = 0; v < problem.variants.size(); ++v) {
       if (v == problem.baseline) continue;
       Comparison c;
@@ -234,7 +289,8 @@ std::vector<Comparison> compare(const std::vector<ReportProblem>& problems) {
       const ReportVariant& variant = problem.variants[v];
       if (problem.baseline == ReportProblem::npos) {
         c.skipped = "the problem has no baseline variant";
-      } else if (variant.trials.empty() || problem.variants[problem.baseline].trials.empty()) {
+      } else if (variant.finals(*measure).empty() ||
+                 problem.variants[problem.baseline].finals(*measure).empty()) {
         c.skipped = "no finished trials on one side";
       }
       if (!c.skipped.empty()) {
@@ -242,14 +298,17 @@ std::vector<Comparison> compare(const std::vector<ReportProblem>& problems) {
         continue;
       }
       const ReportVariant& base = problem.variants[problem.baseline];
-      c.mann_whitney = mann_whitney_u(variant.hypervolumes(), base.hypervolumes());
-      c.a12 = vargha_delaney_a12(variant.hypervolumes(), base.hypervolumes());
+      c.mann_whitney = mann_whitney_u(variant.finals(*measure), base.finals(*measure));
+      c.a12 = vargha_delaney_a12(oriented(variant.finals(*measure), measure->better),
+                                 oriented(base.finals(*measure), measure->better));
       std::vector<double> x, y;
       for (const ReportTrial& trial : variant.trials) {
         for (const ReportTrial& other : base.trials) {
           if (other.seed != trial.seed) continue;
-          x.push_back(trial.summary.hypervolume);
-          y.push_back(other.summary.hypervolume);
+          const double a = measure->final_value(trial), b = measure->final_value(other);
+          if (std::isnan(a) || std::isnan(b)) continue;
+          x.push_back(a);
+          y.push_back(b);
         }
       }
       if (!x.empty()) c.wilcoxon = wilcoxon_signed_rank(x, y);
@@ -277,13 +336,15 @@ struct FriedmanOutcome {
   std::string skipped;
 };
 
-FriedmanOutcome friedman_of(const ReportProblem& problem) {
+FriedmanOutcome friedman_of(const ReportProblem& problem, const ReportMeasure& measure) {
   FriedmanOutcome outcome;
   if (problem.variants.size() < 3) return outcome;
   std::map<std::uint64_t, std::vector<double>> by_seed;
   for (const ReportVariant& variant : problem.variants) {
-    for (const ReportTrial& trial : variant.trials)
-      by_seed[trial.seed].push_back(trial.summary.hypervolume);
+    for (const ReportTrial& trial : variant.trials) {
+      const double value = measure.final_value(trial);
+      if (!std::isnan(value)) by_seed[trial.seed].push_back(value);
+    }
   }
   std::vector<std::vector<double>> blocks;
   for (const auto& [seed, values] : by_seed) {
@@ -521,6 +582,134 @@ std::string outcome_section(const ReportProblem& problem, const TrialOutcome& ou
   return md.str();
 }
 
+// "<quantity>" for hypervolume (the names stats.csv always had), "<metric>_<quantity>" else.
+std::string quantity_key(const ReportMeasure& measure, const std::string& quantity) {
+  return measure.declared ? measure.name + "_" + quantity : quantity;
+}
+
+// The final values per variant: n, mean, spread, and the best and worst trial in the measure's
+// own direction.
+std::string measure_table(const ReportProblem& problem, const ReportMeasure& measure,
+                          StatsTable& stats) {
+  std::ostringstream md;
+  if (measure.declared) {
+    md << "### Final " << measure.name << " (" << to_string(measure.better) << " is better)\n\n"
+       << measure.description
+       << ", declared by the trials (metrics.csv), of the final population.\n\n";
+  } else {
+    md << "### Final hypervolume\n\n";
+  }
+  md << "| variant | n | mean ± s.e. | sd | median | IQR | best | worst |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
+  const bool higher = measure.better == Better::higher;
+  for (std::size_t v = 0; v < problem.variants.size(); ++v) {
+    const std::string& label = problem.variants[v].configuration->variant;
+    const std::string name = cell(label) + (v == problem.baseline ? " (baseline)" : "");
+    const std::vector<double> values = problem.variants[v].finals(measure);
+    if (values.empty()) {
+      md << "| " << name << " | 0 | – | – | – | – | – | – |\n";
+      stats.add(problem.name, label, "", quantity_key(measure, "n"), 0);
+      continue;
+    }
+    const DescriptiveStatistics d = describe(values);
+    const double best = higher ? d.maximum : d.minimum;
+    const double worst = higher ? d.minimum : d.maximum;
+    md << "| " << name << " | " << d.n << " | " << shown(d.mean) << " ± "
+       << shown(d.standard_error, 4) << " | " << shown(d.standard_deviation, 4) << " | "
+       << shown(d.median) << " | " << shown(d.iqr, 4) << " | " << shown(best) << " | "
+       << shown(worst) << " |\n";
+    const std::pair<const char*, double> rows[] = {{"n", static_cast<double>(d.n)},
+                                                   {"mean", d.mean},
+                                                   {"standard_error", d.standard_error},
+                                                   {"standard_deviation", d.standard_deviation},
+                                                   {"median", d.median},
+                                                   {"iqr", d.iqr},
+                                                   {"best", best},
+                                                   {"worst", worst}};
+    for (const auto& [quantity, value] : rows)
+      stats.add(problem.name, label, "", quantity_key(measure, quantity), value);
+  }
+  return md.str();
+}
+
+// The tests of the measure's final values against the baseline, and Friedman's over all
+// variants.
+std::string measure_tests(const ReportProblem& problem, std::size_t p, const ReportMeasure& measure,
+                          const std::vector<Comparison>& comparisons, const std::string& baseline,
+                          Methods& methods, StatsTable& stats) {
+  std::ostringstream md;
+  const std::string base = problem.baseline == ReportProblem::npos
+                               ? baseline
+                               : problem.variants[problem.baseline].configuration->variant;
+  const std::string what = measure.declared ? measure.name : std::string("hypervolume");
+  md << "\n### " << (measure.declared ? measure.name + " against" : std::string("Against"))
+     << " the baseline `" << base << "`\n\n"
+     << "Two-sided tests of the final " << what << "; p (Holm): adjusted over "
+     << (comparisons.size() == 1 ? std::string("the one comparison")
+                                 : "all " + std::to_string(comparisons.size()) + " comparisons")
+     << " of this report" << (measure.declared ? " by " + measure.name : std::string())
+     << ", per test. A12: the probability that a trial of the variant beats one of the baseline "
+     << (measure.declared ? "(" + to_string(measure.better) + " " + measure.name +
+                                " is better; 0.5: no difference)"
+                          : std::string("(0.5: no difference)"))
+     << ".\n\n"
+     << "| variant | n | W | p Mann–Whitney | p (Holm) | pairs | V | p Wilcoxon | p (Holm) | A12 "
+        "| effect |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const auto key = [&](const std::string& quantity) { return quantity_key(measure, quantity); };
+  for (const Comparison& c : comparisons) {
+    if (c.problem != p) continue;
+    const ReportVariant& variant = problem.variants[c.variant];
+    const std::string& label = variant.configuration->variant;
+    const std::size_t n = variant.finals(measure).size();
+    if (!c.skipped.empty()) {
+      md << "| " << cell(label) << " | " << n << " | " << c.skipped << " | | | | | | | | |\n";
+      continue;
+    }
+    md << "| " << cell(label) << " | " << n << " | " << shown(c.mann_whitney.statistic) << " | "
+       << shown(c.mann_whitney.p_value, 4) << methods.mark(c.mann_whitney.method) << " | "
+       << shown(c.mann_whitney_holm, 4) << " | ";
+    if (c.wilcoxon) {
+      md << c.wilcoxon->n << " | " << shown(c.wilcoxon->statistic) << " | "
+         << shown(c.wilcoxon->p_value, 4) << methods.mark(c.wilcoxon->method) << " | "
+         << shown(c.wilcoxon_holm, 4) << " | ";
+    } else {
+      md << "0 | – | – | – | ";
+    }
+    md << shown(c.a12, 3) << " | " << a12_magnitude(c.a12) << " |\n";
+    stats.add(problem.name, label, base, key("mann_whitney_w"), c.mann_whitney.statistic);
+    stats.add(problem.name, label, base, key("mann_whitney_p"), c.mann_whitney.p_value,
+              c.mann_whitney.method);
+    stats.add(problem.name, label, base, key("mann_whitney_p_holm"), c.mann_whitney_holm);
+    if (c.wilcoxon) {
+      stats.add(problem.name, label, base, key("wilcoxon_pairs"),
+                static_cast<double>(c.wilcoxon->n));
+      stats.add(problem.name, label, base, key("wilcoxon_v"), c.wilcoxon->statistic);
+      stats.add(problem.name, label, base, key("wilcoxon_p"), c.wilcoxon->p_value,
+                c.wilcoxon->method);
+      stats.add(problem.name, label, base, key("wilcoxon_p_holm"), c.wilcoxon_holm);
+    }
+    stats.add(problem.name, label, base, key("a12"), c.a12, a12_magnitude(c.a12));
+  }
+  md << "\n";
+  const FriedmanOutcome friedman = friedman_of(problem, measure);
+  if (friedman.test) {
+    const TestResult& f = *friedman.test;
+    md << "Friedman test" << (measure.declared ? " of " + measure.name : std::string())
+       << " over the " << f.n << " seeds every variant finished: χ² = " << shown(f.statistic, 4)
+       << ", " << problem.variants.size() - 1 << " degrees of freedom, p = " << shown(f.p_value, 4)
+       << methods.mark(f.method) << ".\n\n";
+    stats.add(problem.name, "", "", key("friedman_chi_square"), f.statistic);
+    stats.add(problem.name, "", "", key("friedman_df"),
+              static_cast<double>(problem.variants.size() - 1));
+    stats.add(problem.name, "", "", key("friedman_blocks"), static_cast<double>(f.n));
+    stats.add(problem.name, "", "", key("friedman_p"), f.p_value, f.method);
+  } else if (!friedman.skipped.empty()) {
+    md << "Friedman test" << (measure.declared ? " of " + measure.name : std::string())
+       << ": not computed, " << friedman.skipped << ".\n\n";
+  }
+  return md.str();
+}
+
 }  // namespace
 
 ReportOutcome write_report(const std::string& directory, const ReportOptions& options) {
@@ -539,8 +728,6 @@ ReportOutcome write_report(const std::string& directory, const ReportOptions& op
         invalid_text("", "baseline", baseline, "a variant of the study: " + join(labels)));
   }
   const std::vector<ReportProblem> problems = load_problems(dir, study, summary, baseline);
-  const std::vector<Comparison> comparisons = compare(problems);
-
   ReportOutcome outcome;
   outcome.trials = study.configurations.size() * study.seeds.size();
   outcome.finished = summary.size();
@@ -565,93 +752,20 @@ ReportOutcome write_report(const std::string& directory, const ReportOptions& op
   md << header_section(dir, study, problems, baseline, outcome.trials, outcome.finished);
   if (!figures.problems.empty()) md << "**Figures:** " << figures.problems << "\n\n";
   Methods methods;
+  // Comparisons by every measure a problem has, Holm-adjusted per measure and test.
+  std::map<std::string, std::vector<Comparison>> comparisons;
+  for (const ReportProblem& problem : problems) {
+    for (const ReportMeasure& measure : problem.measures()) {
+      if (!comparisons.count(measure.name))
+        comparisons[measure.name] = compare(problems, measure.name);
+    }
+  }
   for (std::size_t p = 0; p < problems.size(); ++p) {
     const ReportProblem& problem = problems[p];
-    md << "## " << problem.name << "\n\n### Final hypervolume\n\n"
-       << "| variant | n | mean ± s.e. | sd | median | IQR | best | worst |\n"
-       << "|---|---|---|---|---|---|---|---|\n";
-    for (std::size_t v = 0; v < problem.variants.size(); ++v) {
-      const std::string& label = problem.variants[v].configuration->variant;
-      const std::string name = cell(label) + (v == problem.baseline ? " (baseline)" : "");
-      if (problem.variants[v].trials.empty()) {
-        md << "| " << name << " | 0 | – | – | – | – | – | – |\n";
-        stats.add(problem.name, label, "", "n", 0);
-        continue;
-      }
-      const DescriptiveStatistics d = describe(problem.variants[v].hypervolumes());
-      md << "| " << name << " | " << d.n << " | " << shown(d.mean) << " ± "
-         << shown(d.standard_error, 4) << " | " << shown(d.standard_deviation, 4) << " | "
-         << shown(d.median) << " | " << shown(d.iqr, 4) << " | " << shown(d.maximum) << " | "
-         << shown(d.minimum) << " |\n";
-      const std::pair<const char*, double> rows[] = {{"n", static_cast<double>(d.n)},
-                                                     {"mean", d.mean},
-                                                     {"standard_error", d.standard_error},
-                                                     {"standard_deviation", d.standard_deviation},
-                                                     {"median", d.median},
-                                                     {"iqr", d.iqr},
-                                                     {"best", d.maximum},
-                                                     {"worst", d.minimum}};
-      for (const auto& [quantity, value] : rows)
-        stats.add(problem.name, label, "", quantity, value);
-    }
-    const std::string base = problem.baseline == ReportProblem::npos
-                                 ? baseline
-                                 : problem.variants[problem.baseline].configuration->variant;
-    md << "\n### Against the baseline `" << base << "`\n\n"
-       << "Two-sided tests of the final hypervolume; p (Holm): adjusted over "
-       << (comparisons.size() == 1 ? std::string("the one comparison")
-                                   : "all " + std::to_string(comparisons.size()) + " comparisons")
-       << " of this report, per test. A12: the probability that a trial of the variant beats "
-          "one of the baseline (0.5: no difference).\n\n"
-       << "| variant | n | W | p Mann–Whitney | p (Holm) | pairs | V | p Wilcoxon | p (Holm) | A12 "
-          "| effect |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-    for (const Comparison& c : comparisons) {
-      if (c.problem != p) continue;
-      const ReportVariant& variant = problem.variants[c.variant];
-      const std::string& label = variant.configuration->variant;
-      if (!c.skipped.empty()) {
-        md << "| " << cell(label) << " | " << variant.trials.size() << " | " << c.skipped
-           << " | | | | | | | | |\n";
-        continue;
-      }
-      md << "| " << cell(label) << " | " << variant.trials.size() << " | "
-         << shown(c.mann_whitney.statistic) << " | " << shown(c.mann_whitney.p_value, 4)
-         << methods.mark(c.mann_whitney.method) << " | " << shown(c.mann_whitney_holm, 4) << " | ";
-      if (c.wilcoxon) {
-        md << c.wilcoxon->n << " | " << shown(c.wilcoxon->statistic) << " | "
-           << shown(c.wilcoxon->p_value, 4) << methods.mark(c.wilcoxon->method) << " | "
-           << shown(c.wilcoxon_holm, 4) << " | ";
-      } else {
-        md << "0 | – | – | – | ";
-      }
-      md << shown(c.a12, 3) << " | " << a12_magnitude(c.a12) << " |\n";
-      stats.add(problem.name, label, base, "mann_whitney_w", c.mann_whitney.statistic);
-      stats.add(problem.name, label, base, "mann_whitney_p", c.mann_whitney.p_value,
-                c.mann_whitney.method);
-      stats.add(problem.name, label, base, "mann_whitney_p_holm", c.mann_whitney_holm);
-      if (c.wilcoxon) {
-        stats.add(problem.name, label, base, "wilcoxon_pairs", static_cast<double>(c.wilcoxon->n));
-        stats.add(problem.name, label, base, "wilcoxon_v", c.wilcoxon->statistic);
-        stats.add(problem.name, label, base, "wilcoxon_p", c.wilcoxon->p_value, c.wilcoxon->method);
-        stats.add(problem.name, label, base, "wilcoxon_p_holm", c.wilcoxon_holm);
-      }
-      stats.add(problem.name, label, base, "a12", c.a12, a12_magnitude(c.a12));
-    }
-    md << "\n";
-    const FriedmanOutcome friedman = friedman_of(problem);
-    if (friedman.test) {
-      const TestResult& f = *friedman.test;
-      md << "Friedman test over the " << f.n
-         << " seeds every variant finished: χ² = " << shown(f.statistic, 4) << ", "
-         << problem.variants.size() - 1 << " degrees of freedom, p = " << shown(f.p_value, 4)
-         << methods.mark(f.method) << ".\n\n";
-      stats.add(problem.name, "", "", "friedman_chi_square", f.statistic);
-      stats.add(problem.name, "", "", "friedman_df",
-                static_cast<double>(problem.variants.size() - 1));
-      stats.add(problem.name, "", "", "friedman_blocks", static_cast<double>(f.n));
-      stats.add(problem.name, "", "", "friedman_p", f.p_value, f.method);
-    } else if (!friedman.skipped.empty()) {
-      md << "Friedman test: not computed, " << friedman.skipped << ".\n\n";
+    md << "## " << problem.name << "\n\n";
+    for (const ReportMeasure& measure : problem.measures()) {
+      md << measure_table(problem, measure, stats)
+         << measure_tests(problem, p, measure, comparisons[measure.name], baseline, methods, stats);
     }
     for (const TrialOutcome& outcome : problem.outcomes)
       md << outcome_section(problem, outcome, stats);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -161,7 +162,7 @@ struct ProblemFigures {
 
 void add_bands(ProblemFigures& out, const ReportProblem& problem, const std::string& file,
                const std::string& title, const std::string& ylabel, const std::string& caption,
-               double (*quantity)(const GenerationStats&)) {
+               const std::function<double(const GenerationStats&)>& quantity) {
   std::vector<std::string> series;
   for (std::size_t v = 0; v < problem.variants.size(); ++v) {
     const Band band = band_over_generations(problem.variants[v], quantity);
@@ -247,6 +248,17 @@ ProblemFigures problem_figures(const ReportProblem& problem) {
             "Mean kNN entropy (the paper's proxy, k = 5) of the population's behaviours over "
             "generations, mean over the trials ± one standard error: is diversity kept?",
             [](const GenerationStats& g) { return g.entropy; });
+
+  for (const ReportMeasure& measure : problem.measures()) {
+    if (!measure.declared) continue;
+    add_bands(out, problem, slug + "-" + measure.name + ".png",
+              problem.name + ": " + measure.name + " over generations",
+              measure.name + " (" + to_string(measure.better) + " is better)",
+              measure.description +
+                  ", over generations, mean over the trials with a shaded band "
+                  "of ± one standard error.",
+              [&measure](const GenerationStats& g) { return measure.at(g); });
+  }
 
   if (problem.senses.size() != 2 || problem.reference_point.size() != 2) return out;
   Vector upper(2);

@@ -24,10 +24,22 @@ struct ReportTrial {
   ObjectiveMatrix front;  // minimised sense (flip_to_minimisation of front.csv)
 };
 
+// A quantity variants are compared by: the final hypervolume, or a metric the trials declared
+// (metrics.csv), whose final values are in the summary and whose curve is in the log.
+struct ReportMeasure {
+  std::string name;  // "hypervolume" or the metric's name
+  std::string description;
+  Better better = Better::higher;
+  bool declared = false;  // a declared metric: its stats.csv quantities are prefixed "<name>_"
+  double final_value(const ReportTrial& trial) const;
+  double at(const GenerationStats& generation) const;  // NaN where not measured
+};
+
 struct ReportVariant {
   const StudyConfiguration* configuration = nullptr;
   std::vector<ReportTrial> trials;  // in seed order
   std::vector<double> hypervolumes() const;
+  std::vector<double> finals(const ReportMeasure& measure) const;  // trials' final values
   const ReportTrial* median_trial() const;  // the lower median by hypervolume; null if none
 };
 
@@ -39,8 +51,10 @@ struct ReportProblem {
   std::vector<double> reference_point;  // the problem's own sense; empty if unknown
   std::string scenario;                 // rover problems: the scenario file
   std::vector<TrialOutcome> outcomes;   // its domain's yes/no criteria (TrialOutcome)
-  std::vector<ReportVariant> variants;  // in configuration order
-  std::size_t baseline = 0;             // index into variants
+  std::vector<MetricSpec> metrics;      // declared by its trials, in order of first appearance
+  std::vector<ReportMeasure> measures() const;  // hypervolume, then each metric
+  std::vector<ReportVariant> variants;          // in configuration order
+  std::size_t baseline = 0;                     // index into variants
   std::size_t best = npos;  // the non-baseline variant of highest mean hypervolume, or npos
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 };

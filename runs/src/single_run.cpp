@@ -99,11 +99,33 @@ constexpr const char* generations_header_without_entropy =
     "generation,evaluations,hypervolume,front_size,seconds,refinement_evaluations,"
     "refinement_nonfinite";
 
-std::string generation_row(const GenerationStats& g) {
-  return std::to_string(g.generation) + ',' + std::to_string(g.evaluations) + ',' +
-         number(g.hypervolume) + ',' + std::to_string(g.front_size) + ',' + number(g.seconds) +
-         ',' + std::to_string(g.refinement_evaluations) + ',' +
-         std::to_string(g.refinement_nonfinite) + ',' + number(g.entropy) + '\n';
+// The header line: the standard columns, then the declared metrics'.
+std::string generations_header_line(const std::vector<MetricSpec>& metrics) {
+  std::string line = generations_header;
+  for (const MetricSpec& metric : metrics)
+    line += ',' + metric.name;
+  return line + '\n';
+}
+
+std::string generation_row(const GenerationStats& g, const std::vector<MetricSpec>& metrics) {
+  std::string row = std::to_string(g.generation) + ',' + std::to_string(g.evaluations) + ',' +
+                    number(g.hypervolume) + ',' + std::to_string(g.front_size) + ',' +
+                    number(g.seconds) + ',' + std::to_string(g.refinement_evaluations) + ',' +
+                    std::to_string(g.refinement_nonfinite) + ',' + number(g.entropy);
+  for (const MetricSpec& metric : metrics) {
+    const auto found = g.metrics.find(metric.name);
+    row += ',' + number(found == g.metrics.end() ? std::numeric_limits<double>::quiet_NaN()
+                                                 : found->second);
+  }
+  return row + '\n';
+}
+
+std::string metrics_csv(const std::vector<MetricSpec>& metrics) {
+  std::string out = "name,better,description\n";
+  for (const MetricSpec& metric : metrics)
+    out +=
+        metric.name + ',' + to_string(metric.better) + ',' + csv_field(metric.description) + '\n';
+  return out;
 }
 
 // Rows of a log thinned to every `every`-th generation, always ending with the last one. The
@@ -111,10 +133,12 @@ std::string generation_row(const GenerationStats& g) {
 // the end (and gets the final population's entropy then).
 class ThinnedLog {
  public:
-  ThinnedLog(OutputFile& file, std::size_t every)
-      : file_(file), every_(std::max<std::size_t>(every, 1)) {}
+  ThinnedLog(OutputFile& file, std::size_t every, const std::vector<MetricSpec>& metrics)
+      : file_(file), every_(std::max<std::size_t>(every, 1)), metrics_(metrics) {}
   void add(const GenerationStats& stats) {
-    if (pending_ && pending_->generation % every_ == 0) file_.write(generation_row(*pending_));
+    if (pending_ && pending_->generation % every_ == 0) {
+      file_.write(generation_row(*pending_, metrics_));
+    }
     pending_ = stats;
   }
   // `refined`: `last` is the after-run refinement's row, so the pending row is the algorithm's
@@ -122,15 +146,16 @@ class ThinnedLog {
   void finish(const GenerationStats& last, bool refined) {
     if (pending_ && pending_->generation != last.generation &&
         (refined || pending_->generation % every_ == 0)) {
-      file_.write(generation_row(*pending_));
+      file_.write(generation_row(*pending_, metrics_));
     }
-    file_.write(generation_row(last));
+    file_.write(generation_row(last, metrics_));
     pending_.reset();
   }
 
  private:
   OutputFile& file_;
   std::size_t every_;
+  const std::vector<MetricSpec>& metrics_;
   std::optional<GenerationStats> pending_;
 };
 
@@ -183,6 +208,7 @@ void write_result_files(const fs::path& dir, const SingleRunOutcome& outcome) {
   if (!outcome.resolved.scenario.empty()) {
     write_whole_file(dir / scenario_copy, outcome.scenario_text);
   }
+  if (!outcome.metrics.empty()) write_whole_file(dir / "metrics.csv", metrics_csv(outcome.metrics));
   write_whole_file(dir / "run.yaml", run_yaml(outcome));
 }
 
@@ -221,6 +247,28 @@ ResolvedRun with_seed(ResolvedRun run, std::uint64_t seed) {
   run.config.seed = seed;
   run.identity = run_identity(run.config, run.scenario_digest);
   return run;
+}
+
+// The algorithm's, the problem's and the shaping rule's metrics, in that order; a name declared
+// twice is refused naming both declarers.
+static std::vector<MetricSpec> declared_metrics(const ResolvedRun& run,
+                                                const ProblemDomain& domain) {
+  std::vector<MetricSpec> metrics;
+  std::vector<std::string> owners;
+  const auto add = [&](std::vector<MetricSpec> specs, const std::string& owner) {
+    for (MetricSpec& spec : specs) {
+      metrics.push_back(std::move(spec));
+      owners.push_back(owner);
+    }
+  };
+  add(run.algorithm->metrics(), "algorithm '" + run.algorithm->description() + "'");
+  std::vector<MetricSpec> problem_metrics;
+  for (const ObjectiveMetric& metric : run.limits.metrics)
+    problem_metrics.push_back(metric.spec);
+  add(std::move(problem_metrics), "problem '" + domain.name + "'");
+  add(run.shaper->metrics(), "shaping rule '" + run.shaper->spec() + "'");
+  check_metric_declarations(metrics, owners);
+  return metrics;
 }
 
 // The kNN entropy of a one-sample behaviour is 0 (a single point has no neighbour), so the
@@ -307,6 +355,8 @@ ResolvedRun resolve_run(const RunConfig& config, const Registries& registries) {
     }
   }
   run.limits.reference_point = internal_reference(run.config.reference_point, run.senses);
+  if (domain.metrics) run.limits.metrics = domain.metrics(problem);
+  run.metrics = declared_metrics(run, domain);
   run.limits.validate();
   if (run.limits.evaluations != 0 && run.limits.evaluations < config.population) {
     throw InvalidArgument(invalid_field(
@@ -328,6 +378,7 @@ SingleRunOutcome outcome_header(const ResolvedRun& run) {
   outcome.scenario_digest = run.scenario_digest;
   outcome.objective_names = run.objective_names;
   outcome.senses = run.senses;
+  outcome.metrics = run.metrics;
   return outcome;
 }
 
@@ -353,6 +404,12 @@ void finish_outcome(const ResolvedRun& run, SingleRunOutcome& outcome, const Obs
   if (run.after_run_refinement || std::isnan(last.entropy)) {
     last.entropy = mean_knn_entropy(outcome.result.behaviours);
   }
+  // The same for the metrics of the raw objectives: the summary's final values.
+  for (const ObjectiveMetric& metric : run.limits.metrics) {
+    const auto found = last.metrics.find(metric.spec.name);
+    if (run.after_run_refinement || found == last.metrics.end() || std::isnan(found->second))
+      last.metrics[metric.spec.name] = metric.compute(outcome.result.objectives);
+  }
   if (run.domain && run.domain->extra_outputs) {
     const std::vector<std::size_t> front =
         distinct_non_dominated(outcome.result.objectives).members;
@@ -370,6 +427,7 @@ SingleRunOutcome execute_run(const ResolvedRun& run, const Observer& progress,
   // from the prototype's state.
   RunLimits limits = run.limits;
   limits.behaviour_entropy = entropy_every;
+  limits.metrics_every = entropy_every;
   outcome.result = run.algorithm->run(*run.problem, *run.shaper, limits, run.config.seed,
                                       [&](const GenerationStats& stats) {
                                         outcome.generations.push_back(stats);
@@ -395,9 +453,9 @@ SingleRunOutcome execute_run(const RunConfig& config, Registries& registries,
 
 void write_run_outputs(const std::string& directory, const SingleRunOutcome& outcome) {
   StagedDirectory staged(directory);
-  std::string log = std::string(generations_header) + '\n';
+  std::string log = generations_header_line(outcome.metrics);
   for (const GenerationStats& g : outcome.generations)
-    log += generation_row(g);
+    log += generation_row(g, outcome.metrics);
   write_whole_file(staged.path() / "generations.csv", log);
   write_result_files(staged.path(), outcome);
   staged.commit();
@@ -419,7 +477,7 @@ RunCancelled::RunCancelled(std::size_t generation, std::string checkpoint)
 
 namespace {
 
-constexpr const char* checkpoint_magic = "moshape run checkpoint 1";
+constexpr const char* checkpoint_magic = "moshape run checkpoint 2";
 
 void save_stats(BinaryWriter& out, const GenerationStats& g) {
   out.u64(g.generation);
@@ -430,6 +488,11 @@ void save_stats(BinaryWriter& out, const GenerationStats& g) {
   out.u64(g.refinement_evaluations);
   out.u64(g.refinement_nonfinite);
   out.f64(g.entropy);
+  out.u64(g.metrics.size());
+  for (const auto& [name, value] : g.metrics) {
+    out.text(name);
+    out.f64(value);
+  }
 }
 
 GenerationStats restore_stats(BinaryReader& in) {
@@ -442,6 +505,11 @@ GenerationStats restore_stats(BinaryReader& in) {
   g.refinement_evaluations = in.u64();
   g.refinement_nonfinite = in.u64();
   g.entropy = in.f64();
+  const std::uint64_t metrics = in.u64();
+  for (std::uint64_t i = 0; i < metrics; ++i) {
+    std::string name = in.text();  // a damaged count ends at the file's end, refused
+    g.metrics[std::move(name)] = in.f64();
+  }
   return g;
 }
 
@@ -578,8 +646,8 @@ SingleRunOutcome run_into_directory(const ResolvedRun& run, const std::string& d
       run.algorithm->steps() && (!checkpoints.path.empty() || checkpoints.cancel != nullptr);
   StagedDirectory staged(directory);
   OutputFile log(staged.path() / "generations.csv");
-  log.write(std::string(generations_header) + '\n');
-  ThinnedLog thinned(log, log_every);
+  log.write(generations_header_line(run.metrics));
+  ThinnedLog thinned(log, log_every, run.metrics);
   SingleRunOutcome outcome;
   if (!stepping) {
     outcome = execute_run(
@@ -593,6 +661,7 @@ SingleRunOutcome run_into_directory(const ResolvedRun& run, const std::string& d
     outcome = outcome_header(run);
     RunLimits limits = run.limits;
     limits.behaviour_entropy = log_every;
+    limits.metrics_every = log_every;
     step_with_checkpoints(run, limits, checkpoints, outcome, [&](const GenerationStats& stats) {
       outcome.generations.push_back(stats);
       thinned.add(stats);
@@ -613,25 +682,48 @@ SingleRunOutcome run_into_directory(const ResolvedRun& run, const std::string& d
   return outcome;
 }
 
+namespace {
+
+// Comma-separated fields, empty ones kept ("a,,b," has four).
+std::vector<std::string> split_fields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    fields.push_back(line.substr(start, comma - start));
+    if (comma == std::string::npos) return fields;
+    start = comma + 1;
+  }
+}
+
+}  // namespace
+
 std::vector<GenerationStats> read_generations(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InvalidArgument(path + ": cannot open file for reading");
   std::string line;
   std::size_t number = 1;
   const bool has_header = static_cast<bool>(std::getline(in, line));
-  const bool with_entropy = has_header && line == generations_header;
+  const std::string standard = generations_header;
+  const bool with_entropy = has_header && (line == standard || line.rfind(standard + ',', 0) == 0);
   if (!with_entropy && !(has_header && line == generations_header_without_entropy)) {
-    throw ParseError(path, 1, "expected the header '" + std::string(generations_header) + "'");
+    throw ParseError(path, 1,
+                     "expected the header '" + standard + "', optionally followed by metric names");
   }
-  const std::size_t columns = with_entropy ? 8 : 7;
+  // Columns after the standard ones are declared metrics, by name.
+  std::vector<std::string> metrics;
+  if (with_entropy && line.size() > standard.size()) {
+    metrics = split_fields(line.substr(standard.size() + 1));
+    for (const std::string& name : metrics) {
+      const std::string error = MetricSpec{name, "a metric", Better::lower}.validation_error();
+      if (!error.empty()) throw ParseError(path, 1, error);
+    }
+  }
+  const std::size_t columns = (with_entropy ? 8 : 7) + metrics.size();
   std::vector<GenerationStats> rows;
   while (std::getline(in, line)) {
     ++number;
-    std::vector<std::string> fields;
-    std::stringstream split(line);
-    std::string field;
-    while (std::getline(split, field, ','))
-      fields.push_back(field);
+    const std::vector<std::string> fields = split_fields(line);
     GenerationStats g;
     bool ok = fields.size() == columns && parse_number(fields[0], g.generation) &&
               parse_number(fields[1], g.evaluations) && parse_number(fields[2], g.hypervolume) &&
@@ -639,6 +731,11 @@ std::vector<GenerationStats> read_generations(const std::string& path) {
               parse_number(fields[5], g.refinement_evaluations) &&
               parse_number(fields[6], g.refinement_nonfinite);
     if (ok && with_entropy) ok = parse_number(fields[7], g.entropy);
+    for (std::size_t m = 0; ok && m < metrics.size(); ++m) {
+      double value = 0.0;
+      ok = parse_number(fields[8 + m], value);
+      if (ok && !std::isnan(value)) g.metrics[metrics[m]] = value;
+    }
     if (!ok) {
       throw ParseError(
           path, number,
@@ -647,6 +744,51 @@ std::vector<GenerationStats> read_generations(const std::string& path) {
     rows.push_back(g);
   }
   return rows;
+}
+
+std::vector<MetricSpec> read_run_metrics(const std::string& run_directory) {
+  const fs::path path = fs::path(run_directory) / "metrics.csv";
+  std::vector<MetricSpec> metrics;
+  if (!fs::exists(path)) return metrics;
+  std::ifstream in(path);
+  if (!in) throw InvalidArgument(path.string() + ": cannot open file for reading");
+  std::string line;
+  std::size_t number = 1;
+  if (!std::getline(in, line) || line != "name,better,description") {
+    throw ParseError(path.string(), 1, "expected the header 'name,better,description'");
+  }
+  while (std::getline(in, line)) {
+    ++number;
+    const std::size_t first = line.find(',');
+    const std::size_t second = first == std::string::npos ? first : line.find(',', first + 1);
+    if (second == std::string::npos) {
+      throw ParseError(path.string(), number,
+                       "expected name,better,description, got '" + line + "'");
+    }
+    MetricSpec metric;
+    metric.name = line.substr(0, first);
+    const std::string better = line.substr(first + 1, second - first - 1);
+    if (better != "higher" && better != "lower") {
+      throw ParseError(path.string(), number,
+                       "better = '" + better + "' is invalid; expected higher or lower");
+    }
+    metric.better = better == "higher" ? Better::higher : Better::lower;
+    std::string description = line.substr(second + 1);
+    // csv_field quotes a description holding a comma or a quote (RFC 4180).
+    if (description.size() >= 2 && description.front() == '"' && description.back() == '"') {
+      std::string unquoted;
+      for (std::size_t i = 1; i + 1 < description.size(); ++i) {
+        unquoted += description[i];
+        if (description[i] == '"' && description[i + 1] == '"') ++i;
+      }
+      description = unquoted;
+    }
+    metric.description = description;
+    const std::string error = metric.validation_error();
+    if (!error.empty()) throw ParseError(path.string(), number, error);
+    metrics.push_back(std::move(metric));
+  }
+  return metrics;
 }
 
 }  // namespace moshape

@@ -98,7 +98,9 @@ class EntropyCache {
 class EntropyBonus final : public Shaper, public StatelessShaper {
  public:
   EntropyBonus(std::string spec, double beta, BetaSchedule schedule, EntropySettings settings)
-      : spec_(std::move(spec)), beta_(beta), schedule_(schedule), settings_(settings) {}
+      : spec_(std::move(spec)), beta_(beta), schedule_(schedule), settings_(settings) {
+    published_.settings = settings_;
+  }
 
   std::string spec() const override { return spec_; }
 
@@ -106,15 +108,25 @@ class EntropyBonus final : public Shaper, public StatelessShaper {
     const double beta =
         schedule_ == BetaSchedule::linear ? beta_ * (1.0 - population.progress) : beta_;
     // beta = 0 must equal "none" exactly, even where an entropy would be infinite.
+    published_.values.resize(0);
     if (beta == 0.0) return population.raw;
-    const Vector entropies = cache_.entropies(population.behaviours, settings_, workspace_);
+    published_.values = cache_.entropies(population.behaviours, settings_, workspace_);
     ObjectiveMatrix shaped = population.raw;
-    shaped.colwise() -= beta * entropies;
+    shaped.colwise() -= beta * published_.values;
     return shaped;
   }
 
   // The cache is copied with the rest of the state; it never changes an output.
   std::unique_ptr<Shaper> clone() const override { return std::make_unique<EntropyBonus>(*this); }
+
+  // An individual's bonus is its own behaviour's entropy; a schedule also reads the progress.
+  ShaperScope scope() const override {
+    return {.population = false, .progress = schedule_ == BetaSchedule::linear};
+  }
+  // Null when the last call estimated nothing (beta was 0).
+  const PublishedEntropies* published_entropies() const override {
+    return published_.values.size() == 0 ? nullptr : &published_;
+  }
 
  private:
   std::string spec_;
@@ -123,6 +135,7 @@ class EntropyBonus final : public Shaper, public StatelessShaper {
   EntropySettings settings_;
   EntropyWorkspace workspace_;
   EntropyCache cache_;
+  PublishedEntropies published_;  // of the last shape() call
 };
 
 }  // namespace

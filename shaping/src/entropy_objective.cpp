@@ -10,15 +10,17 @@ namespace {
 class EntropyObjective final : public Shaper, public StatelessShaper {
  public:
   EntropyObjective(std::string spec, EntropySettings settings)
-      : spec_(std::move(spec)), settings_(settings) {}
+      : spec_(std::move(spec)), settings_(settings) {
+    published_.settings = settings_;
+  }
 
   std::string spec() const override { return spec_; }
 
   ObjectiveMatrix shape(const PopulationView& population) override {
-    const Vector entropies = behaviour_entropies(population.behaviours, settings_, workspace_);
+    published_.values = behaviour_entropies(population.behaviours, settings_, workspace_);
     ObjectiveMatrix shaped(population.raw.rows(), population.raw.cols() + 1);
     shaped.leftCols(population.raw.cols()) = population.raw;
-    shaped.rightCols(1) = -entropies;  // maximised entropy, minimised internally
+    shaped.rightCols(1) = -published_.values;  // maximised entropy, minimised internally
     return shaped;
   }
 
@@ -26,10 +28,15 @@ class EntropyObjective final : public Shaper, public StatelessShaper {
     return std::make_unique<EntropyObjective>(spec_, settings_);
   }
 
+  // Each individual's extra objective is its own behaviour's entropy.
+  ShaperScope scope() const override { return {.population = false, .progress = false}; }
+  const PublishedEntropies* published_entropies() const override { return &published_; }
+
  private:
   std::string spec_;
   EntropySettings settings_;
   EntropyWorkspace workspace_;
+  PublishedEntropies published_;  // of the last shape() call
 };
 
 }  // namespace

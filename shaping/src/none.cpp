@@ -10,6 +10,7 @@ class NoShaping final : public Shaper, public StatelessShaper {
   std::string spec() const override { return "none"; }
   ObjectiveMatrix shape(const PopulationView& population) override { return population.raw; }
   std::unique_ptr<Shaper> clone() const override { return std::make_unique<NoShaping>(); }
+  ShaperScope scope() const override { return {.population = false, .progress = false}; }
 };
 
 }  // namespace

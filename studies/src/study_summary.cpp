@@ -116,6 +116,16 @@ std::vector<std::string> summary_columns(const Study& study) {
   return columns;
 }
 
+std::vector<std::string> summary_metric_names(const std::vector<TrialSummary>& summary) {
+  std::vector<std::string> names;
+  for (const TrialSummary& row : summary) {
+    for (const std::string& name : row.metric_names) {
+      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    }
+  }
+  return names;
+}
+
 TrialSummary summarise_trial(const std::string& trial_directory, const std::string& config,
                              std::uint64_t seed, bool refined_after) {
   const fs::path dir(trial_directory);
@@ -135,6 +145,14 @@ TrialSummary summarise_trial(const std::string& trial_directory, const std::stri
   summary.seconds = last.seconds;
   summary.front_size = distinct_front_points(dir / "front.csv");
   summary.entropy = last.entropy;
+  summary.metrics = last.metrics;
+  for (const MetricSpec& metric : read_run_metrics(trial_directory))
+    summary.metric_names.push_back(metric.name);
+  for (const auto& [name, value] : last.metrics) {
+    if (std::find(summary.metric_names.begin(), summary.metric_names.end(), name) ==
+        summary.metric_names.end())
+      summary.metric_names.push_back(name);
+  }
   return summary;
 }
 
@@ -155,8 +173,11 @@ std::vector<TrialSummary> read_trial_summaries(const std::string& directory, con
 std::vector<TrialSummary> rebuild_summary(const std::string& directory, const Study& study) {
   const std::vector<TrialSummary> rows = read_trial_summaries(directory, study);
   const std::vector<VaryingColumn> varying = varying_columns(study);
+  const std::vector<std::string> metrics = summary_metric_names(rows);
+  std::vector<std::string> columns = summary_columns(study);
+  columns.insert(columns.end(), metrics.begin(), metrics.end());
   std::ostringstream out;
-  out << join(summary_columns(study), ",") << '\n';
+  out << join(columns, ",") << '\n';
   for (const TrialSummary& row : rows) {
     const StudyConfiguration& c = study.configuration(row.config);
     out << c.id << ',' << csv_field(c.problem) << ',' << csv_field(c.algorithm) << ','
@@ -167,7 +188,12 @@ std::vector<TrialSummary> rebuild_summary(const std::string& directory, const St
     }
     out << ',' << row.seed << ',' << number(row.hypervolume) << ',' << row.evaluations << ','
         << row.generations << ',' << number(row.seconds) << ',' << row.front_size << ','
-        << number(row.entropy) << '\n';
+        << number(row.entropy);
+    for (const std::string& name : metrics) {
+      const auto found = row.metrics.find(name);
+      out << ',' << (found == row.metrics.end() ? std::string() : number(found->second));
+    }
+    out << '\n';
   }
   replace_whole_file(fs::path(directory) / "summary.csv", out.str());
   return rows;

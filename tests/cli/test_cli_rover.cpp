@@ -128,7 +128,8 @@ TEST_F(CliRover, AfterRunRefinementAddsOneRowAndCountsItsEvaluations) {
            "bobyqa:members=3,budget=20", "--out", (dir_ / "a").string()});
   ASSERT_EQ(result.status, 0) << result.err;
   const std::string log = slurp(dir_ / "a/generations.csv");
-  EXPECT_THAT(log, HasSubstr("refinement_evaluations,refinement_nonfinite,entropy\n"));
+  EXPECT_THAT(log, HasSubstr("refinement_evaluations,refinement_nonfinite,entropy,igd,igd_plus,"
+                             "epsilon\n"));
   EXPECT_EQ(line_count(log), 1u + 11u + 1u);  // header, generations 0..10, the refined row
   EXPECT_THAT(slurp(dir_ / "a/run.yaml"), HasSubstr("refine: bobyqa:every=0,members=3,budget=20"));
 }

@@ -36,7 +36,11 @@ TEST_F(CliRun, WritesTheFourFilesWithHeaders) {
   EXPECT_THAT(slurp(dir_ / "a/front.csv"), ::testing::StartsWith("member,f1,f2,count\n"));
   EXPECT_THAT(slurp(dir_ / "a/generations.csv"),
               HasSubstr("generation,evaluations,hypervolume,front_size,seconds,"
-                        "refinement_evaluations,refinement_nonfinite,entropy\n0,20,"));
+                        "refinement_evaluations,refinement_nonfinite,entropy,igd,igd_plus,"
+                        "epsilon\n0,20,"));
+  // The problem's metrics are declared beside the log, with which way is better.
+  EXPECT_THAT(slurp(dir_ / "a/metrics.csv"),
+              ::testing::StartsWith("name,better,description\nigd,lower,IGD: mean distance "));
   EXPECT_THAT(slurp(dir_ / "a/genomes.csv"), HasSubstr("member,x0,x1,"));
   const std::string yaml = slurp(dir_ / "a/run.yaml");
   EXPECT_THAT(yaml, HasSubstr("problem: zdt1"));

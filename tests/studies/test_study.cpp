@@ -154,7 +154,7 @@ TEST_F(StudyRunner, RunsResumesAndWritesATidySummary) {
   std::getline(summary, header);
   EXPECT_EQ(header,
             "config,problem,algorithm,variant,shaping,refine,k,seed,hypervolume,evaluations,"
-            "generations,seconds,front_size,entropy");
+            "generations,seconds,front_size,entropy,igd,igd_plus,epsilon");
   const auto before = contents(root_ / "dir");
   const StudyOutcome again = run(path, "dir");
   EXPECT_EQ(again.finished, 9u);

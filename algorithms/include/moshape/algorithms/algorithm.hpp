@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include <moshape/core/metrics.hpp>
 #include <moshape/core/problem.hpp>
 #include <moshape/core/types.hpp>
 #include <moshape/shaping/shaper.hpp>
@@ -35,6 +36,12 @@ struct RunLimits {
   /// proxy with k = 5) at every generation g with g % behaviour_entropy == 0; 0 = never. It costs
   /// one estimate per individual, so long runs ask for it only at the generations they log.
   std::size_t behaviour_entropy = 0;
+  /// Metrics of the raw objectives (a problem's IGD+ against its true front), computed for the
+  /// observer's GenerationStats::metrics on the population (or archive) they measure.
+  std::vector<ObjectiveMetric> metrics = {};
+  /// These metrics at every generation g with g % metrics_every == 0; 0 = never. (The shaping
+  /// rule's own metrics are read every generation: they cost nothing.)
+  std::size_t metrics_every = 1;
 
   std::string validation_error() const;  ///< empty when valid
   void validate() const;                 ///< throws InvalidArgument(validation_error())
@@ -61,6 +68,9 @@ struct GenerationStats {
   /// Mean kNN entropy (the paper's proxy, k = 5) of the population's behaviours, whatever rule
   /// shapes the run, at the generations RunLimits::behaviour_entropy asks for; NaN otherwise.
   double entropy = std::numeric_limits<double>::quiet_NaN();
+  /// Declared metrics by name (RunLimits::metrics, the shaping rule's, the algorithm's) at the
+  /// generations RunLimits::metrics_every asks for.
+  MetricValues metrics{};
 };
 
 /// Called once per generation, generation 0 included, from the thread that called run().
@@ -141,6 +151,10 @@ class Algorithm {
   /// after every step.
   virtual RunResult run(const Problem& problem, const Shaper& prototype, const RunLimits& limits,
                         std::uint64_t seed, const Observer& observer = {}) const;
+
+  /// Metrics this algorithm declares (e.g. an archive's coverage); its GenerationStats::metrics
+  /// hold their values. None by default.
+  virtual std::vector<MetricSpec> metrics() const { return {}; }
 
   /// Whether start() and restore() work (false for an algorithm that implements only run()).
   virtual bool steps() const { return false; }

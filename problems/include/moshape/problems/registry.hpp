@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include <moshape/core/metrics.hpp>
 #include <moshape/core/parameters.hpp>
 #include <moshape/core/problem.hpp>
 #include <moshape/core/types.hpp>
@@ -94,6 +95,9 @@ struct ProblemDomain {
   std::function<std::vector<BehaviourDescriptor>(const Problem&)> descriptors;
   /// The criteria its trials are judged by in a report (may be none for a given problem).
   std::function<std::vector<TrialOutcome>(const Problem&)> outcomes;
+  /// Metrics of the raw objectives it declares (the synthetic problems: IGD, IGD+ and additive
+  /// epsilon against a sample of the true front), logged every generation like hypervolume.
+  std::function<std::vector<ObjectiveMetric>(const Problem&)> metrics;
 };
 
 /// Problem domains by name: builds problems from spec strings, checking every parameter.

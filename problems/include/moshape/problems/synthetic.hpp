@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <moshape/core/metrics.hpp>
 #include <moshape/core/problem.hpp>
 #include <moshape/core/types.hpp>
 
@@ -31,6 +32,20 @@ bool is_synthetic(const Problem& problem);
 /// About `points` points of the true front of a synthetic problem (ZdtProblem::pareto_front,
 /// DtlzProblem::pareto_front). Throws InvalidArgument when `problem` is not synthetic.
 ObjectiveMatrix synthetic_pareto_front(const Problem& problem, std::size_t points);
+/// How many points the true-front sample behind a synthetic problem's IGD, IGD+ and additive
+/// epsilon metrics asks for (synthetic_pareto_front: ZDT exactly this many; DTLZ's lattice the
+/// largest with at most this many, e.g. 990 for three objectives).
+inline constexpr std::size_t true_front_sample_points = 1000;
+
+/// The sample of the true front those metrics measure against:
+/// synthetic_pareto_front(problem, true_front_sample_points). problems/fronts/ holds it for
+/// each problem's standard sizes (see problems/fronts/README.md).
+ObjectiveMatrix true_front_sample(const Problem& problem);
+
+/// IGD, IGD+ and additive epsilon of a population's non-dominated members against
+/// true_front_sample (all lower is better): the metrics the synthetic problems declare.
+std::vector<ObjectiveMetric> true_front_metrics(const Problem& problem);
+
 /// The default hypervolume reference point of a synthetic problem (reference_point() of
 /// ZdtProblem / DtlzProblem). Throws InvalidArgument when `problem` is not synthetic.
 Vector synthetic_reference_point(const Problem& problem);

@@ -17,8 +17,12 @@
 ///                    front_size,seconds,refinement_evaluations,refinement_nonfinite,entropy
 ///                    (entropy: the population's mean kNN entropy, the paper's proxy with
 ///                    k = 5, whatever the shaping rule; after-run refinement adds one last row,
-///                    generation = last + 1, with the refined front's statistics);
-///                    read_generations() reads it back
+///                    generation = last + 1, with the refined front's statistics), then one
+///                    column per declared metric (ResolvedRun::metrics: the algorithm's, the
+///                    problem's, the shaping rule's), nan where not measured;
+///                    read_generations() reads it back, and logs of any earlier layout
+///   metrics.csv      when the run declares metrics: name,better,description of each, so a
+///                    report knows which way each column is better
 ///   trajectories.csv rover runs: every front member's path, member,step,rover,x,y
 ///   scenario.yaml    rover runs: a copy of the scenario file, which run.yaml refers to, so the
 ///                    directory repeats from anywhere
@@ -63,6 +67,9 @@ struct ResolvedRun {
   std::shared_ptr<const Algorithm> algorithm;   ///< built from the config, shared (run is const)
   std::optional<RefinementSettings> after_run_refinement;  ///< every = 0: the final front
   RunLimits limits;  ///< the algorithm's share of the budget; reference point minimised
+  /// Declared metrics, the columns after generations.csv's own: the algorithm's, then the
+  /// problem's (in `limits.metrics`), then the shaping rule's; names are unique.
+  std::vector<MetricSpec> metrics;
   /// Things about the run that are legal but probably not meant, one sentence each, for the
   /// caller to show before the run starts (e.g. an entropy rule on one-sample behaviours).
   std::vector<std::string> warnings;
@@ -97,6 +104,7 @@ struct SingleRunOutcome {
   std::vector<Sense> senses;                 ///< the problem's objective senses
   RunResult result;                          ///< the final population and front
   std::vector<GenerationStats> generations;  ///< every generation's statistics, in order
+  std::vector<MetricSpec> metrics;           ///< ResolvedRun::metrics
   std::vector<RunFile> extra_files;  ///< written beside the standard ones (trajectories.csv)
 };
 
@@ -169,8 +177,13 @@ SingleRunOutcome run_into_directory(const ResolvedRun& run, const std::string& d
                                     const Observer& progress = {}, std::size_t log_every = 1,
                                     const RunCheckpoints& checkpoints = {});
 
-/// Reads a generations.csv back (as run_into_directory and write_run_outputs write it). Throws
-/// ParseError naming the file and line of anything else.
+/// Reads a generations.csv back (as run_into_directory and write_run_outputs write it, with
+/// any number of metric columns, or as earlier versions wrote it: without entropy or metrics).
+/// Throws ParseError naming the file and line of anything else.
 std::vector<GenerationStats> read_generations(const std::string& path);
+
+/// Reads a run directory's metrics.csv; none when the file is absent (a run without declared
+/// metrics, or one written before they existed). Throws ParseError naming the file and line.
+std::vector<MetricSpec> read_run_metrics(const std::string& run_directory);
 
 }  // namespace moshape

@@ -105,7 +105,8 @@ Study read_study(const std::string& directory);
 /// The columns of summary.csv: config, problem, algorithm, variant, shaping, refine, one column
 /// per setting that varies across the study (e.g. beta), seed, hypervolume (final, raw
 /// objectives), evaluations, generations, seconds, front_size (distinct final non-dominated
-/// points), entropy (the final population's mean kNN entropy, the paper's proxy with k = 5).
+/// points), entropy (the final population's mean kNN entropy, the paper's proxy with k = 5);
+/// then summary_metric_names() of its rows (empty where a trial does not have the metric).
 std::vector<std::string> summary_columns(const Study& study);
 
 /// One finished trial, as summary.csv lists it.
@@ -118,7 +119,12 @@ struct TrialSummary {
   double seconds = 0.0;         ///< the run's wall time (generations.csv's last row)
   std::size_t front_size = 0;   ///< distinct final non-dominated points
   double entropy = 0.0;         ///< the final population's mean kNN entropy (proxy, k = 5)
+  MetricValues metrics{};       ///< declared metrics' final values (generations.csv's last row)
+  std::vector<std::string> metric_names{};  ///< their names in declaration order (metrics.csv)
 };
+
+/// The declared metrics of the rows, in order of first appearance (row order, then name).
+std::vector<std::string> summary_metric_names(const std::vector<TrialSummary>& summary);
 
 /// Reads one trial directory's summary row; `refined_after`: the configuration refines its final
 /// front after the run (its log's last row is the refinement's, not a generation).
