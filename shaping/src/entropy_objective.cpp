@@ -30,7 +30,9 @@ class EntropyObjective final : public Shaper, public StatelessShaper {
 
   // Each individual's extra objective is its own behaviour's entropy.
   ShaperScope scope() const override { return {.population = false, .progress = false}; }
-  const PublishedEntropies* published_entropies() const override { return &published_; }
+  const PublishedEntropies* published_entropies() const override {
+    return published_.values.size() == 0 ? nullptr : &published_;  // null before any call
+  }
 
  private:
   std::string spec_;

@@ -3,7 +3,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <moshape/core/errors.hpp>
+#include <moshape/core/indicators.hpp>
+#include <moshape/core/point_set.hpp>
 #include <moshape/problems/dtlz.hpp>
 #include <moshape/problems/zdt.hpp>
 
@@ -78,6 +82,48 @@ TEST(Synthetic, NonSyntheticProblemHasNoFront) {
       },
       InvalidArgument);
   EXPECT_THROW(synthetic_reference_point(problem), InvalidArgument);
+}
+
+TEST(Synthetic, TheTrueFrontSamplesAreTheCommittedOnes) {
+  // problems/fronts/<name>.txt is the documented reference set of each problem's metrics.
+  const std::string fronts = std::string(MOSHAPE_ROVER_SCENARIOS) + "/../../fronts/";
+  for (const std::string& name : synthetic_problem_names()) {
+    const Problem problem = make_synthetic_problem(name);
+    const ObjectiveMatrix sample = true_front_sample(problem);
+    std::ifstream in(fronts + name + ".txt");
+    ASSERT_TRUE(in) << fronts + name + ".txt";
+    const std::vector<PointSet> committed = read_point_sets(in, name + ".txt");
+    ASSERT_EQ(committed.size(), 1u) << name;
+    EXPECT_EQ(committed[0].points, sample) << name
+                                           << ": the sampling changed; regenerate the file and "
+                                              "say so in problems/fronts/README.md";
+  }
+  EXPECT_EQ(true_front_sample(make_synthetic_problem("zdt1")).rows(), 1000);
+  EXPECT_EQ(true_front_sample(make_synthetic_problem("dtlz2")).rows(), 990);
+}
+
+TEST(Synthetic, DeclaresIgdIgdPlusAndEpsilonOfTheNonDominatedMembers) {
+  const Problem problem = make_synthetic_problem("zdt1");
+  const std::vector<ObjectiveMetric> metrics = true_front_metrics(problem);
+  ASSERT_EQ(metrics.size(), 3u);
+  EXPECT_EQ(metrics[0].spec.name, "igd");
+  EXPECT_EQ(metrics[1].spec.name, "igd_plus");
+  EXPECT_EQ(metrics[2].spec.name, "epsilon");
+  for (const ObjectiveMetric& metric : metrics) {
+    EXPECT_EQ(metric.spec.better, Better::lower);
+    EXPECT_EQ(metric.spec.validation_error(), "");
+  }
+  EXPECT_THAT(metrics[0].spec.description, HasSubstr("the true front's 1000-point sample"));
+  const ObjectiveMatrix front = true_front_sample(problem);
+  // The front itself scores 0, and a dominated member changes nothing.
+  ObjectiveMatrix population(3, 2);
+  population << 0.0, 1.0, 1.0, 0.0, 2.0, 2.0;
+  ObjectiveMatrix members(2, 2);
+  members << 0.0, 1.0, 1.0, 0.0;
+  EXPECT_DOUBLE_EQ(metrics[0].compute(front), 0.0);
+  EXPECT_DOUBLE_EQ(metrics[1].compute(population), igd_plus(members, front));
+  EXPECT_DOUBLE_EQ(metrics[2].compute(population), additive_epsilon(members, front));
+  EXPECT_GT(metrics[0].compute(population), 0.0);
 }
 
 }  // namespace

@@ -258,5 +258,91 @@ TEST_F(Report, ThreeVariantsGetFriedmanAndHolmOverAllComparisons) {
   EXPECT_THAT(linked_files(md), ::testing::Contains("zdt1-eafdiff.png"));
 }
 
+// The fields of every row of a CSV file (RFC 4180 quotes, no line breaks inside a field).
+std::vector<std::vector<std::string>> csv_rows(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (c == '"' && quoted && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = !quoted;
+      } else if (c == ',' && !quoted) {
+        fields.emplace_back();
+      } else {
+        fields.back() += c;
+      }
+    }
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+TEST_F(Report, ASyntheticStudyComparesIgdPlusAsItComparesHypervolume) {
+  const fs::path spec = dir_ / "zdt1.yaml";
+  std::ofstream(spec) << "name: zdt1-igd\n"
+                         "problems: [zdt1]\n"
+                         "shaping: [none, \"novelty-bonus:k=3\"]\n"
+                         "budget: {generations: 8}\n"
+                         "seeds: 1..6\n"
+                         "settings: {population: 10}\n"
+                         "log_every: 2\n";
+  StudyOptions study_options;
+  study_options.jobs = 2;
+  std::ostringstream ignored;
+  run_study(spec.string(), (dir_ / "study").string(), study_options, ignored);
+  // summary.csv: the final IGD, IGD+ and epsilon of every trial.
+  const auto summary = csv_rows(dir_ / "study" / "summary.csv");
+  ASSERT_EQ(summary.size(), 13u);
+  const auto& header = summary.front();
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  ASSERT_LT(column("igd_plus"), header.size());
+  ASSERT_LT(column("epsilon"), header.size());
+  std::vector<double> none, novelty;
+  for (std::size_t r = 1; r < summary.size(); ++r) {
+    const double value = std::stod(summary[r][column("igd_plus")]);
+    EXPECT_GT(value, 0.0);  // eight generations do not reach the true front
+    (summary[r][column("variant")] == "none" ? none : novelty).push_back(value);
+  }
+  ASSERT_EQ(none.size(), 6u);
+  const ReportOutcome outcome = write_report((dir_ / "study").string(), with_figures());
+  const std::string md = slurp(outcome.report);
+  EXPECT_THAT(md, HasSubstr("### Final igd_plus (lower is better)\n\nIGD+: "));
+  EXPECT_THAT(md, HasSubstr("### igd_plus against the baseline `none`"));
+  EXPECT_THAT(md, HasSubstr("Two-sided tests of the final igd_plus; p (Holm): adjusted over the "
+                            "one comparison of this report by igd_plus, per test."));
+  EXPECT_THAT(md, HasSubstr("(lower igd_plus is better; 0.5: no difference)"));
+  EXPECT_THAT(md, HasSubstr("### Final epsilon (lower is better)"));
+  // The curve over generations is drawn and linked.
+  EXPECT_THAT(linked_files(md), ::testing::Contains("zdt1-igd_plus.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "study" / "report" / "zdt1-igd_plus.png"));
+  // A12 says how often the variant is better: here, lower.
+  double better = 0.0;
+  for (double x : novelty) {
+    for (double y : none)
+      better += x < y ? 1.0 : (x == y ? 0.5 : 0.0);
+  }
+  const double a12 = better / static_cast<double>(novelty.size() * none.size());
+  bool found = false;
+  for (const auto& row : csv_rows(outcome.stats)) {
+    if (row.size() < 5 || row[3] != "igd_plus_a12") continue;
+    found = true;
+    EXPECT_NEAR(std::stod(row[4]), a12, 1e-12);
+  }
+  EXPECT_TRUE(found);
+  // The table's best is the smallest value.
+  const std::string stats = slurp(outcome.stats);
+  EXPECT_THAT(stats, HasSubstr("zdt1,none,,igd_plus_best," +
+                               shortest_text(*std::min_element(none.begin(), none.end()))));
+}
+
 }  // namespace
 }  // namespace moshape

@@ -5,12 +5,14 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include <moshape/core/errors.hpp>
 #include <moshape/runs/output_files.hpp>
+#include <moshape/shaping/registry.hpp>
 
 namespace moshape {
 namespace {
@@ -164,6 +166,74 @@ TEST(SingleRun, TheLogIsStreamedAndReadsBack) {
               testing::ThrowsMessage<ParseError>(HasSubstr(
                   (dir / "bad.csv").string() + ":2: expected 7 comma-separated numbers")));
   fs::remove_all(dir);
+}
+
+TEST(SingleRun, DeclaredMetricsAreColumnsOfTheLogAndReadBackByName) {
+  const ShaperRegistry registry = builtin_shaper_registry();
+  RunConfig config = small_run("zdt1", "none");
+  const ResolvedRun run = resolve_run(config, registry);
+  ASSERT_EQ(run.metrics.size(), 3u);  // the problem's IGD, IGD+ and additive epsilon
+  EXPECT_EQ(run.metrics[0].name, "igd");
+  const fs::path dir = fs::temp_directory_path() / "moshape_single_run_metrics";
+  fs::remove_all(dir);
+  const SingleRunOutcome outcome = run_into_directory(run, dir.string(), {}, 3);
+  const std::vector<GenerationStats> back = read_generations((dir / "generations.csv").string());
+  ASSERT_FALSE(back.empty());
+  for (const GenerationStats& g : back) {
+    // Thinned to every third generation, each logged row has every metric, as computed.
+    ASSERT_EQ(g.metrics.size(), 3u) << g.generation;
+    const auto same =
+        std::find_if(outcome.generations.begin(), outcome.generations.end(),
+                     [&](const GenerationStats& o) { return o.generation == g.generation; });
+    ASSERT_NE(same, outcome.generations.end());
+    EXPECT_EQ(g.metrics, same->metrics);
+  }
+  EXPECT_EQ(read_run_metrics(dir.string()).size(), 3u);
+  EXPECT_EQ(read_run_metrics(dir.string())[1].description, run.metrics[1].description);
+  // Without metrics.csv (an older run) there are none.
+  EXPECT_TRUE(read_run_metrics((dir / "nowhere").string()).empty());
+  // Logs of the layouts before metrics, and before entropy, still read.
+  std::ofstream(dir / "old.csv")
+      << "generation,evaluations,hypervolume,front_size,seconds,"
+         "refinement_evaluations,refinement_nonfinite\n0,10,0.5,3,0.1,0,0\n";
+  EXPECT_EQ(read_generations((dir / "old.csv").string()).at(0).evaluations, 10u);
+  std::ofstream(dir / "empty-cells.csv")
+      << "generation,evaluations,hypervolume,front_size,seconds,refinement_evaluations,"
+         "refinement_nonfinite,entropy,coverage,moqd\n0,10,0.5,3,0.1,0,0,nan,nan,2.5\n";
+  const GenerationStats cells = read_generations((dir / "empty-cells.csv").string()).at(0);
+  EXPECT_EQ(cells.metrics, (MetricValues{{"moqd", 2.5}}));  // nan: not measured
+  std::ofstream(dir / "bad-name.csv") << "generation,evaluations,hypervolume,front_size,seconds,"
+                                         "refinement_evaluations,refinement_nonfinite,entropy,"
+                                         "Bad Name\n";
+  EXPECT_THAT([&] { read_generations((dir / "bad-name.csv").string()); },
+              testing::ThrowsMessage<ParseError>(
+                  HasSubstr("bad-name.csv:1: metric: name = 'Bad Name' is invalid")));
+  std::ofstream(dir / "metrics.csv") << "name,better,description\nigd,sideways,IGD\n";
+  EXPECT_THAT([&] { read_run_metrics(dir.string()); },
+              testing::ThrowsMessage<ParseError>(HasSubstr(
+                  "metrics.csv:2: better = 'sideways' is invalid; expected higher or lower")));
+  fs::remove_all(dir);
+}
+
+TEST(SingleRun, AMetricDeclaredTwiceIsRefusedNamingBothDeclarers) {
+  // A plug-in-like rule claiming the problem's "igd".
+  class Claiming final : public Shaper {
+   public:
+    std::string spec() const override { return "claiming"; }
+    ObjectiveMatrix shape(const PopulationView& view) override { return view.raw; }
+    std::unique_ptr<Shaper> clone() const override { return std::make_unique<Claiming>(); }
+    std::vector<MetricSpec> metrics() const override {
+      return {{"igd", "my own IGD", Better::lower}};
+    }
+  };
+  ShaperRegistry registry = builtin_shaper_registry();
+  registry.add({"claiming", "claims igd", {}, [](const ShaperParameters&) {
+                  return std::make_unique<Claiming>();
+                }});
+  EXPECT_THAT([&] { resolve_run(small_run("zdt1", "claiming"), registry); },
+              testing::ThrowsMessage<InvalidArgument>(
+                  "metric 'igd' is declared by problem 'zdt1' and by shaping rule 'claiming'; "
+                  "expected one declaration per name"));
 }
 
 TEST(SingleRun, ARoverRunDirectoryRepeatsFromAnywhere) {

@@ -1,8 +1,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sstream>
+
+#include <moshape/core/binary_io.hpp>
 #include <moshape/core/errors.hpp>
 #include <moshape/shaping/registry.hpp>
+#include <moshape/shaping/state.hpp>
 
 namespace moshape {
 namespace {
@@ -51,6 +55,84 @@ TEST(NoveltyBonus, BehavioursOfDifferentSizesAreAnError) {
       },
       testing::ThrowsMessage<InvalidArgument>(
           testing::HasSubstr("behaviours must all have the same size; got 3 values, expected 2")));
+}
+
+// The identities of the archived behaviours, oldest first, read from the rule's saved state.
+std::vector<std::uint64_t> archived_ids(const Shaper& shaper) {
+  std::stringstream bytes;
+  BinaryWriter out(bytes);
+  shaper_state(shaper)->save_state(out);
+  BinaryReader in(bytes, "state");
+  std::vector<std::uint64_t> ids;
+  const std::uint64_t size = in.u64();
+  for (std::uint64_t i = 0; i < size; ++i) {
+    in.vector();
+    ids.push_back(in.u64());
+  }
+  return ids;
+}
+
+// Generation g of an elitist run: the survivor (identity 0, far from the rest, so always the
+// most novel) and two new offspring near the origin.
+struct Generation {
+  ObjectiveMatrix raw = ObjectiveMatrix::Zero(3, 1);
+  std::vector<SampleMatrix> behaviours = points_on_a_line({10.0, 0.0, 1.0});
+  std::vector<std::uint64_t> ids;
+  std::vector<std::size_t> ages;
+  std::vector<Sense> senses{Sense::minimise};
+  explicit Generation(std::uint64_t g)
+      : ids{0, 1 + 2 * g, 2 + 2 * g}, ages{static_cast<std::size_t>(g), 0, 0} {}
+  PopulationView view(std::size_t g) const {
+    return {raw, behaviours, senses, g, 0.0, {}, ids, ages};
+  }
+};
+
+TEST(NoveltyBonus, AnIndividualKeptForTenGenerationsEntersTheArchiveOnce) {
+  auto shaper = builtin_shaper_registry().make("novelty-bonus:k=1,weight=1,add=1,archive=100");
+  for (std::uint64_t g = 0; g < 10; ++g) {
+    const Generation generation(g);
+    shaper->shape(generation.view(g));
+  }
+  const std::vector<std::uint64_t> ids = archived_ids(*shaper);
+  ASSERT_EQ(ids.size(), 10u);  // one behaviour per generation, as add=1 says
+  EXPECT_EQ(std::count(ids.begin(), ids.end(), 0u), 1) << "the survivor was archived again";
+  EXPECT_EQ(ids.front(), 0u);  // the most novel of generation 0
+}
+
+TEST(NoveltyBonus, AnIndividualDoesNotCountItsOwnArchivedCopy) {
+  auto shaper = builtin_shaper_registry().make("novelty-bonus:k=1,weight=1,add=1,archive=100");
+  shaper->shape(Generation(0).view(0));  // archives the survivor's behaviour (x = 10)
+  const ObjectiveMatrix next = shaper->shape(Generation(1).view(1));
+  // Its nearest other behaviour is the offspring at x = 1, not its own copy at distance 0.
+  EXPECT_DOUBLE_EQ(next(0, 0), -9.0);
+}
+
+TEST(NoveltyBonus, RowsWithoutIdentitiesAreNewEveryCall) {
+  // A caller outside a run gives no identities: every call archives its most novel rows.
+  auto shaper = builtin_shaper_registry().make("novelty-bonus:k=1,weight=1,add=1,archive=100");
+  const Generation generation(0);
+  for (std::size_t g = 0; g < 3; ++g)
+    shaper->shape({generation.raw, generation.behaviours, generation.senses, g, 0.0});
+  const std::vector<std::uint64_t> ids = archived_ids(*shaper);
+  EXPECT_EQ(ids.size(), 3u);
+  EXPECT_EQ(std::count(ids.begin(), ids.end(), std::numeric_limits<std::uint64_t>::max()), 3);
+}
+
+TEST(NoveltyBonus, SavesAndRestoresWhichIndividualsItArchived) {
+  auto shaper = builtin_shaper_registry().make("novelty-bonus:k=1,weight=1,add=1,archive=100");
+  shaper->shape(Generation(0).view(0));
+  std::stringstream bytes;
+  BinaryWriter out(bytes);
+  shaper_state(*shaper)->save_state(out);
+  auto restored = builtin_shaper_registry().make("novelty-bonus:k=1,weight=1,add=1,archive=100");
+  BinaryReader in(bytes, "state");
+  shaper_state(*restored)->restore_state(in);
+  for (std::uint64_t g = 1; g < 4; ++g) {
+    EXPECT_EQ(shaper->shape(Generation(g).view(g)), restored->shape(Generation(g).view(g)));
+  }
+  const std::vector<std::uint64_t> ids = archived_ids(*restored);
+  EXPECT_EQ(archived_ids(*shaper), ids);
+  EXPECT_EQ(std::count(ids.begin(), ids.end(), 0u), 1);
 }
 
 }  // namespace

@@ -136,6 +136,52 @@ TEST(ShaperRegistry, EveryBuiltInConforms) {
   }
 }
 
+TEST(ShaperRegistry, BuiltInsSayWhatTheirOutputDependsOn) {
+  const ShaperRegistry registry = builtin_shaper_registry();
+  const auto scope = [&](const std::string& spec) { return registry.make(spec)->scope(); };
+  // The entropy rules need only the individual (a pagmo2 problem can apply them); a schedule
+  // also reads the run's progress; novelty compares across the population and its archive.
+  EXPECT_FALSE(scope("none").population);
+  EXPECT_FALSE(scope("none").progress);
+  EXPECT_FALSE(scope("entropy-bonus").population);
+  EXPECT_FALSE(scope("entropy-bonus").progress);
+  EXPECT_TRUE(scope("entropy-bonus:schedule=linear").progress);
+  EXPECT_FALSE(scope("entropy-objective").population);
+  EXPECT_TRUE(scope("novelty-bonus").population);
+  EXPECT_FALSE(scope("novelty-bonus").progress);
+}
+
+TEST(ShaperRegistry, EntropyRulesPublishWhatTheyEstimated) {
+  const ShaperRegistry registry = builtin_shaper_registry();
+  std::vector<SampleMatrix> behaviours;
+  for (int i = 0; i < 3; ++i) {
+    SampleMatrix samples(8, 2);
+    for (Eigen::Index r = 0; r < 8; ++r)
+      samples.row(r) << static_cast<double>(r * (i + 1)), static_cast<double>(r * r);
+    behaviours.push_back(samples);
+  }
+  const ObjectiveMatrix raw = ObjectiveMatrix::Zero(3, 2);
+  const std::vector<Sense> senses(2, Sense::minimise);
+  for (const std::string spec : {"entropy-bonus:k=3", "entropy-objective:k=3"}) {
+    auto shaper = registry.make(spec);
+    EXPECT_EQ(shaper->published_entropies(), nullptr) << spec << ": nothing before a call";
+    shaper->shape({raw, behaviours, senses, 0, 0.0});
+    const PublishedEntropies* published = shaper->published_entropies();
+    ASSERT_NE(published, nullptr) << spec;
+    EXPECT_EQ(published->settings.k, 3);
+    ASSERT_EQ(published->values.size(), 3);
+    EntropySettings settings;
+    settings.k = 3;
+    for (int i = 0; i < 3; ++i)
+      EXPECT_EQ(published->values[i],
+                knn_entropy(behaviours[static_cast<std::size_t>(i)], settings));
+  }
+  // beta = 0 estimates nothing, so it publishes nothing.
+  auto off = registry.make("entropy-bonus:beta=0");
+  off->shape({raw, behaviours, senses, 0, 0.0});
+  EXPECT_EQ(off->published_entropies(), nullptr);
+}
+
 TEST(ShaperRegistry, DescribeListsRulesAndDefaults) {
   const std::string text = builtin_shaper_registry().describe();
   EXPECT_THAT(text, HasSubstr("entropy-bonus: the paper's rule"));

@@ -242,6 +242,66 @@ TEST_F(Registry, PluginComponentsRunInAStudyAndAReportNextToBuiltIns) {
   EXPECT_EQ(study(spec, "study").ran, 0u);
 }
 
+TEST_F(Registry, MetricsAPluginDeclaresGetTheirColumnsAndReportSections) {
+  const std::string spec = write("metrics-study.yaml",
+                                 "problems: ['zdt1:variables=4']\n"
+                                 "algorithms: [nsga2, spea2, 'random-search:restart=0.2']\n"
+                                 "shaping: [duplicate-share]\n"
+                                 "budget: {generations: 5}\n"
+                                 "seeds: 1..4\n"
+                                 "baseline: nsga2 duplicate-share\n"
+                                 "plugins: ['" +
+                                     std::string(MOSHAPE_TEST_PLUGIN_COMPONENTS) +
+                                     "']\n"
+                                     "settings: {population: 8}\n");
+  const StudyOutcome outcome = study(spec, "study");
+  ASSERT_EQ(outcome.failed, 0u);
+  // The problem's, the rule's and (in its own rows) the algorithm's metric, in that order.
+  std::ifstream summary(root_ / "study" / "summary.csv");
+  std::string header;
+  std::getline(summary, header);
+  EXPECT_THAT(header, testing::EndsWith(",entropy,igd,igd_plus,epsilon,duplicate_share,"
+                                        "archive_fill"));
+  std::string row;
+  while (std::getline(summary, row)) {
+    const bool random = row.find("random-search") != std::string::npos;
+    EXPECT_EQ(row.back() != ',', random) << row;  // archive_fill only where it was declared
+  }
+  const Study read = read_study((root_ / "study").string());
+  const std::vector<MetricSpec> declared =
+      read_run_metrics((root_ / "study" / trial_path(read.configurations[2].id, 1)).string());
+  // The algorithm's, the problem's, the shaping rule's.
+  ASSERT_EQ(declared.size(), 5u);
+  EXPECT_EQ(declared[0].name, "archive_fill");
+  EXPECT_EQ(declared[0].better, Better::higher);
+  EXPECT_EQ(declared[1].name, "igd");
+  EXPECT_EQ(declared[4].name, "duplicate_share");
+  EXPECT_EQ(declared[4].better, Better::lower);
+  const std::vector<GenerationStats> log = read_generations(
+      (root_ / "study" / trial_path(read.configurations[0].id, 2) / "generations.csv").string());
+  ASSERT_EQ(log.size(), 6u);
+  for (const GenerationStats& g : log) {
+    ASSERT_TRUE(g.metrics.count("duplicate_share")) << g.generation;
+    EXPECT_GE(g.metrics.at("duplicate_share"), 0.0);
+    EXPECT_LT(g.metrics.at("duplicate_share"), 1.0);
+  }
+  const ReportOutcome report = write_report((root_ / "study").string());
+  const std::string md = slurp(report.report);
+  EXPECT_THAT(md, HasSubstr("### Final duplicate_share (lower is better)\n\nshare of the shaped "
+                            "rows repeating an earlier row's objectives, declared by the trials"));
+  EXPECT_THAT(md, HasSubstr("### duplicate_share against the baseline `nsga2 duplicate-share`"));
+  EXPECT_THAT(md, HasSubstr("### Final archive_fill (higher is better)"));
+  EXPECT_THAT(md, HasSubstr("| random-search:restart=0.2 duplicate-share | 4 | no finished trials "
+                            "on one side |"));  // nsga2 declares no archive_fill
+  const std::string stats = slurp(report.stats);
+  EXPECT_THAT(stats, HasSubstr("zdt1:variables=4,spea2 duplicate-share,nsga2 duplicate-share,"
+                               "duplicate_share_mann_whitney_p,"));
+  EXPECT_THAT(stats, HasSubstr("zdt1:variables=4,random-search:restart=0.2 duplicate-share,,"
+                               "duplicate_share_n,4,"));
+  EXPECT_THAT(stats, HasSubstr("zdt1:variables=4,random-search:restart=0.2 duplicate-share,,"
+                               "archive_fill_mean,"));
+}
+
 TEST_F(Registry, AnAlgorithmGridStudyRunsOneConfigurationPerValue) {
   const std::string spec = write("grid.yaml",
                                  "problems: ['zdt1:variables=4']\n"

@@ -4,16 +4,23 @@
 //                            everything it evaluated, up to the population size; each offspring
 //                            is an archive member mutated by the run's mutation, or with
 //                            probability R a fresh sample_initial() genome.
+//                            It declares the metric archive_fill (its archive's share of the
+//                            population size).
 //   two-spheres:variables=N  f1 = |x - 0|^2, f2 = |x - 1|^2 on [-1, 2]^N, minimised.
+//   duplicate-share          selection sees the raw objectives; it declares the metric
+//                            duplicate_share (the share of a shaped population's rows whose
+//                            objectives repeat an earlier row's).
 
 #include <chrono>
 #include <limits>
+#include <set>
 
 #include <moshape/algorithms/evaluation.hpp>
 #include <moshape/core/hypervolume.hpp>
 #include <moshape/core/pareto.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/runs/registries.hpp>
+#include <moshape/shaping/state.hpp>
 
 namespace {
 
@@ -27,6 +34,11 @@ class RandomSearch final : public moshape::Algorithm {
   std::string description() const override {
     return "random-search:population=" + std::to_string(context_.population) +
            ",restart=" + moshape::shortest_text(restart_);
+  }
+
+  std::vector<moshape::MetricSpec> metrics() const override {
+    return {
+        {"archive_fill", "the archive's size over the population size", moshape::Better::higher}};
   }
 
   moshape::RunResult run(const moshape::Problem& problem, const moshape::Shaper& prototype,
@@ -55,6 +67,10 @@ class RandomSearch final : public moshape::Algorithm {
         points.row(static_cast<Eigen::Index>(i)) =
             evaluated.raw.row(static_cast<Eigen::Index>(front[i]));
       stats.front_size = front.size();
+      stats.metrics["archive_fill"] = static_cast<double>(genomes.size()) / static_cast<double>(n);
+      // An algorithm that implements run() reports the shaping rule's metrics itself.
+      for (const auto& [name, value] : shaper->metric_values())
+        stats.metrics[name] = value;
       stats.hypervolume = limits.reference_point.size() == 0
                               ? std::numeric_limits<double>::quiet_NaN()
                               : moshape::hypervolume(points, limits.reference_point);
@@ -118,6 +134,35 @@ class RandomSearch final : public moshape::Algorithm {
   moshape::AlgorithmContext context_;
 };
 
+class DuplicateShare final : public moshape::Shaper, public moshape::StatelessShaper {
+ public:
+  std::string spec() const override { return "duplicate-share"; }
+  moshape::ObjectiveMatrix shape(const moshape::PopulationView& view) override {
+    std::set<std::vector<double>> seen;
+    std::size_t repeated = 0;
+    for (Eigen::Index i = 0; i < view.raw.rows(); ++i) {
+      const std::vector<double> row(view.raw.row(i).begin(), view.raw.row(i).end());
+      if (!seen.insert(row).second) ++repeated;
+    }
+    share_ = view.raw.rows() == 0
+                 ? 0.0
+                 : static_cast<double>(repeated) / static_cast<double>(view.raw.rows());
+    return view.raw;
+  }
+  std::unique_ptr<moshape::Shaper> clone() const override {
+    return std::make_unique<DuplicateShare>(*this);
+  }
+  moshape::ShaperScope scope() const override { return {.population = true, .progress = false}; }
+  std::vector<moshape::MetricSpec> metrics() const override {
+    return {{"duplicate_share", "share of the shaped rows repeating an earlier row's objectives",
+             moshape::Better::lower}};
+  }
+  moshape::MetricValues metric_values() const override { return {{"duplicate_share", share_}}; }
+
+ private:
+  double share_ = std::numeric_limits<double>::quiet_NaN();
+};
+
 struct TwoSpheres {
   int variables = 3;
   moshape::Bounds bounds() const {
@@ -158,6 +203,11 @@ void register_components(moshape::Registries& registries) {
     return std::vector<double>(problem.objective_count(), 4.0 * problem.dimension());
   };
   registries.problems.add(std::move(spheres));
+  registries.shapers.add(
+      {"duplicate-share",
+       "the raw objectives; declares the metric duplicate_share",
+       {},
+       [](const moshape::ShaperParameters&) { return std::make_unique<DuplicateShare>(); }});
 }
 
 }  // namespace
