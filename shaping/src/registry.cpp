@@ -110,6 +110,22 @@ std::string ShaperRegistry::describe() const {
   std::ostringstream out;
   for (const auto& [name, rule] : rules_) {
     out << "  " << name << ": " << rule.summary << '\n' << describe_parameters(rule.parameters);
+    // What its default instance says of itself: whether a host that shapes individuals one at a
+    // time (a pagmo2 problem) can apply it, and which metrics it adds.
+    try {
+      const std::unique_ptr<Shaper> shaper = make(name);
+      const ShaperScope scope = shaper->scope();
+      out << "      (shapes "
+          << (scope.population ? "against the whole population" : "each individual alone")
+          << (scope.progress ? ", reads the run's progress" : "");
+      std::vector<std::string> metrics;
+      for (const MetricSpec& metric : shaper->metrics())
+        metrics.push_back(metric.name);
+      if (!metrics.empty()) out << "; metrics: " << join(metrics);
+      out << ")\n";
+    } catch (const std::exception&) {
+      // A rule whose defaults do not build says nothing more here; make() names its error.
+    }
   }
   return out.str();
 }

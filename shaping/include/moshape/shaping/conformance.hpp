@@ -33,7 +33,13 @@ ConformancePopulation make_conformance_population(Eigen::Index individuals = 20,
 ///  - the raw objectives and behaviours it was given are unchanged;
 ///  - determinism: two clones fed the same calls give identical outputs, and a clone taken
 ///    mid-run continues exactly like the original (state is copied);
+///  - what it declares: valid, distinct metric names, and values only of declared metrics;
+///    published entropies (one per individual) equal to knn_entropy() with their settings;
+///  - its scope: a rule that needs no population shapes each individual alone as among the
+///    others, one that reads no progress gives the same output at progress 0 and 1;
 ///  - with a registry: spec() parses back to a rule with the same spec and the same output.
+/// The views carry row identities (the same individuals every generation, as survivors) and
+/// ages, no genomes.
 /// Returns one message per violation; empty means the shaper conforms.
 std::vector<std::string> check_shaper_conformance(const Shaper& shaper,
                                                   const ConformancePopulation& population,
