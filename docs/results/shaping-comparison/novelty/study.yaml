@@ -1,5 +1,5 @@
 # moshape study, resolved: every configuration with all its settings. `moshape study study.yaml --out DIR` reruns it anywhere
-moshape_version: 0.1.0
+moshape_version: 0.2.0
 name: novelty-trajectory
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20]
 baseline: none
@@ -15,11 +15,8 @@ configurations:
       problem: rover
       objectives: 0
       variables: 0
-      algorithm: nsga2
+      algorithm: nsga2:survival=crowding,duplicates=keep
       population: 75
-      archive: 0
-      survival: crowding
-      duplicates: keep
       generations: 5000
       evaluations: 0
       crossover: none
@@ -35,6 +32,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [-1, -1]
   - id: d4a2ced1565c5ef5
     problem: wall-8
@@ -45,11 +43,8 @@ configurations:
       problem: rover
       objectives: 0
       variables: 0
-      algorithm: nsga2
+      algorithm: nsga2:survival=crowding,duplicates=keep
       population: 75
-      archive: 0
-      survival: crowding
-      duplicates: keep
       generations: 5000
       evaluations: 0
       crossover: none
@@ -65,6 +60,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [-1, -1]
   - id: 28a698911fdc51b5
     problem: wall-16
@@ -75,11 +71,8 @@ configurations:
       problem: rover
       objectives: 0
       variables: 0
-      algorithm: nsga2
+      algorithm: nsga2:survival=crowding,duplicates=keep
       population: 75
-      archive: 0
-      survival: crowding
-      duplicates: keep
       generations: 5000
       evaluations: 0
       crossover: none
@@ -95,6 +88,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [-1, -1]
   - id: 6325383248b6507f
     problem: wall-16
@@ -105,11 +99,8 @@ configurations:
       problem: rover
       objectives: 0
       variables: 0
-      algorithm: nsga2
+      algorithm: nsga2:survival=crowding,duplicates=keep
       population: 75
-      archive: 0
-      survival: crowding
-      duplicates: keep
       generations: 5000
       evaluations: 0
       crossover: none
@@ -125,6 +116,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [-1, -1]
   - id: 42e968354ea354de
     problem: exp2-temporal
@@ -135,11 +127,8 @@ configurations:
       problem: rover
       objectives: 0
       variables: 0
-      algorithm: nsga2
+      algorithm: nsga2:survival=crowding,duplicates=keep
       population: 75
-      archive: 0
-      survival: crowding
-      duplicates: keep
       generations: 5000
       evaluations: 0
       crossover: none
@@ -155,6 +144,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [-1, -1]
   - id: 9248d16ceae35a03
     problem: exp2-temporal
@@ -165,11 +155,8 @@ configurations:
       problem: rover
       objectives: 0
       variables: 0
-      algorithm: nsga2
+      algorithm: nsga2:survival=crowding,duplicates=keep
       population: 75
-      archive: 0
-      survival: crowding
-      duplicates: keep
       generations: 5000
       evaluations: 0
       crossover: none
@@ -185,4 +172,5 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [-1, -1]

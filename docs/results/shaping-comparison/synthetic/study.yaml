@@ -1,5 +1,5 @@
 # moshape study, resolved: every configuration with all its settings. `moshape study study.yaml --out DIR` reruns it anywhere
-moshape_version: 0.1.0
+moshape_version: 0.2.0
 name: synthetic
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30]
 baseline: nsga2 none
@@ -15,11 +15,8 @@ configurations:
       problem: zdt1
       objectives: 2
       variables: 30
-      algorithm: nsga2
+      algorithm: nsga2:survival=crowding,duplicates=keep
       population: 100
-      archive: 0
-      survival: crowding
-      duplicates: keep
       generations: 0
       evaluations: 25000
       crossover: sbx
@@ -35,6 +32,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [1.1, 1.1]
   - id: 328ceed3d78d584d
     problem: zdt1
@@ -45,11 +43,8 @@ configurations:
       problem: zdt1
       objectives: 2
       variables: 30
-      algorithm: nsga2
+      algorithm: nsga2:survival=crowding,duplicates=keep
       population: 100
-      archive: 0
-      survival: crowding
-      duplicates: keep
       generations: 0
       evaluations: 25000
       crossover: sbx
@@ -65,6 +60,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [1.1, 1.1]
   - id: 223e1c5f719658f5
     problem: zdt1
@@ -75,11 +71,8 @@ configurations:
       problem: zdt1
       objectives: 2
       variables: 30
-      algorithm: spea2
+      algorithm: spea2:archive=100
       population: 100
-      archive: 100
-      survival: crowding
-      duplicates: keep
       generations: 0
       evaluations: 25000
       crossover: sbx
@@ -95,6 +88,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [1.1, 1.1]
   - id: ea335613acec58b8
     problem: zdt1
@@ -105,11 +99,8 @@ configurations:
       problem: zdt1
       objectives: 2
       variables: 30
-      algorithm: spea2
+      algorithm: spea2:archive=100
       population: 100
-      archive: 100
-      survival: crowding
-      duplicates: keep
       generations: 0
       evaluations: 25000
       crossover: sbx
@@ -125,6 +116,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [1.1, 1.1]
   - id: 1028b2ff0d6253a2
     problem: zdt2
@@ -135,11 +127,8 @@ configurations:
       problem: zdt2
       objectives: 2
       variables: 30
-      algorithm: nsga2
+      algorithm: nsga2:survival=crowding,duplicates=keep
       population: 100
-      archive: 0
-      survival: crowding
-      duplicates: keep
       generations: 0
       evaluations: 25000
       crossover: sbx
@@ -155,6 +144,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [1.1, 1.1]
   - id: d6e02627d5355fdb
     problem: zdt2
@@ -165,11 +155,8 @@ configurations:
       problem: zdt2
       objectives: 2
       variables: 30
-      algorithm: nsga2
+      algorithm: nsga2:survival=crowding,duplicates=keep
       population: 100
-      archive: 0
-      survival: crowding
-      duplicates: keep
       generations: 0
       evaluations: 25000
       crossover: sbx
@@ -185,6 +172,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [1.1, 1.1]
   - id: bfc348e437ba5eb7
     problem: zdt2
@@ -195,11 +183,8 @@ configurations:
       problem: zdt2
       objectives: 2
       variables: 30
-      algorithm: spea2
+      algorithm: spea2:archive=100
       population: 100
-      archive: 100
-      survival: crowding
-      duplicates: keep
       generations: 0
       evaluations: 25000
       crossover: sbx
@@ -215,6 +200,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [1.1, 1.1]
   - id: d1f86bd6dd9b59cb
     problem: zdt2
@@ -225,11 +211,8 @@ configurations:
       problem: zdt2
       objectives: 2
       variables: 30
-      algorithm: spea2
+      algorithm: spea2:archive=100
       population: 100
-      archive: 100
-      survival: crowding
-      duplicates: keep
       generations: 0
       evaluations: 25000
       crossover: sbx
@@ -245,6 +228,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [1.1, 1.1]
   - id: 8929bb7ba3a95ce6
     problem: zdt3
@@ -255,11 +239,8 @@ configurations:
       problem: zdt3
       objectives: 2
       variables: 30
-      algorithm: nsga2
+      algorithm: nsga2:survival=crowding,duplicates=keep
       population: 100
-      archive: 0
-      survival: crowding
-      duplicates: keep
       generations: 0
       evaluations: 25000
       crossover: sbx
@@ -275,6 +256,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [0.9370174833390829, 1.1773369011708994]
   - id: 5000937c4e1950fd
     problem: zdt3
@@ -285,11 +267,8 @@ configurations:
       problem: zdt3
       objectives: 2
       variables: 30
-      algorithm: nsga2
+      algorithm: nsga2:survival=crowding,duplicates=keep
       population: 100
-      archive: 0
-      survival: crowding
-      duplicates: keep
       generations: 0
       evaluations: 25000
       crossover: sbx
@@ -305,6 +284,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [0.9370174833390829, 1.1773369011708994]
   - id: 169ab88da1815113
     problem: zdt3
@@ -315,11 +295,8 @@ configurations:
       problem: zdt3
       objectives: 2
       variables: 30
-      algorithm: spea2
+      algorithm: spea2:archive=100
       population: 100
-      archive: 100
-      survival: crowding
-      duplicates: keep
       generations: 0
       evaluations: 25000
       crossover: sbx
@@ -335,6 +312,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [0.9370174833390829, 1.1773369011708994]
   - id: 61510672f11d5935
     problem: zdt3
@@ -345,11 +323,8 @@ configurations:
       problem: zdt3
       objectives: 2
       variables: 30
-      algorithm: spea2
+      algorithm: spea2:archive=100
       population: 100
-      archive: 100
-      survival: crowding
-      duplicates: keep
       generations: 0
       evaluations: 25000
       crossover: sbx
@@ -365,6 +340,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [0.9370174833390829, 1.1773369011708994]
   - id: f3d00abb88865c99
     problem: dtlz2-m3
@@ -375,11 +351,8 @@ configurations:
       problem: dtlz2
       objectives: 3
       variables: 12
-      algorithm: nsga2
+      algorithm: nsga2:survival=crowding,duplicates=keep
       population: 100
-      archive: 0
-      survival: crowding
-      duplicates: keep
       generations: 0
       evaluations: 25000
       crossover: sbx
@@ -395,6 +368,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [1.1, 1.1, 1.1]
   - id: 5549355e126050d7
     problem: dtlz2-m3
@@ -405,11 +379,8 @@ configurations:
       problem: dtlz2
       objectives: 3
       variables: 12
-      algorithm: nsga2
+      algorithm: nsga2:survival=crowding,duplicates=keep
       population: 100
-      archive: 0
-      survival: crowding
-      duplicates: keep
       generations: 0
       evaluations: 25000
       crossover: sbx
@@ -425,6 +396,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [1.1, 1.1, 1.1]
   - id: c441b99961b3559c
     problem: dtlz2-m3
@@ -435,11 +407,8 @@ configurations:
       problem: dtlz2
       objectives: 3
       variables: 12
-      algorithm: spea2
+      algorithm: spea2:archive=100
       population: 100
-      archive: 100
-      survival: crowding
-      duplicates: keep
       generations: 0
       evaluations: 25000
       crossover: sbx
@@ -455,6 +424,7 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [1.1, 1.1, 1.1]
   - id: 685cf833651256b8
     problem: dtlz2-m3
@@ -465,11 +435,8 @@ configurations:
       problem: dtlz2
       objectives: 3
       variables: 12
-      algorithm: spea2
+      algorithm: spea2:archive=100
       population: 100
-      archive: 100
-      survival: crowding
-      duplicates: keep
       generations: 0
       evaluations: 25000
       crossover: sbx
@@ -485,4 +452,5 @@ configurations:
       plugins: []
       seed: 0
       threads: 1
+      checkpoint_every: 0
       reference_point: [1.1, 1.1, 1.1]
