@@ -1,5 +1,6 @@
 #include <moshape/algorithms/conformance.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -74,6 +75,34 @@ void check_log(const Observed& run, const RunLimits& limits, std::vector<std::st
   }
 }
 
+// Every metric value the observer sees is of a declared metric: the algorithm's or the limits'
+// (the raw shaper declares none). Declarations are valid and distinct.
+void check_metrics(const Algorithm& algorithm, const Observed& run, const RunLimits& limits,
+                   std::vector<std::string>& failures) {
+  std::vector<MetricSpec> declared = algorithm.metrics();
+  std::vector<std::string> owners(declared.size(), "the algorithm");
+  for (const ObjectiveMetric& metric : limits.metrics) {
+    declared.push_back(metric.spec);
+    owners.push_back("the limits");
+  }
+  try {
+    check_metric_declarations(declared, owners);
+  } catch (const std::exception& error) {
+    failures.push_back(error.what());
+  }
+  for (const GenerationStats& stats : run.log) {
+    for (const auto& [name, value] : stats.metrics) {
+      const bool known = std::any_of(declared.begin(), declared.end(),
+                                     [&](const MetricSpec& m) { return m.name == name; });
+      if (!known) {
+        failures.push_back("generation " + std::to_string(stats.generation) + " reports metric '" +
+                           name + "', which nothing declares");
+        return;
+      }
+    }
+  }
+}
+
 void check_result(const RunResult& result, const Problem& problem,
                   std::vector<std::string>& failures) {
   const auto rows = static_cast<std::size_t>(result.objectives.rows());
@@ -125,6 +154,7 @@ std::vector<std::string> check_algorithm_conformance(const Algorithm& algorithm,
   const std::unique_ptr<Shaper> raw = builtin_shaper_registry().make("none");
   const Observed first = observe(algorithm, problem, *raw, limits, seed);
   check_log(first, limits, failures);
+  check_metrics(algorithm, first, limits, failures);
   check_result(first.result, problem, failures);
   const Observed again = observe(algorithm, problem, *raw, limits, seed);
   if (again.result.genomes != first.result.genomes ||

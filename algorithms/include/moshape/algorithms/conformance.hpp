@@ -21,6 +21,8 @@ namespace moshape {
 ///  - the result is consistent: as many genomes as objective rows and behaviours, one column per
 ///    objective, every genome inside the bounds, every objective finite, and every row equal to
 ///    what the problem gives for that genome (in the internal, minimised sense);
+///  - metrics: the algorithm's and the limits' declarations are valid and distinct, and every
+///    metric value the observer sees is of one of them;
 ///  - determinism: a second run with the same seed gives the identical result and log (but for
 ///    seconds), and a run with another seed is allowed to differ.
 /// Returns one message per violation; empty means the algorithm conforms.
