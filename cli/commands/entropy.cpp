@@ -64,6 +64,11 @@ int run_entropy(const std::vector<std::string>& args, Streams streams) {
   settings.validate();
 
   const std::vector<InputSets> inputs = read_inputs(input_files(values, "input"), streams);
+  // Every set is checked before anything is printed, so a bad set 3 leaves no output behind.
+  for (const InputSets& input : inputs) {
+    for (const PointSet& set : input.sets)
+      refuse_nonfinite(set, input.source, "sample", "coordinate");
+  }
   // Sets with N <= k have no k-th neighbour: their estimate is 0. One warning names them all.
   std::vector<std::string> too_small;
   for (const InputSets& input : inputs) {

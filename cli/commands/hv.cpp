@@ -57,21 +57,6 @@ void check_dimension(const PointSet& set, const std::string& source, const Vecto
               "box volumes stay below about 1.8e308 (rescale them)");
 }
 
-// A NaN or infinite coordinate, named with its file, set and point, before anything is computed
-// or warned about.
-void check_finite(const PointSet& set, const std::string& source) {
-  if (set.points.allFinite()) return;
-  for (Eigen::Index p = 0; p < set.points.rows(); ++p) {
-    for (Eigen::Index j = 0; j < set.points.cols(); ++j) {
-      if (std::isfinite(set.points(p, j))) continue;
-      throw Error(source + ":" + std::to_string(set.first_line) + ": point " +
-                  std::to_string(p + 1) + " of the set starting here has objective " +
-                  std::to_string(j + 1) + " = " + format_value(set.points(p, j)) +
-                  "; expected finite numbers");
-    }
-  }
-}
-
 // True when some point is strictly better than the reference in every (minimised) objective,
 // the only way a set gets a hypervolume above 0.
 bool some_point_dominates(const ObjectiveMatrix& points, const Vector& reference) {
@@ -122,7 +107,7 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
   for (InputSets& input : inputs) {
     for (PointSet& set : input.sets) {
       check_dimension(set, input.source, reference);
-      check_finite(set, input.source);
+      refuse_nonfinite(set, input.source, "point", "objective");
       if (maximise) set.points = -set.points;
     }
   }

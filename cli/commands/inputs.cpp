@@ -2,8 +2,11 @@
 
 #include <fstream>
 
+#include <cmath>
+
 #include <moshape/core/errors.hpp>
 #include <moshape/core/paths.hpp>
+#include <moshape/core/text.hpp>
 
 namespace moshape::cli {
 
@@ -32,6 +35,20 @@ std::vector<InputSets> read_inputs(const std::vector<std::string>& files, Stream
 std::string set_name(const InputSets& input, std::size_t index) {
   return input.source + " set " + std::to_string(index + 1) + " (line " +
          std::to_string(input.sets[index].first_line) + ")";
+}
+
+void refuse_nonfinite(const PointSet& set, const std::string& source, const std::string& row,
+                      const std::string& column) {
+  if (set.points.allFinite()) return;
+  for (Eigen::Index p = 0; p < set.points.rows(); ++p) {
+    for (Eigen::Index j = 0; j < set.points.cols(); ++j) {
+      if (std::isfinite(set.points(p, j))) continue;
+      throw Error(source + ":" + std::to_string(set.first_line) + ": " + row + " " +
+                  std::to_string(p + 1) + " of the set starting here has " + column + " " +
+                  std::to_string(j + 1) + " = " + format_value(set.points(p, j)) +
+                  "; expected finite numbers");
+    }
+  }
 }
 
 }  // namespace moshape::cli

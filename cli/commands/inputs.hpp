@@ -22,4 +22,10 @@ std::vector<InputSets> read_inputs(const std::vector<std::string>& files, Stream
 // warnings.
 std::string set_name(const InputSets& input, std::size_t index);
 
+// Throws Error naming the file, the set's first line, the point (`row`, e.g. "point" or
+// "sample") and its coordinate (`column`, e.g. "objective") of the first NaN or infinite value,
+// as given in the file; a command calls it for every set before it computes or prints anything.
+void refuse_nonfinite(const PointSet& set, const std::string& source, const std::string& row,
+                      const std::string& column);
+
 }  // namespace moshape::cli

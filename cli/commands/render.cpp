@@ -3,6 +3,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -26,6 +28,9 @@ namespace moshape::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Longer titles do not fit the figure (matplotlib fails on a few thousand characters).
+constexpr std::size_t max_title_length = 200;
 
 // Beside the binary (installed or built), else in the source tree (scripts.hpp).
 fs::path render_script() {
@@ -122,14 +127,16 @@ int run_render(const std::vector<std::string>& args, Streams streams) {
   options.add_options()("scenario", po::value<std::string>(), "rover scenario YAML (required)")(
       "run", po::value<std::string>(), "a run directory whose trajectories.csv to draw")(
       "members", po::value<std::string>(), "comma-separated front members to draw (default all)")(
-      "title", po::value<std::string>(), "picture title (default: the scenario's name)")(
-      "out", po::value<std::string>(), "PNG file to write (required)")(
+      "title", po::value<std::string>(),
+      "picture title, one line of at most 200 characters (default: the scenario's name)")(
+      "out", po::value<std::string>(),
+      "picture to write (required): .png, .svg or .pdf by its extension, PNG without one")(
       "input", po::value<std::vector<std::string>>(), "(no positional arguments)");
   const ParsedOptions parsed = parse_options(args, options, "input");
   if (parsed.help) {
-    print_help(streams.out, "moshape render --scenario FILE [--run DIR] --out PNG",
+    print_help(streams.out, "moshape render --scenario FILE [--run DIR] --out FILE",
                "Renders a rover scenario (walls, POIs with observation radius, start positions)\n"
-               "and, with --run, the paths of the run's front members, as a PNG.",
+               "and, with --run, the paths of the run's front members, as PNG, SVG or PDF.",
                options);
     return 0;
   }
@@ -139,11 +146,26 @@ int run_render(const std::vector<std::string>& args, Streams streams) {
   if (!values.count("out")) throw Error("missing --out PNG");
   // Everything the script would stumble on is checked here, so its errors are the rare ones.
   const std::string out = values["out"].as<std::string>();
+  std::string format = fs::path(out).extension().string();
+  std::transform(format.begin(), format.end(), format.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (!format.empty() && format != ".png" && format != ".svg" && format != ".pdf") {
+    throw InvalidArgument(
+        invalid_option("out", out, "a file ending in .png, .svg or .pdf (no extension: PNG)"));
+  }
+  if (values.count("title")) {
+    const std::string& title = values["title"].as<std::string>();
+    if (title.size() > max_title_length || title.find('\n') != std::string::npos) {
+      throw InvalidArgument(invalid_option(
+          "title", title.size() > 60 ? title.substr(0, 57) + "..." : title,
+          "one line of at most " + std::to_string(max_title_length) + " characters"));
+    }
+  }
   const fs::path out_folder = fs::path(out).parent_path();
   if (!out_folder.empty() && !fs::is_directory(out_folder)) {
     throw InvalidArgument(invalid_option(
         "out", out,
-        "a PNG file in an existing directory ('" + out_folder.string() + "' is not one)"));
+        "a picture file in an existing directory ('" + out_folder.string() + "' is not one)"));
   }
   const std::string scenario_path = values["scenario"].as<std::string>();
   const rover::RoverScenario scenario = rover::load_rover_scenario(scenario_path);

@@ -205,6 +205,12 @@ std::vector<ReportProblem> load_problems(const fs::path& directory, const Study&
     }
     ReportVariant variant;
     variant.configuration = &c;
+    try {
+      // What `moshape run` and `moshape study` warned about (a rule that changes nothing here).
+      variant.warnings = resolve_run(c.settings, registries).warnings;
+    } catch (const Error&) {
+      // A configuration that no longer resolves (a scenario moved) has nothing to add here.
+    }
     for (const TrialSummary& row : summary) {
       if (row.config != c.id) continue;
       ReportTrial trial;
@@ -524,6 +530,18 @@ std::string header_section(const fs::path& directory, const Study& study,
          << " | " << budget(c.settings) << " | " << variant.trials.size() << " of "
          << study.seeds.size() << " |\n";
     }
+  }
+  std::vector<std::string> warnings;
+  for (const ReportProblem& problem : problems) {
+    for (const ReportVariant& variant : problem.variants) {
+      for (const std::string& warning : variant.warnings)
+        warnings.push_back("- " + cell(problem.name) + ", `" +
+                           cell(variant.configuration->variant) + "`: " + warning);
+    }
+  }
+  if (!warnings.empty()) {
+    md << "\n**Settings that change nothing** (warned about when the study ran):\n\n"
+       << join(warnings, "\n") << "\n";
   }
   md << "\n| problem | objectives | hypervolume reference point |\n|---|---|---|\n";
   for (const ReportProblem& problem : problems) {

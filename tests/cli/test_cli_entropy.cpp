@@ -74,6 +74,16 @@ TEST(CliEntropy, BadSettingsAreErrorsNamingTheField) {
             "moshape entropy: --floor = 'inf' is invalid; expected a finite number\n");
 }
 
+TEST(CliEntropy, ANonFiniteSampleIsNamedBeforeAnyOutput) {
+  // Set 1 is fine, set 2 (starting on line 4) holds a NaN: nothing is printed for set 1 either.
+  const auto result = run({"entropy", "-k", "1"}, "0 0\n1 1\n\n0 0\n1 nan\n2 2\n");
+  EXPECT_EQ(result.status, 1);
+  EXPECT_EQ(result.out, "");
+  EXPECT_EQ(result.err,
+            "moshape entropy: <stdin>:4: sample 2 of the set starting here has coordinate 2 = "
+            "nan; expected finite numbers\n");
+}
+
 TEST(CliEntropy, NonNumberNamesLine) {
   const auto result = run({"entropy"}, "1 2\n3 four\n");
   EXPECT_EQ(result.status, 1);

@@ -163,6 +163,19 @@ TEST_F(CliRover, RenderDrawsTheScenarioAndARunsPaths) {
             "moshape render: --run = '" + dir_.string() +
                 "' is invalid; expected the directory of a rover run (" +
                 (dir_ / "trajectories.csv").string() + " does not exist)\n");
+  // The picture's format and title are checked before the script runs.
+  EXPECT_EQ(run({"render", "--scenario", exp1, "--out", "x.txt"}).err,
+            "moshape render: --out = 'x.txt' is invalid; expected a file ending in .png, .svg or "
+            ".pdf (no extension: PNG)\n");
+  EXPECT_EQ(
+      run({"render", "--scenario", exp1, "--title", std::string(5000, 't'), "--out", "x.png"}).err,
+      "moshape render: --title = '" + std::string(57, 't') +
+          "...' is invalid; expected one line of at most 200 characters\n");
+  EXPECT_FALSE(fs::exists("x.txt"));
+  // SVG and PDF by the extension, as --help says.
+  const fs::path svg = dir_ / "map.SVG";
+  ASSERT_EQ(run({"render", "--scenario", exp1, "--out", svg.string()}).status, 0);
+  EXPECT_THAT(slurp(svg), HasSubstr("<svg"));
   EXPECT_EQ(run({"render", "--scenario", exp1, "--members", "1,x", "--out", "x.png"}).err,
             "moshape render: --members = '1,x' is invalid; expected comma-separated front member "
             "indices, e.g. 0,3,7\n");
@@ -202,7 +215,7 @@ TEST_F(CliRover, RenderWritesAFreshTemporaryFileAndRemovesIt) {
   EXPECT_EQ(drawn.status, 0) << drawn.err;
   EXPECT_EQ(failed.status, 1);
   EXPECT_EQ(failed.err, "moshape render: --out = '" + (dir_ / "no-such-dir" / "map.png").string() +
-                            "' is invalid; expected a PNG file in an existing directory ('" +
+                            "' is invalid; expected a picture file in an existing directory ('" +
                             (dir_ / "no-such-dir").string() + "' is not one)\n");
   EXPECT_EQ(slurp(victim), "keep");
   std::vector<fs::path> left;

@@ -284,6 +284,32 @@ std::vector<std::vector<std::string>> csv_rows(const fs::path& path) {
   return rows;
 }
 
+TEST_F(Report, ARuleThatChangesNothingIsWarnedAboutByTheStudyAndTheReport) {
+  const fs::path spec = dir_ / "noop.yaml";
+  std::ofstream(spec) << "name: noop\n"
+                         "problems: [zdt1]\n"
+                         "shaping: [none, entropy-bonus]\n"
+                         "budget: {generations: 2}\n"
+                         "seeds: 1..2\n"
+                         "settings: {population: 8}\n";
+  StudyOptions study_options;
+  std::ostringstream progress;
+  study_options.progress = &progress;
+  std::ostringstream ignored;
+  study_options.dry_run = true;
+  run_study(spec.string(), (dir_ / "study").string(), study_options, ignored);
+  EXPECT_THAT(progress.str(), HasSubstr("moshape study: warning: zdt1 / entropy-bonus: shaping "
+                                        "'entropy-bonus:beta=0.05,schedule=constant,k=5,"
+                                        "estimator=proxy,floor=1e-12' changes nothing on problem "
+                                        "'zdt1'"));
+  study_options.dry_run = false;
+  run_study(spec.string(), (dir_ / "study").string(), study_options, ignored);
+  const std::string md = slurp(write_report((dir_ / "study").string()).report);
+  EXPECT_THAT(md, HasSubstr("**Settings that change nothing** (warned about when the study "
+                            "ran):\n\n- zdt1, `entropy-bonus`: shaping 'entropy-bonus:"));
+  EXPECT_THAT(md, HasSubstr("its behaviour has one sample per individual"));
+}
+
 TEST_F(Report, ASyntheticStudyComparesIgdPlusAsItComparesHypervolume) {
   const fs::path spec = dir_ / "zdt1.yaml";
   std::ofstream(spec) << "name: zdt1-igd\n"
