@@ -91,7 +91,8 @@ void check_metrics(const Algorithm& algorithm, const Observed& run, const RunLim
     failures.push_back(error.what());
   }
   for (const GenerationStats& stats : run.log) {
-    for (const auto& [name, value] : stats.metrics) {
+    for (const auto& entry : stats.metrics) {
+      const std::string& name = entry.first;
       const bool known = std::any_of(declared.begin(), declared.end(),
                                      [&](const MetricSpec& m) { return m.name == name; });
       if (!known) {

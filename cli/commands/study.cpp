@@ -18,6 +18,8 @@ int run_study(const std::vector<std::string>& args, Streams streams) {
       "jobs", po::value<std::string>(),
       "trials side by side on this machine (default: one per hardware thread; under MPI: one "
       "per rank)")("extend", "allow the spec to add configurations or seeds to the study")(
+      "allow-version-change",
+      "continue a study whose trials another moshape version ran (refused otherwise)")(
       "dry-run", "list the trials (done / to run) and the estimated time; run nothing")(
       "spec", po::value<std::vector<std::string>>(), "the study spec (positional)");
   const ParsedOptions parsed = parse_options(args, options, "spec");
@@ -47,6 +49,7 @@ int run_study(const std::vector<std::string>& args, Streams streams) {
     }
   }
   study_options.extend = values.count("extend") > 0;
+  study_options.allow_version_change = values.count("allow-version-change") > 0;
   study_options.dry_run = values.count("dry-run") > 0;
   study_options.progress = &streams.err;
   study_options.interactive = streams.interactive;

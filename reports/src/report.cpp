@@ -146,16 +146,6 @@ ObjectiveMatrix read_front(const fs::path& path, std::size_t objectives) {
   return front;
 }
 
-// The moshape_version line of a run.yaml, "" when there is none.
-std::string recorded_version(const fs::path& run_yaml) {
-  std::ifstream in(run_yaml);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("moshape_version:", 0) == 0) return trim(line.substr(16));
-  }
-  return "";
-}
-
 std::vector<std::string> variant_labels(const Study& study) {
   std::vector<std::string> labels;
   for (const StudyConfiguration& c : study.configurations) {
@@ -499,7 +489,7 @@ std::string header_section(const fs::path& directory, const Study& study,
   for (const ReportProblem& problem : problems) {
     for (const ReportVariant& variant : problem.variants) {
       for (const ReportTrial& trial : variant.trials) {
-        const std::string version = recorded_version(trial.directory / "run.yaml");
+        const std::string& version = trial.summary.moshape_version;
         versions.insert(version.empty() ? "unknown" : version);
       }
     }

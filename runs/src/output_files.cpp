@@ -109,6 +109,8 @@ void replace_whole_file(const fs::path& path, std::string_view content) {
     fs::remove(temporary);
     write_whole_file(temporary, content);
     fs::rename(temporary, path);
+    // The rename is durable only once the directory entry is on disk too.
+    sync_directory(path.parent_path().empty() ? fs::path(".") : path.parent_path());
   } catch (...) {
     std::error_code ignored;
     fs::remove(temporary, ignored);

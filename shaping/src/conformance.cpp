@@ -59,7 +59,8 @@ void check_declarations(const Shaper& shaper, const ConformancePopulation& popul
   std::unique_ptr<Shaper> probe = shaper.clone();
   for (int g = 0; g < generations; ++g) {
     probe->shape(view_of(population, rows, g));
-    for (const auto& [name, value] : probe->metric_values()) {
+    for (const auto& entry : probe->metric_values()) {
+      const std::string& name = entry.first;
       const bool known = std::any_of(declared.begin(), declared.end(),
                                      [&](const MetricSpec& m) { return m.name == name; });
       if (!known)

@@ -1,6 +1,7 @@
 // Handing trials to workers: threads of this process, and under MPI the ranks of the job, rank 0
 // handing out trial indices one at a time as workers ask (dynamic load balancing). Only each
 // process's main thread calls MPI (MPI_THREAD_FUNNELED).
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -393,6 +394,9 @@ void dispatch_trials(std::size_t count, std::size_t jobs,
 #if MOSHAPE_WITH_MPI
   const MpiWorld& world = mpi_world();
   if (world.size > 1) {
+    // No rank starts more workers than its share of the trials could keep busy.
+    const std::size_t ranks = static_cast<std::size_t>(world.size);
+    jobs = std::min(jobs, std::max<std::size_t>(1, (count + ranks - 1) / ranks));
     if (world.rank == 0) {
       dispatch_root(count, jobs, run, events, world.size);
     } else {

@@ -302,6 +302,30 @@ struct PreparedStudy {
   std::vector<ResolvedRun> resolved;
 };
 
+// A trial directory appears only when complete (StagedDirectory), so one without its files was
+// made by something else (an empty directory, a copy cut short): counting it as done would end
+// in a summary that cannot be rebuilt, so it is refused by name before any trial runs.
+void refuse_unfinished_trial_directories(const Study& study, const fs::path& dir) {
+  for (const StudyConfiguration& c : study.configurations) {
+    for (const std::uint64_t seed : study.seeds) {
+      const fs::path trial = dir / trial_path(c.id, seed);
+      std::error_code error;
+      if (!fs::exists(trial, error)) continue;
+      std::vector<std::string> missing;
+      for (const char* file : {"run.yaml", "generations.csv", "front.csv"}) {
+        if (!fs::is_regular_file(trial / file, error)) missing.push_back(file);
+      }
+      if (!fs::is_directory(trial, error) || !missing.empty()) {
+        throw InvalidArgument(
+            trial.string() + " is not a finished trial (" +
+            (fs::is_directory(trial, error) ? "no " + join(missing, ", no ") : "not a directory") +
+            "); trial directories appear only when complete, so this one was made by something "
+            "else: remove it and rerun, and the trial runs again");
+      }
+    }
+  }
+}
+
 // A directory with trials but no study.yaml had it deleted: nothing says with which settings
 // (log_every, say) its trials ran, so they cannot be checked against the spec, nor reused.
 void refuse_trials_without_study_yaml(const fs::path& dir) {
@@ -316,6 +340,25 @@ void refuse_trials_without_study_yaml(const fs::path& dir) {
                         "a new directory");
 }
 
+// Trials of two moshape versions in one study may not be comparable (a rule fixed in between):
+// refused unless the caller allows it, and then said.
+void check_version(const Study& before, const StudyOptions& options) {
+  if (before.moshape_version == version_string) return;
+  if (!options.allow_version_change) {
+    throw InvalidArgument("the study's trials so far were run by moshape " +
+                          before.moshape_version + ", this is moshape " + version_string +
+                          "; results of the two may differ (summary.csv records each trial's "
+                          "version): rerun into a new directory, or continue with "
+                          "--allow-version-change");
+  }
+  if (options.progress != nullptr) {
+    *options.progress << "moshape study: warning: the study's trials so far were run by moshape "
+                      << before.moshape_version << ", this is " << version_string
+                      << "; continuing as --allow-version-change asks (summary.csv records each "
+                         "trial's version)\n";
+  }
+}
+
 // Rank 0's work before any trial: under the lock, check DIR against its study.yaml, copy the
 // scenarios, write study.yaml and remove what a killed invocation left. Returns the lock.
 std::unique_ptr<DirectoryLock> prepare_directory(const PreparedStudy& prepared, const fs::path& dir,
@@ -327,12 +370,9 @@ std::unique_ptr<DirectoryLock> prepare_directory(const PreparedStudy& prepared, 
   if (fs::exists(dir / "study.yaml")) {
     const Study before = read_study(dir.string());
     check_against(before, prepared.study, options.extend);
-    if (before.moshape_version != version_string && options.progress != nullptr) {
-      *options.progress << "moshape study: warning: the study's trials so far were run by moshape "
-                        << before.moshape_version << ", this is " << version_string
-                        << "; results of the two may differ\n";
-    }
+    check_version(before, options);
   }
+  refuse_unfinished_trial_directories(prepared.study, dir);
   const std::map<std::string, std::string> copies =
       copy_scenarios(prepared.study, prepared.resolved, dir);
   std::ostringstream yaml;
@@ -410,16 +450,22 @@ void serialise_parallel_trials(std::vector<ResolvedRun>& resolved, const Registr
 }
 
 // Lists what a run would do, refusing whatever the run would refuse (a file as DIR, trials
-// without study.yaml, a changed spec, additions without --extend).
+// without study.yaml, a changed spec, additions without --extend, another version's trials,
+// trial directories that are not finished trials).
 StudyOutcome dry_run(const PreparedStudy& prepared, const fs::path& dir, std::size_t workers,
-                     bool extend, std::ostream& out) {
+                     const StudyOptions& options, std::ostream& out) {
   const Study& study = prepared.study;
   StudyOutcome outcome;
   outcome.trials = study.configurations.size() * study.seeds.size();
   refuse_file(dir.string(), "a study directory (one that does not exist yet, or a study's)");
   refuse_trials_without_study_yaml(dir);
   const bool exists = fs::exists(dir / "study.yaml");
-  if (exists) check_against(read_study(dir.string()), study, extend);
+  if (exists) {
+    const Study before = read_study(dir.string());
+    check_against(before, study, options.extend);
+    check_version(before, options);
+  }
+  refuse_unfinished_trial_directories(study, dir);
   const std::vector<Trial> todo = decode_trials(study, unfinished_trials(study, dir));
   const std::vector<TrialSummary> done =
       exists ? read_trial_summaries(dir.string(), study) : std::vector<TrialSummary>{};
@@ -458,8 +504,7 @@ StudyOutcome run_study(const std::string& spec, const std::string& directory,
   if (options.dry_run) {
     StudyOutcome outcome;
     if (root) {
-      outcome =
-          dry_run(prepared, dir, jobs * static_cast<std::size_t>(world.size), options.extend, out);
+      outcome = dry_run(prepared, dir, jobs * static_cast<std::size_t>(world.size), options, out);
     }
     outcome.rank = world.rank;
     return outcome;

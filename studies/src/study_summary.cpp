@@ -97,6 +97,16 @@ std::size_t distinct_front_points(const fs::path& front) {
   return points.size();
 }
 
+// The moshape_version line of a run.yaml, "" when there is none (a hand-written file).
+std::string recorded_version(const fs::path& run_yaml) {
+  std::ifstream in(run_yaml);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("moshape_version:", 0) == 0) return trim(line.substr(16));
+  }
+  return "";
+}
+
 std::string number(double value) {
   std::ostringstream out;
   out << std::setprecision(17) << value;
@@ -110,8 +120,8 @@ std::vector<std::string> summary_columns(const Study& study) {
                                       "variant", "shaping", "refine"};
   for (const VaryingColumn& column : varying_columns(study))
     columns.push_back(column.name);
-  for (const char* name :
-       {"seed", "hypervolume", "evaluations", "generations", "seconds", "front_size", "entropy"})
+  for (const char* name : {"seed", "hypervolume", "evaluations", "generations", "seconds",
+                           "front_size", "entropy", "moshape_version"})
     columns.push_back(name);
   return columns;
 }
@@ -146,6 +156,7 @@ TrialSummary summarise_trial(const std::string& trial_directory, const std::stri
   summary.front_size = distinct_front_points(dir / "front.csv");
   summary.entropy = last.entropy;
   summary.metrics = last.metrics;
+  summary.moshape_version = recorded_version(dir / "run.yaml");
   for (const MetricSpec& metric : read_run_metrics(trial_directory))
     summary.metric_names.push_back(metric.name);
   for (const auto& [name, value] : last.metrics) {
@@ -188,7 +199,7 @@ std::vector<TrialSummary> rebuild_summary(const std::string& directory, const St
     }
     out << ',' << row.seed << ',' << number(row.hypervolume) << ',' << row.evaluations << ','
         << row.generations << ',' << number(row.seconds) << ',' << row.front_size << ','
-        << number(row.entropy);
+        << number(row.entropy) << ',' << csv_field(row.moshape_version);
     for (const std::string& name : metrics) {
       const auto found = row.metrics.find(name);
       out << ',' << (found == row.metrics.end() ? std::string() : number(found->second));

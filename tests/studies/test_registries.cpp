@@ -12,6 +12,7 @@
 
 #include <moshape/algorithms/conformance.hpp>
 #include <moshape/core/errors.hpp>
+#include <moshape/core/version.hpp>
 #include <moshape/problems/conformance.hpp>
 #include <moshape/reports/report.hpp>
 #include <moshape/runs/single_run.hpp>
@@ -260,8 +261,8 @@ TEST_F(Registry, MetricsAPluginDeclaresGetTheirColumnsAndReportSections) {
   std::ifstream summary(root_ / "study" / "summary.csv");
   std::string header;
   std::getline(summary, header);
-  EXPECT_THAT(header, testing::EndsWith(",entropy,igd,igd_plus,epsilon,duplicate_share,"
-                                        "archive_fill"));
+  EXPECT_THAT(header, testing::EndsWith(",entropy,moshape_version,igd,igd_plus,epsilon,"
+                                        "duplicate_share,archive_fill"));
   std::string row;
   while (std::getline(summary, row)) {
     const bool random = row.find("random-search") != std::string::npos;
@@ -375,7 +376,17 @@ TEST_F(Registry, AStudyWrittenBeforeTheRegistriesResumesAndReports) {
   fs::copy(std::string(MOSHAPE_TEST_DATA) + "/old-study", root_ / "old",
            fs::copy_options::recursive);
   fs::copy(std::string(MOSHAPE_TEST_DATA) + "/old-study.yaml", root_ / "old.yaml");
-  const StudyOutcome outcome = study((root_ / "old.yaml").string(), "old");
+  // Its trials were run by moshape 0.1.0: refused unless the caller allows the change.
+  std::ostringstream out;
+  EXPECT_THAT([&] { run_study((root_ / "old.yaml").string(), (root_ / "old").string(), {}, out); },
+              testing::ThrowsMessage<InvalidArgument>(HasSubstr(
+                  "the study's trials so far were run by moshape 0.1.0, this is moshape " +
+                  std::string(version_string) + "; results of the two may differ")));
+  std::ostringstream progress;
+  const StudyOutcome outcome =
+      run_study((root_ / "old.yaml").string(), (root_ / "old").string(),
+                StudyOptions{.jobs = 1, .allow_version_change = true, .progress = &progress}, out);
+  EXPECT_THAT(progress.str(), HasSubstr("continuing as --allow-version-change asks"));
   EXPECT_EQ(outcome.trials, 6u);
   EXPECT_EQ(outcome.finished, 6u);
   EXPECT_EQ(outcome.ran, 0u);
@@ -386,6 +397,8 @@ TEST_F(Registry, AStudyWrittenBeforeTheRegistriesResumesAndReports) {
   EXPECT_EQ(read.configurations[2].settings.algorithm, "spea2:archive=8");
   const ReportOutcome report = write_report((root_ / "old").string());
   EXPECT_THAT(slurp(report.report), HasSubstr("nsga2-pcd none"));
+  // Each trial's version is in the summary.
+  EXPECT_THAT(slurp(root_ / "old" / "summary.csv"), HasSubstr(",0.1.0\n"));
   // Its resolved study.yaml, read back as a spec, gives the same ids.
   Registries registries = builtin_registries();
   const Study again = read_study_spec((root_ / "old" / "study.yaml").string(), registries);

@@ -95,10 +95,11 @@ TEST_F(StudyRunner, ASpecExpandsToAGridOfConfigurations) {
                            "budget: {generations: 12}\n"),
                       registry);
   EXPECT_EQ(renamed.configurations[0].id, study.configurations[2].id);
-  EXPECT_EQ(summary_columns(study),
-            (std::vector<std::string>{"config", "problem", "algorithm", "variant", "shaping",
-                                      "refine", "k", "seed", "hypervolume", "evaluations",
-                                      "generations", "seconds", "front_size", "entropy"}));
+  EXPECT_EQ(
+      summary_columns(study),
+      (std::vector<std::string>{"config", "problem", "algorithm", "variant", "shaping", "refine",
+                                "k", "seed", "hypervolume", "evaluations", "generations", "seconds",
+                                "front_size", "entropy", "moshape_version"}));
 }
 
 TEST_F(StudyRunner, SpecErrorsNameFileLineAndWhatWasExpected) {
@@ -137,6 +138,39 @@ TEST_F(StudyRunner, SpecErrorsNameFileLineAndWhatWasExpected) {
                   "problems: two entries are labelled 'zdt1'; give each a distinct `name:`")));
 }
 
+TEST_F(StudyRunner, ATrialDirectoryThatIsNotAFinishedTrialIsRefusedByName) {
+  const std::string path = spec("small.yaml", small_spec);
+  ASSERT_EQ(run(path, "dir").failed, 0u);
+  const Study study = read_study((root_ / "dir").string());
+  // An empty directory where a later seed's trial would go, as a cut copy leaves.
+  const fs::path empty = root_ / "dir" / trial_path(study.configurations[0].id, 4);
+  fs::create_directories(empty);
+  std::string extended = small_spec;
+  extended.replace(extended.find("seeds: 1..3"), 11, "seeds: 1..4");
+  const std::string grown = spec("grown.yaml", extended);
+  for (const bool dry : {true, false}) {
+    StudyOptions options;
+    options.jobs = 1;
+    options.extend = true;
+    options.dry_run = dry;
+    std::ostringstream out;
+    EXPECT_THAT([&] { run_study(grown, (root_ / "dir").string(), options, out); },
+                testing::ThrowsMessage<InvalidArgument>(
+                    empty.string() + " is not a finished trial (no run.yaml, no generations.csv, "
+                                     "no front.csv); trial directories appear only when complete, "
+                                     "so this one was made by something else: remove it and "
+                                     "rerun, and the trial runs again"))
+        << (dry ? "dry run" : "run");
+  }
+  // Removed, the trial runs, and the summary holds it.
+  fs::remove(empty);
+  StudyOptions options;
+  options.jobs = 1;
+  options.extend = true;
+  std::ostringstream out;
+  EXPECT_EQ(run_study(grown, (root_ / "dir").string(), options, out).summary.size(), 12u);
+}
+
 TEST_F(StudyRunner, RunsResumesAndWritesATidySummary) {
   const std::string path = spec("small.yaml", small_spec);
   const StudyOutcome first = run(path, "dir");
@@ -154,7 +188,7 @@ TEST_F(StudyRunner, RunsResumesAndWritesATidySummary) {
   std::getline(summary, header);
   EXPECT_EQ(header,
             "config,problem,algorithm,variant,shaping,refine,k,seed,hypervolume,evaluations,"
-            "generations,seconds,front_size,entropy,igd,igd_plus,epsilon");
+            "generations,seconds,front_size,entropy,moshape_version,igd,igd_plus,epsilon");
   const auto before = contents(root_ / "dir");
   const StudyOutcome again = run(path, "dir");
   EXPECT_EQ(again.finished, 9u);

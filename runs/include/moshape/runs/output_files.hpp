@@ -39,8 +39,8 @@ class OutputFile {
 void write_whole_file(const std::filesystem::path& path, std::string_view content);
 
 /// Creates or replaces `path` with `content` all at once: written to a unique temporary file
-/// beside it (".<name>.tmp-XXXXXX", mkstemp), synced, renamed over it. Readers see the old file
-/// or the new one, never a part.
+/// beside it (".<name>.tmp-XXXXXX", mkstemp), synced, renamed over it, and the directory synced
+/// so the rename survives a crash. Readers see the old file or the new one, never a part.
 void replace_whole_file(const std::filesystem::path& path, std::string_view content);
 
 /// Removes the temporary files replace_whole_file left in `directory` when a process was killed

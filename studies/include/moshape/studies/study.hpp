@@ -105,8 +105,9 @@ Study read_study(const std::string& directory);
 /// The columns of summary.csv: config, problem, algorithm, variant, shaping, refine, one column
 /// per setting that varies across the study (e.g. beta), seed, hypervolume (final, raw
 /// objectives), evaluations, generations, seconds, front_size (distinct final non-dominated
-/// points), entropy (the final population's mean kNN entropy, the paper's proxy with k = 5);
-/// then summary_metric_names() of its rows (empty where a trial does not have the metric).
+/// points), entropy (the final population's mean kNN entropy, the paper's proxy with k = 5),
+/// moshape_version (of the trial); then summary_metric_names() of its rows (empty where a trial
+/// does not have the metric).
 std::vector<std::string> summary_columns(const Study& study);
 
 /// One finished trial, as summary.csv lists it.
@@ -121,6 +122,7 @@ struct TrialSummary {
   double entropy = 0.0;         ///< the final population's mean kNN entropy (proxy, k = 5)
   MetricValues metrics{};       ///< declared metrics' final values (generations.csv's last row)
   std::vector<std::string> metric_names{};  ///< their names in declaration order (metrics.csv)
+  std::string moshape_version;  ///< the version that ran the trial (its run.yaml), "" if unknown
 };
 
 /// The declared metrics of the rows, in order of first appearance (row order, then name).
@@ -143,6 +145,8 @@ std::vector<TrialSummary> rebuild_summary(const std::string& directory, const St
 struct StudyOptions {
   std::size_t jobs = 0;  ///< trials side by side on this machine (0 = one per hardware thread)
   bool extend = false;   ///< allow new configurations and seeds in an existing study
+  /// Continue a study whose trials so far another moshape version ran (refused otherwise).
+  bool allow_version_change = false;
   bool dry_run = false;  ///< list the trials, run nothing
   /// Progress lines; `interactive` redraws one line instead of printing one every few seconds.
   std::ostream* progress = nullptr;
