@@ -441,6 +441,10 @@ void write_run_config(std::ostream& out, const RunConfig& config, const RunRecor
     } else {
       yaml << field.get(config)[0];
     }
+    // 0 is "the problem's own count"; a scenario fixes both, so say so beside the 0.
+    const bool sized_by_scenario = (field.key == "objectives" || field.key == "variables") &&
+                                   !config.scenario.empty() && field.get(config)[0] == "0";
+    if (sized_by_scenario) yaml << YAML::Comment("fixed by the scenario");
   }
   yaml << YAML::EndMap;
   out << yaml.c_str() << '\n';

@@ -58,8 +58,12 @@ std::vector<VaryingColumn> varying_columns(const Study& study) {
   for (const RunField& field : run_fields()) {
     if (fixed_settings.count(field.key)) continue;
     std::map<std::string, std::string> values;
-    for (const StudyConfiguration& c : study.configurations)
-      values[c.id] = join(field.get(c.settings), " ");
+    for (const StudyConfiguration& c : study.configurations) {
+      // A scenario fixes the sizes: its 0 ("the problem's own") would read as a count.
+      const bool sized_by_scenario =
+          (field.key == "objectives" || field.key == "variables") && !c.settings.scenario.empty();
+      values[c.id] = sized_by_scenario ? "" : join(field.get(c.settings), " ");
+    }
     add_if_varying(field.key, values);
   }
   // Parameters of the shaping and refinement specs (beta, k, ...), in order of appearance.

@@ -248,6 +248,11 @@ TEST(SingleRun, ARoverRunDirectoryRepeatsFromAnywhere) {
       run_into_directory(resolve_run(config, registry), (root / "a").string());
   EXPECT_TRUE(fs::exists(root / "a/scenario.yaml"));
   EXPECT_TRUE(fs::exists(root / "a/trajectories.csv"));
+  // The sizes a scenario fixes are not counts of 0.
+  std::ifstream yaml(root / "a/run.yaml");
+  const std::string text((std::istreambuf_iterator<char>(yaml)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(text, HasSubstr("objectives: 0  # fixed by the scenario\nvariables: 0  # fixed by "
+                              "the scenario\n"));
   fs::rename(root / "a", root / "moved");
   const RunConfig again = read_run_config((root / "moved/run.yaml").string());
   EXPECT_EQ(again.scenario, (root / "moved/scenario.yaml").string());

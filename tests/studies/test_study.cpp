@@ -33,6 +33,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing_support::contents;
 
 class StudyRunner : public ::testing::Test {
@@ -169,6 +170,33 @@ TEST_F(StudyRunner, ATrialDirectoryThatIsNotAFinishedTrialIsRefusedByName) {
   options.extend = true;
   std::ostringstream out;
   EXPECT_EQ(run_study(grown, (root_ / "dir").string(), options, out).summary.size(), 12u);
+}
+
+TEST_F(StudyRunner, SizesAScenarioFixesAreBlankInTheSummary) {
+  const std::string path = spec("mixed.yaml",
+                                "name: mixed\n"
+                                "problems:\n"
+                                "  - problem: zdt1\n"
+                                "    variables: 6\n"
+                                "  - name: wall\n"
+                                "    scenario: " +
+                                    std::string(MOSHAPE_ROVER_SCENARIOS) +
+                                    "/exp1-wall.yaml\n"
+                                    "    reference_point: [-1, -1]\n"
+                                    "shaping: [none]\n"
+                                    "settings: {population: 8}\n"
+                                    "budget: {generations: 2}\n"
+                                    "seeds: [1]\n");
+  ASSERT_EQ(run(path, "mixed").failed, 0u);
+  std::ifstream summary(root_ / "mixed/summary.csv");
+  std::string header, zdt, wall;
+  std::getline(summary, header);
+  std::getline(summary, zdt);
+  std::getline(summary, wall);
+  EXPECT_THAT(header, HasSubstr(",objectives,variables,"));
+  EXPECT_THAT(zdt, HasSubstr(",2,6,"));
+  EXPECT_THAT(wall, HasSubstr(",,,"));  // not "0,0"
+  EXPECT_THAT(wall, Not(HasSubstr(",0,0,")));
 }
 
 TEST_F(StudyRunner, RunsResumesAndWritesATidySummary) {
