@@ -26,10 +26,16 @@ include(MoshapeTargets)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-# Libraries whose add_library() names no type follow BUILD_SHARED_LIBS. Installed programs find
-# the installed libraries relative to themselves (the build tree uses CMake's build RPATH).
+# Libraries whose add_library() names no type follow BUILD_SHARED_LIBS. Programs find the
+# libraries relative to themselves, installed and in the build tree alike: every library (and
+# plug-in) of the build tree is put in <build>/<libdir> and every program lies one directory
+# below <build>, so the build tree uses the install RPATH ($ORIGIN/../<libdir>, libraries
+# $ORIGIN). CMake's own build RPATH would be absolute and padded with an empty entry for editing
+# at install time, and an empty entry makes the loader search the current directory.
 set(BUILD_SHARED_LIBS ${MOSHAPE_SHARED_LIBS})
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)

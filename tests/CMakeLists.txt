@@ -110,3 +110,13 @@ if(MOSHAPE_STUDIES_WITH_MPI AND TARGET moshape)
   moshape_set_warnings(test_study_mpi)
   gtest_discover_tests(test_study_mpi DISCOVERY_MODE PRE_TEST PROPERTIES LABELS mpi)
 endif()
+
+# The build tree's programs and libraries find their libraries relative to themselves, with no
+# empty RUNPATH entry (which would load libraries from the current directory).
+if(MOSHAPE_SHARED_LIBS AND TARGET moshape)
+  add_test(NAME build_tree_runpath
+    COMMAND ${CMAKE_COMMAND}
+            "-DFILES=$<TARGET_FILE:moshape>;$<TARGET_FILE:moshape_runs>;$<TARGET_FILE:test_metrics>"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check-runpath.cmake)
+  set_tests_properties(build_tree_runpath PROPERTIES LABELS unit)
+endif()

@@ -19,3 +19,6 @@ endif()
 add_library(my_rules MODULE my_rules.cpp)
 target_link_libraries(my_rules PRIVATE moshape::shaping)
 # [tutorial:plugin]
+# The shaping-rule tutorial's plug-in, built against the installed package as its reader would.
+add_library(coverage_bonus MODULE ../examples/plugins/coverage_bonus.cpp)
+target_link_libraries(coverage_bonus PRIVATE moshape::shaping)

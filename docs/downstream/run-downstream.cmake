@@ -26,4 +26,13 @@ file(READ "${WORK_DIR}/run/run.yaml" run_yaml)
 if(NOT run_yaml MATCHES "shaping: inverted")
   message(FATAL_ERROR "run.yaml does not record the plug-in rule:\n${run_yaml}")
 endif()
+# The shaping-rule tutorial as its reader runs it: the installed moshape, from the tutorial's own
+# directory, with the plug-in beside the spec (named bare in the spec, ./ on the command line).
+run_step(/bin/sh "${SOURCE_DIR}/../examples/shaping_rule_tutorial.sh"
+         "${WORK_DIR}/prefix/bin/moshape" "${WORK_DIR}/build/libcoverage_bonus.so"
+         "${SOURCE_DIR}/../.." "${WORK_DIR}/tutorial-shaping-rule")
+file(READ "${WORK_DIR}/tutorial-shaping-rule/coverage-study/study.yaml" study_yaml)
+if(NOT study_yaml MATCHES "plugins: \\[/")
+  message(FATAL_ERROR "study.yaml does not record the plug-in by its absolute path:\n${study_yaml}")
+endif()
 message(STATUS "downstream project built and ran against ${WORK_DIR}/prefix")
