@@ -728,7 +728,7 @@ ReportOutcome write_report(const std::string& directory, const ReportOptions& op
                           "--out DIR` makes one)");
   }
   const Study study = read_study(directory);
-  const std::vector<TrialSummary> summary = rebuild_summary(directory, study);
+  const std::vector<TrialSummary> summary = read_trial_summaries(directory, study);
   const std::vector<std::string> labels = variant_labels(study);
   const std::string baseline = options.baseline.empty() ? study.baseline : options.baseline;
   if (std::find(labels.begin(), labels.end(), baseline) == labels.end()) {

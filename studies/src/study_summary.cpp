@@ -117,6 +117,45 @@ std::string number(double value) {
   return out.str();
 }
 
+// The fields of one CSV line as csv_field writes them (RFC 4180 quotes; no line breaks).
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (c == '"' && quoted && i + 1 < line.size() && line[i + 1] == '"') {
+      fields.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+// The trials (config/seed-r) an existing summary.csv lists; none when there is none.
+std::set<std::string> listed_trials(const fs::path& summary) {
+  std::set<std::string> trials;
+  std::ifstream in(summary);
+  std::string line;
+  if (!in || !std::getline(in, line)) return trials;
+  const std::vector<std::string> header = csv_fields(line);
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t config = column("config"), seed = column("seed");
+  while (std::getline(in, line)) {
+    const std::vector<std::string> fields = csv_fields(line);
+    if (config < fields.size() && seed < fields.size())
+      trials.insert(fields[config] + "/seed-" + fields[seed]);
+  }
+  return trials;
+}
+
 }  // namespace
 
 std::vector<std::string> summary_columns(const Study& study) {
@@ -209,6 +248,21 @@ std::vector<TrialSummary> rebuild_summary(const std::string& directory, const St
       out << ',' << (found == row.metrics.end() ? std::string() : number(found->second));
     }
     out << '\n';
+  }
+  // A summary is only ever replaced by one at least as complete: a trial it lists whose
+  // directory is gone (or not visible) is named, and the file kept.
+  std::set<std::string> now;
+  for (const TrialSummary& row : rows)
+    now.insert(row.config + "/seed-" + std::to_string(row.seed));
+  std::vector<std::string> lost;
+  for (const std::string& trial : listed_trials(fs::path(directory) / "summary.csv")) {
+    if (!now.count(trial)) lost.push_back("trials/" + trial);
+  }
+  if (!lost.empty()) {
+    throw Error((fs::path(directory) / "summary.csv").string() + " lists " + join(lost) +
+                ", which the study directory no longer holds; the summary is not replaced by a "
+                "smaller one: rerun the study to run those trials again (or remove their rows "
+                "from summary.csv if they were removed on purpose)");
   }
   replace_whole_file(fs::path(directory) / "summary.csv", out.str());
   return rows;

@@ -194,6 +194,8 @@ TEST_F(Report, PartialStudySaysSoAtTheTop) {
   EXPECT_THAT(md, ::testing::StartsWith("# Study report: smoke\n\n**5 of 6 trials finished.** "
                                         "The study is partial"));
   EXPECT_THAT(md, HasSubstr("| entropy-bonus:beta=0.05,k=5 | 2 | "));
+  // The report reads the trials; it does not rewrite the study's summary.csv.
+  EXPECT_EQ(slurp(study / "summary.csv"), slurp(*smoke_ / "summary.csv"));
 }
 
 TEST_F(Report, BaselineFromTheOptionsAndOutElsewhere) {

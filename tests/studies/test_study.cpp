@@ -35,6 +35,7 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
 using testing_support::contents;
+using testing_support::slurp;
 
 class StudyRunner : public ::testing::Test {
  protected:
@@ -170,6 +171,24 @@ TEST_F(StudyRunner, ATrialDirectoryThatIsNotAFinishedTrialIsRefusedByName) {
   options.extend = true;
   std::ostringstream out;
   EXPECT_EQ(run_study(grown, (root_ / "dir").string(), options, out).summary.size(), 12u);
+}
+
+TEST_F(StudyRunner, ASummaryIsNeverReplacedByASmallerOne) {
+  const std::string path = spec("small.yaml", small_spec);
+  ASSERT_EQ(run(path, "dir").failed, 0u);
+  const Study study = read_study((root_ / "dir").string());
+  const std::string before = slurp(root_ / "dir" / "summary.csv");
+  const std::string gone = trial_path(study.configurations[1].id, 2);
+  fs::remove_all(root_ / "dir" / gone);
+  EXPECT_THAT(
+      [&] { rebuild_summary((root_ / "dir").string(), study); },
+      testing::ThrowsMessage<Error>(HasSubstr("summary.csv lists " + gone +
+                                              ", which the study directory no longer holds; the "
+                                              "summary is not replaced by a smaller one")));
+  EXPECT_EQ(slurp(root_ / "dir" / "summary.csv"), before);
+  // The study runs the trial again, and the summary is whole again.
+  EXPECT_EQ(run(path, "dir").ran, 1u);
+  EXPECT_EQ(slurp(root_ / "dir" / "summary.csv").size(), before.size());
 }
 
 TEST_F(StudyRunner, SizesAScenarioFixesAreBlankInTheSummary) {

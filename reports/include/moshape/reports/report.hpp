@@ -56,7 +56,8 @@ struct ReportOutcome {
   std::string figure_problems;       ///< why figures are missing ("" when all were drawn)
 };
 
-/// Writes the report of the study in `directory` (rebuilding its summary.csv first). Throws
+/// Writes the report of the study in `directory`, from its trial directories as they are (it
+/// never writes summary.csv, which only `moshape study` rebuilds). Throws
 /// InvalidArgument when `directory` has no study.yaml or the baseline is not a variant of the
 /// study (naming the variants), and what read_study throws for a damaged study.yaml. A failing
 /// drawing script does not stop the report: its tables are written and report.md says which figures
