@@ -273,16 +273,39 @@ static std::vector<MetricSpec> declared_metrics(const ResolvedRun& run,
 
 // The kNN entropy of a one-sample behaviour is 0 (a single point has no neighbour), so the
 // entropy rules leave selection as it is on such problems (ZDT, DTLZ): one warning says so.
-static std::vector<std::string> resolve_warnings(const ResolvedRun& run) {
+static std::optional<std::string> entropy_rule_warning(const ResolvedRun& run) {
   const std::string& spec = run.config.shaping;
   const std::string rule = spec.substr(0, spec.find(':'));
-  if (rule != "entropy-bonus" && rule != "entropy-objective") return {};
+  if (rule != "entropy-bonus" && rule != "entropy-objective") return std::nullopt;
   const Bounds& bounds = run.problem->bounds();
   const Vector middle = (bounds.lower + bounds.upper) / 2.0;
-  if (!middle.allFinite() || run.problem->evaluate(middle).behaviour.rows() > 1) return {};
-  return {"shaping '" + spec + "' changes nothing on problem '" + run.problem->name() +
-          "': its behaviour has one sample per individual, so the kNN entropy is 0; "
-          "novelty-bonus compares behaviours across the population instead"};
+  if (!middle.allFinite() || run.problem->evaluate(middle).behaviour.rows() > 1) {
+    return std::nullopt;
+  }
+  return "shaping '" + spec + "' changes nothing on problem '" + run.problem->name() +
+         "': its behaviour has one sample per individual, so the kNN entropy is 0; "
+         "novelty-bonus compares behaviours across the population instead";
+}
+
+// A budget that holds the initial population but not one generation's offspring (one per
+// member, for NSGA-II and SPEA2) ends the run at generation 0.
+static std::optional<std::string> no_generation_warning(const ResolvedRun& run) {
+  const std::size_t budget = run.limits.evaluations;
+  const std::size_t population = run.config.population;
+  if (budget == 0 || budget - std::min(budget, population) >= population) return std::nullopt;
+  return "evaluations = " + std::to_string(budget) + " leaves " +
+         std::to_string(budget - std::min(budget, population)) +
+         " after the initial population of " + std::to_string(population) +
+         ", fewer than one generation's offspring: the run ends at generation 0";
+}
+
+static std::vector<std::string> resolve_warnings(const ResolvedRun& run) {
+  std::vector<std::string> warnings;
+  for (const std::optional<std::string>& warning :
+       {entropy_rule_warning(run), no_generation_warning(run)}) {
+    if (warning) warnings.push_back(*warning);
+  }
+  return warnings;
 }
 
 ResolvedRun resolve_run(const RunConfig& config, const ShaperRegistry& shapers) {

@@ -215,6 +215,20 @@ TEST(SingleRun, DeclaredMetricsAreColumnsOfTheLogAndReadBackByName) {
   fs::remove_all(dir);
 }
 
+TEST(SingleRun, ABudgetThatAllowsNoGenerationIsWarnedAbout) {
+  const ShaperRegistry registry = builtin_shaper_registry();
+  RunConfig config = small_run("zdt1", "none");
+  config.generations = 0;
+  config.population = 20;
+  config.evaluations = 30;
+  EXPECT_THAT(resolve_run(config, registry).warnings,
+              ::testing::Contains("evaluations = 30 leaves 10 after the initial population of 20, "
+                                  "fewer than one generation's offspring: the run ends at "
+                                  "generation 0"));
+  config.evaluations = 40;
+  EXPECT_TRUE(resolve_run(config, registry).warnings.empty());
+}
+
 TEST(SingleRun, AMetricDeclaredTwiceIsRefusedNamingBothDeclarers) {
   // A plug-in-like rule claiming the problem's "igd".
   class Claiming final : public Shaper {
