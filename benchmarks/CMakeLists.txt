@@ -21,9 +21,17 @@ function(moshape_add_benchmark source)
 endfunction()
 
 file(GLOB MOSHAPE_BENCHMARKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+list(REMOVE_ITEM MOSHAPE_BENCHMARKS ${CMAKE_CURRENT_SOURCE_DIR}/bench_pagmo_bridge.cpp)
 foreach(source ${MOSHAPE_BENCHMARKS})
   moshape_add_benchmark(${source})
 endforeach()
+# The pagmo2 bridge against direct pagmo2 UDPs, when the bridge is built.
+if(TARGET moshape_pagmo)
+  moshape_add_benchmark(${CMAKE_CURRENT_SOURCE_DIR}/bench_pagmo_bridge.cpp)
+  target_link_libraries(bench_pagmo_bridge PRIVATE moshape::pagmo)
+  target_compile_definitions(bench_pagmo_bridge PRIVATE
+    MOSHAPE_ROVER_SCENARIOS="${PROJECT_SOURCE_DIR}/problems/rover/scenarios")
+endif()
 
 # Side-by-side NSGA-II runs against pagmo2 (hypervolume over seeds, whole-process time).
 if(pagmo_FOUND)

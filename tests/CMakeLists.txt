@@ -42,6 +42,9 @@ moshape_add_tests(runs LIBS moshape::studies)
 moshape_add_tests(studies LIBS moshape::reports)
 moshape_add_tests(reports LIBS moshape::reports)
 moshape_add_tests(cli LIBS moshape_cli_lib)
+if(TARGET moshape_pagmo)
+  moshape_add_tests(pagmo LIBS moshape::pagmo moshape::rover moshape::algorithms)
+endif()
 
 # Plug-ins the plugin test loads: one compatible; one recording a foreign moshape ABI version;
 # one built with another Eigen alignment (EIGEN_MAX_ALIGN_BYTES=0 is Eigen's EIGEN_DONT_ALIGN);
