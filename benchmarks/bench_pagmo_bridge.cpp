@@ -21,8 +21,8 @@ namespace {
 struct DirectZdt1 {
   moshape::ZdtProblem zdt{moshape::ZdtFunction::zdt1};
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
-    const moshape::Vector f =
-        zdt.objectives(Eigen::Map<const moshape::Vector>(x.data(), static_cast<Eigen::Index>(x.size())));
+    const moshape::Vector f = zdt.objectives(
+        Eigen::Map<const moshape::Vector>(x.data(), static_cast<Eigen::Index>(x.size())));
     return {f[0], f[1]};
   }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
@@ -48,8 +48,9 @@ struct DirectRover {
 };
 
 std::shared_ptr<const moshape::rover::RoverProblem> exp1() {
-  static const auto rover = std::make_shared<const moshape::rover::RoverProblem>(
-      moshape::rover::load_rover_scenario(std::string(MOSHAPE_ROVER_SCENARIOS) + "/exp1-wall.yaml"));
+  static const auto rover =
+      std::make_shared<const moshape::rover::RoverProblem>(moshape::rover::load_rover_scenario(
+          std::string(MOSHAPE_ROVER_SCENARIOS) + "/exp1-wall.yaml"));
   return rover;
 }
 
@@ -66,8 +67,8 @@ void evolve(benchmark::State& state, const pagmo::problem& problem, unsigned siz
 }
 
 void BM_PagmoNsga2Zdt1_Bridge(benchmark::State& state) {
-  evolve(state, pagmo::problem(moshape::PagmoProblem(moshape::make_synthetic_problem("zdt1"))),
-         100, 50);
+  evolve(state, pagmo::problem(moshape::PagmoProblem(moshape::make_synthetic_problem("zdt1"))), 100,
+         50);
 }
 void BM_PagmoNsga2Zdt1_Direct(benchmark::State& state) {
   evolve(state, pagmo::problem(DirectZdt1{}), 100, 50);

@@ -216,7 +216,8 @@ std::string describe_parameters(const std::vector<ParameterSpec>& specs) {
   std::ostringstream out;
   for (const ParameterSpec& p : specs) {
     out << "      " << p.name << "=" << p.default_value << "  " << p.help;
-    if (p.kind == ParameterKind::choice) out << " (" << join(p.choices) << ")";
+    // Choices list their words; numbers their range, as a refusal would word it.
+    out << " (" << (p.kind == ParameterKind::choice ? join(p.choices) : parameter_rule(p)) << ")";
     out << '\n';
   }
   return out.str();

@@ -39,7 +39,8 @@ void PagmoProblem::init(Problem problem, std::shared_ptr<const Shaper> shaping) 
   if (scope.population || scope.progress) {
     throw InvalidArgument(
         who(*problem_) + ": shaping rule '" + shaping_->spec() + "' needs " +
-        (scope.population ? std::string("the whole population") : std::string("the run's progress")) +
+        (scope.population ? std::string("the whole population")
+                          : std::string("the run's progress")) +
         "; a pagmo2 problem shapes one individual at a time, without the run, so it takes only "
         "rules that need neither (none, entropy-bonus with a constant beta, entropy-objective)");
   }
@@ -72,8 +73,8 @@ pagmo::vector_double PagmoProblem::shaped(const std::vector<Evaluation>& evaluat
 pagmo::vector_double PagmoProblem::fitness(const pagmo::vector_double& x) const {
   const Problem& p = problem();
   if (x.size() != static_cast<std::size_t>(p.dimension())) {
-    throw InvalidArgument(invalid_field(who(p), "decision vector size", x.size(),
-                                        std::to_string(p.dimension())));
+    throw InvalidArgument(
+        invalid_field(who(p), "decision vector size", x.size(), std::to_string(p.dimension())));
   }
   return shaped({p.evaluate(to_vector(x.data(), x.size()))});
 }
@@ -122,7 +123,7 @@ std::string PagmoProblem::get_extra_info() const {
 
 pagmo::thread_safety PagmoProblem::get_thread_safety() const {
   return problem_ && problem_->thread_safe() ? pagmo::thread_safety::constant
-                                              : pagmo::thread_safety::none;
+                                             : pagmo::thread_safety::none;
 }
 
 pagmo::population make_population(const pagmo::problem& problem, std::size_t size,

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/core/version.hpp>
 #include <moshape/problems/rover/registration.hpp>
 
 namespace moshape {
@@ -55,11 +56,37 @@ ProblemRegistry builtin_problem_registry() {
   return registry;
 }
 
+namespace {
+
+// The pagmo2 bridge, when this moshape was built with it, lies beside libmoshape_runs (one
+// library directory in the build tree and in an install): its file name for this version.
+std::optional<std::string> bundled_pagmo_plugin() {
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<void*>(&builtin_problem_registry), &info) == 0 ||
+      info.dli_fname == nullptr) {
+    return std::nullopt;
+  }
+  const std::filesystem::path self(info.dli_fname);
+  if (self.filename().string().rfind("libmoshape_", 0) != 0) return std::nullopt;  // static
+  const std::filesystem::path bridge =
+      self.parent_path() / ("libmoshape_pagmo.so." + std::to_string(MOSHAPE_VERSION_MAJOR) + "." +
+                            std::to_string(MOSHAPE_VERSION_MINOR));
+  std::error_code error;
+  if (!std::filesystem::exists(bridge, error)) return std::nullopt;
+  return bridge.string();
+}
+
+}  // namespace
+
 Registries builtin_registries() {
   Registries registries;
   registries.shapers = builtin_shaper_registry();
   registries.algorithms = builtin_algorithm_registry();
   registries.problems = builtin_problem_registry();
+  // pagmo2's algorithms (pagmo-nsga2, ...) come with the optional bridge; runs never links it.
+  if (const std::optional<std::string> bridge = bundled_pagmo_plugin()) {
+    load_plugin(*bridge, registries);
+  }
   return registries;
 }
 

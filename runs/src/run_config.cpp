@@ -727,6 +727,7 @@ AlgorithmContext algorithm_context(const RunConfig& config, const Problem& probl
   AlgorithmContext context;
   context.population = config.population;
   context.threads = config.threads;
+  context.objectives = problem.objective_count();
   context.variation = variation_of(config, problem, domain);
   if (!config.refine.empty()) {
     RefinementSettings settings = parse_refinement_spec(config.refine);

@@ -42,8 +42,7 @@ std::vector<pagmo::vector_double> random_points(const Problem& problem, std::siz
 }
 
 void expect_same_fitness(const pagmo::problem& ours, const pagmo::problem& theirs,
-                         const std::vector<pagmo::vector_double>& points,
-                         const std::string& name) {
+                         const std::vector<pagmo::vector_double>& points, const std::string& name) {
   ASSERT_EQ(ours.get_nobj(), theirs.get_nobj()) << name;
   ASSERT_EQ(ours.get_bounds(), theirs.get_bounds()) << name;
   for (const pagmo::vector_double& x : points) {
@@ -69,9 +68,8 @@ TEST(PagmoProblem, DtlzFitnessEqualsPagmosDtlz) {
     const Problem problem = make_synthetic_problem("dtlz" + std::to_string(id));
     expect_same_fitness(
         pagmo::problem(PagmoProblem(problem)),
-        pagmo::problem(pagmo::dtlz(id, static_cast<pagmo::vector_double::size_type>(
-                                           problem.dimension()),
-                                   3u)),
+        pagmo::problem(
+            pagmo::dtlz(id, static_cast<pagmo::vector_double::size_type>(problem.dimension()), 3u)),
         random_points(problem, 200, 10 + id), "dtlz" + std::to_string(id));
   }
 }
@@ -102,8 +100,8 @@ TEST(PagmoProblem, PagmosNsga2DoesAsWellOnTheBridgeAsOnPagmosOwnZdt1) {
 }
 
 TEST(PagmoProblem, AShapingRuleOfTheIndividualShapesTheFitnessAndRawStaysRaw) {
-  const Problem rover(rover::RoverProblem(rover::load_rover_scenario(
-      std::string(MOSHAPE_ROVER_SCENARIOS) + "/exp1-wall.yaml")));
+  const Problem rover(rover::RoverProblem(
+      rover::load_rover_scenario(std::string(MOSHAPE_ROVER_SCENARIOS) + "/exp1-wall.yaml")));
   const ShaperRegistry registry = builtin_shaper_registry();
   const std::shared_ptr<const Shaper> bonus = registry.make("entropy-bonus:beta=0.05,k=5");
   const std::shared_ptr<const Shaper> objective = registry.make("entropy-objective");
@@ -159,8 +157,8 @@ TEST(PagmoProblem, RulesThatNeedThePopulationOrTheRunAreRefusedByName) {
 }
 
 TEST(PagmoProblem, PopulationsStartFromTheProblemsOwnSampler) {
-  const Problem rover(rover::RoverProblem(rover::load_rover_scenario(
-      std::string(MOSHAPE_ROVER_SCENARIOS) + "/exp1-wall.yaml")));
+  const Problem rover(rover::RoverProblem(
+      rover::load_rover_scenario(std::string(MOSHAPE_ROVER_SCENARIOS) + "/exp1-wall.yaml")));
   const pagmo::problem problem{PagmoProblem(rover)};
   const pagmo::population population = make_population(problem, 12, 3);
   ASSERT_EQ(population.size(), 12u);

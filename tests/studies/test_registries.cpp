@@ -130,11 +130,12 @@ TEST_F(Registry, TheBuiltInAlgorithmsConform) {
 
 TEST_F(Registry, APluginAddsAnAlgorithmAndAProblemThatConform) {
   Registries registries = builtin_registries();
+  const std::size_t bundled = registries.loaded_plugins.size();  // the pagmo2 bridge, if built
   load_plugin(MOSHAPE_TEST_PLUGIN_COMPONENTS, registries);
   load_plugin(MOSHAPE_TEST_PLUGIN_COMPONENTS, registries);  // a second load is harmless
   ASSERT_TRUE(registries.algorithms.contains("random-search"));
   ASSERT_TRUE(registries.problems.contains("two-spheres"));
-  EXPECT_EQ(registries.loaded_plugins.size(), 1u);
+  EXPECT_EQ(registries.loaded_plugins.size(), bundled + 1);
   const Problem problem = registries.problems.make("two-spheres:variables=4");
   EXPECT_EQ(problem.dimension(), 4);
   EXPECT_THAT(check_problem_conformance(registries.problems.domain("two-spheres"), problem),

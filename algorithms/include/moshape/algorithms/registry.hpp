@@ -25,6 +25,7 @@ namespace moshape {
 struct AlgorithmContext {
   std::size_t population = 100;  ///< individuals per generation (the run's `population`)
   std::size_t threads = 1;       ///< evaluation threads, 0 = all; results must not depend on it
+  std::size_t objectives = 0;    ///< the problem's objective count (0 when unknown)
   VariationSettings variation;   ///< the run's crossover and mutation for this problem
   /// NLopt refinement inside the run (every >= 1); set only for types with refines_inside.
   std::optional<RefinementSettings> refinement;

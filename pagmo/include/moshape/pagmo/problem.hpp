@@ -39,7 +39,7 @@ class PagmoProblem {
   /// (A template taking exactly a Problem: a constructor from any Problem would make pagmo2's
   /// copy checks try to convert a PagmoProblem into a Problem.)
   template <class P>
-    requires std::same_as<std::remove_cvref_t<P>, Problem>
+  requires std::same_as<std::remove_cvref_t<P>, Problem>
   explicit PagmoProblem(P&& problem, std::shared_ptr<const Shaper> shaping = nullptr) {
     init(std::forward<P>(problem), std::move(shaping));
   }
@@ -61,7 +61,7 @@ class PagmoProblem {
   /// The raw objectives of `x` in the internal, minimised sense, unshaped: what hypervolume and
   /// moshape's other indicators measure.
   pagmo::vector_double raw_fitness(const pagmo::vector_double& x) const;
-  const Problem& problem() const;                   ///< throws Error when empty
+  const Problem& problem() const;                           ///< throws Error when empty
   const Shaper* shaping() const { return shaping_.get(); }  ///< null when unshaped
 
  private:
