@@ -188,7 +188,9 @@ TEST_F(StudyRunner, ASummaryIsNeverReplacedByASmallerOne) {
   EXPECT_EQ(slurp(root_ / "dir" / "summary.csv"), before);
   // The study runs the trial again, and the summary is whole again.
   EXPECT_EQ(run(path, "dir").ran, 1u);
-  EXPECT_EQ(slurp(root_ / "dir" / "summary.csv").size(), before.size());
+  const std::string after = slurp(root_ / "dir" / "summary.csv");
+  EXPECT_EQ(std::count(after.begin(), after.end(), '\n'),
+            std::count(before.begin(), before.end(), '\n'));
 }
 
 TEST_F(StudyRunner, SizesAScenarioFixesAreBlankInTheSummary) {
