@@ -108,7 +108,8 @@ if(MOSHAPE_STUDIES_WITH_MPI AND TARGET moshape)
   target_link_libraries(test_study_mpi PRIVATE moshape::core GTest::gtest GTest::gtest_main)
   target_include_directories(test_study_mpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_study_mpi PRIVATE MOSHAPE_CLI="$<TARGET_FILE:moshape>"
-    MOSHAPE_MPIEXEC="${MOSHAPE_MPIEXEC}")
+    MOSHAPE_MPIEXEC="${MOSHAPE_MPIEXEC}"
+    MOSHAPE_ROVER_SCENARIOS="${PROJECT_SOURCE_DIR}/problems/rover/scenarios")
   add_dependencies(test_study_mpi moshape)
   moshape_set_warnings(test_study_mpi)
   gtest_discover_tests(test_study_mpi DISCOVERY_MODE PRE_TEST PROPERTIES LABELS mpi)
