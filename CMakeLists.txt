@@ -29,8 +29,8 @@ include(CMakePackageConfigHelpers)
 # Libraries whose add_library() names no type follow BUILD_SHARED_LIBS. Programs find the
 # libraries relative to themselves, installed and in the build tree alike: every library (and
 # plug-in) of the build tree is put in <build>/<libdir> and every program lies one directory
-# below <build>, so the build tree uses the install RPATH ($ORIGIN/../<libdir>, libraries
-# $ORIGIN). CMake's own build RPATH would be absolute and padded with an empty entry for editing
+# below <build> (the fuzz targets, two below, set their own), so the build tree uses the
+# install RPATH ($ORIGIN/../<libdir>, libraries $ORIGIN). CMake's own build RPATH would be absolute and padded with an empty entry for editing
 # at install time, and an empty entry makes the loader search the current directory.
 set(BUILD_SHARED_LIBS ${MOSHAPE_SHARED_LIBS})
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -7,6 +7,10 @@ function(moshape_add_fuzzer name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  # These programs lie two directories below the build tree, not one: the build tree's RPATH
+  # ($ORIGIN-relative, top-level CMakeLists.txt) is made from where they are.
+  file(RELATIVE_PATH to_libraries ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_LIBRARY_OUTPUT_DIRECTORY})
+  set_target_properties(${name} PROPERTIES INSTALL_RPATH "$ORIGIN/${to_libraries}")
 endfunction()
 
 moshape_add_fuzzer(fuzz_point_sets LIBS moshape::core)
