@@ -434,33 +434,6 @@ void throw_if_failed(const std::string& local) {
   if (!failure.empty()) throw InvalidArgument(failure);
 }
 
-// The summary rebuilt, holding every trial a rank reported finished. Another rank's directory
-// may not be visible here yet (a network file system caching attributes): the rebuild is
-// retried for a while, then the trials still missing are named and the summary left as it was.
-std::vector<TrialSummary> summary_with(const std::string& directory, const Study& study,
-                                       const std::vector<Trial>& todo,
-                                       const std::vector<std::size_t>& finished) {
-  constexpr int attempts = 10;
-  for (int attempt = 1;; ++attempt) {
-    std::vector<std::string> missing;
-    for (const std::size_t index : finished) {
-      const fs::path trial =
-          fs::path(directory) /
-          trial_path(study.configurations[todo[index].configuration].id, todo[index].seed);
-      std::error_code error;
-      if (!fs::exists(trial / "run.yaml", error)) missing.push_back(trial.string());
-    }
-    if (missing.empty()) return rebuild_summary(directory, study);
-    if (attempt == attempts) {
-      throw Error("trials reported finished are not visible in " + directory + " after " +
-                  std::to_string(attempts) +
-                  " s (a network file system's cache?): " + join(missing) +
-                  "; summary.csv was left as it was: rerun the same command to " + "rebuild it");
-    }
-    std::this_thread::sleep_for(std::chrono::seconds(1));
-  }
-}
-
 std::size_t default_jobs(const StudyOptions& options, const detail::MpiWorld& world) {
   if (options.jobs != 0) return options.jobs;
   return world.size > 1 ? 1 : std::max(1u, std::thread::hardware_concurrency());
@@ -617,7 +590,14 @@ StudyOutcome run_study(const std::string& spec, const std::string& directory,
     progress.tick(true);
     finish_problem = failure_of([&] {
       write_failures(dir, study, todo, failures);
-      outcome.summary = summary_with(directory, study, todo, finished);
+      // Another rank's trial directory may not be visible here yet (a network file system
+      // caching attributes): the rebuild waits for every trial a rank reported finished.
+      std::vector<std::string> expected;
+      for (const std::size_t index : finished) {
+        expected.push_back(
+            trial_path(study.configurations[todo[index].configuration].id, todo[index].seed));
+      }
+      outcome.summary = rebuild_summary_when_visible(directory, study, expected);
     });
   }
   throw_if_failed(finish_problem);

@@ -5,6 +5,7 @@
 #include <boost/accumulators/statistics/variance.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include <moshape/algorithms/refinement.hpp>
 #include <moshape/core/errors.hpp>
@@ -266,6 +268,28 @@ std::vector<TrialSummary> rebuild_summary(const std::string& directory, const St
   }
   replace_whole_file(fs::path(directory) / "summary.csv", out.str());
   return rows;
+}
+
+std::vector<TrialSummary> rebuild_summary_when_visible(const std::string& directory,
+                                                       const Study& study,
+                                                       const std::vector<std::string>& expected,
+                                                       std::chrono::milliseconds wait) {
+  const auto deadline = std::chrono::steady_clock::now() + wait;
+  for (;;) {
+    std::vector<std::string> missing;
+    for (const std::string& trial : expected) {
+      std::error_code error;
+      if (!fs::exists(fs::path(directory) / trial / "run.yaml", error)) missing.push_back(trial);
+    }
+    if (missing.empty()) return rebuild_summary(directory, study);
+    if (std::chrono::steady_clock::now() >= deadline) {
+      throw Error("trials reported finished are not visible in " + directory + " after " +
+                  std::to_string(wait.count()) +
+                  " ms (a network file system's cache?): " + join(missing) +
+                  "; summary.csv was left as it was: rerun the same command to " + "rebuild it");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
 }
 
 std::string study_overview(const Study& study, const std::vector<TrialSummary>& summary) {

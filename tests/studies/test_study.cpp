@@ -193,6 +193,35 @@ TEST_F(StudyRunner, ASummaryIsNeverReplacedByASmallerOne) {
             std::count(before.begin(), before.end(), '\n'));
 }
 
+TEST_F(StudyRunner, TheSummaryWaitsForTrialsAnotherRankReportedFinished) {
+  const std::string path = spec("small.yaml", small_spec);
+  ASSERT_EQ(run(path, "dir").failed, 0u);
+  const Study study = read_study((root_ / "dir").string());
+  const std::string late = trial_path(study.configurations[2].id, 3);
+  const fs::path hidden = root_ / "hidden";
+  fs::rename(root_ / "dir" / late, hidden);
+  const std::string before = slurp(root_ / "dir" / "summary.csv");
+  // Never visible: named after the wait, and the summary kept.
+  EXPECT_THAT(
+      [&] {
+        rebuild_summary_when_visible((root_ / "dir").string(), study, {late},
+                                     std::chrono::milliseconds(300));
+      },
+      testing::ThrowsMessage<Error>(
+          HasSubstr("trials reported finished are not visible in " + (root_ / "dir").string() +
+                    " after 300 ms (a network file system's cache?): " + late)));
+  EXPECT_EQ(slurp(root_ / "dir" / "summary.csv"), before);
+  // Visible half a second later: the rebuild waits for it and holds every trial.
+  std::thread arrives([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    fs::rename(hidden, root_ / "dir" / late);
+  });
+  const std::vector<TrialSummary> rows = rebuild_summary_when_visible(
+      (root_ / "dir").string(), study, {late}, std::chrono::seconds(10));
+  arrives.join();
+  EXPECT_EQ(rows.size(), 9u);
+}
+
 TEST_F(StudyRunner, SizesAScenarioFixesAreBlankInTheSummary) {
   const std::string path = spec("mixed.yaml",
                                 "name: mixed\n"

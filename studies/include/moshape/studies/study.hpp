@@ -51,6 +51,7 @@
 /// \endverbatim
 /// Everything but trials/ can be deleted and is recomputed; nothing is ever half-written.
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
@@ -138,8 +139,16 @@ TrialSummary summarise_trial(const std::string& trial_directory, const std::stri
 std::vector<TrialSummary> read_trial_summaries(const std::string& directory, const Study& study);
 
 /// Rebuilds DIR/summary.csv from DIR/trials (rows in configuration order, then seed order) and
-/// returns its rows.
+/// returns its rows. A summary is never replaced by one lacking a trial it lists: that trial is
+/// named (Error) and the file kept.
 std::vector<TrialSummary> rebuild_summary(const std::string& directory, const Study& study);
+
+/// rebuild_summary once every trial of `expected` (trial_path()s, e.g. those other MPI ranks
+/// reported finished) has its run.yaml visible in DIR, looking again every 100 ms for up to
+/// `wait`; throws Error naming those still missing then, leaving summary.csv as it was.
+std::vector<TrialSummary> rebuild_summary_when_visible(
+    const std::string& directory, const Study& study, const std::vector<std::string>& expected,
+    std::chrono::milliseconds wait = std::chrono::seconds(10));
 
 /// How run_study() runs: parallelism, whether it may add to a study, progress output.
 struct StudyOptions {
