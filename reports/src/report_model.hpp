@@ -40,7 +40,7 @@ struct ReportVariant {
   std::vector<ReportTrial> trials;  // in seed order
   std::vector<double> hypervolumes() const;
   std::vector<double> finals(const ReportMeasure& measure) const;  // trials' final values
-  std::vector<std::string> warnings;  // ResolvedRun::warnings of its configuration
+  std::vector<std::string> warnings;        // ResolvedRun::warnings of its configuration
   const ReportTrial* median_trial() const;  // the lower median by hypervolume; null if none
 };
 
