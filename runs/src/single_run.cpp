@@ -705,22 +705,6 @@ SingleRunOutcome run_into_directory(const ResolvedRun& run, const std::string& d
   return outcome;
 }
 
-namespace {
-
-// Comma-separated fields, empty ones kept ("a,,b," has four).
-std::vector<std::string> split_fields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma - start));
-    if (comma == std::string::npos) return fields;
-    start = comma + 1;
-  }
-}
-
-}  // namespace
-
 std::vector<GenerationStats> read_generations(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InvalidArgument(path + ": cannot open file for reading");
@@ -736,7 +720,7 @@ std::vector<GenerationStats> read_generations(const std::string& path) {
   // Columns after the standard ones are declared metrics, by name.
   std::vector<std::string> metrics;
   if (with_entropy && line.size() > standard.size()) {
-    metrics = split_fields(line.substr(standard.size() + 1));
+    metrics = csv_fields(line.substr(standard.size() + 1));
     for (const std::string& name : metrics) {
       const std::string error = MetricSpec{name, "a metric", Better::lower}.validation_error();
       if (!error.empty()) throw ParseError(path, 1, error);
@@ -746,7 +730,7 @@ std::vector<GenerationStats> read_generations(const std::string& path) {
   std::vector<GenerationStats> rows;
   while (std::getline(in, line)) {
     ++number;
-    const std::vector<std::string> fields = split_fields(line);
+    const std::vector<std::string> fields = csv_fields(line);
     GenerationStats g;
     bool ok = fields.size() == columns && parse_number(fields[0], g.generation) &&
               parse_number(fields[1], g.evaluations) && parse_number(fields[2], g.hypervolume) &&
@@ -782,31 +766,20 @@ std::vector<MetricSpec> read_run_metrics(const std::string& run_directory) {
   }
   while (std::getline(in, line)) {
     ++number;
-    const std::size_t first = line.find(',');
-    const std::size_t second = first == std::string::npos ? first : line.find(',', first + 1);
-    if (second == std::string::npos) {
+    const std::vector<std::string> fields = csv_fields(line);
+    if (fields.size() != 3) {
       throw ParseError(path.string(), number,
                        "expected name,better,description, got '" + line + "'");
     }
     MetricSpec metric;
-    metric.name = line.substr(0, first);
-    const std::string better = line.substr(first + 1, second - first - 1);
+    metric.name = fields[0];
+    const std::string& better = fields[1];
     if (better != "higher" && better != "lower") {
       throw ParseError(path.string(), number,
                        "better = '" + better + "' is invalid; expected higher or lower");
     }
     metric.better = better == "higher" ? Better::higher : Better::lower;
-    std::string description = line.substr(second + 1);
-    // csv_field quotes a description holding a comma or a quote (RFC 4180).
-    if (description.size() >= 2 && description.front() == '"' && description.back() == '"') {
-      std::string unquoted;
-      for (std::size_t i = 1; i + 1 < description.size(); ++i) {
-        unquoted += description[i];
-        if (description[i] == '"' && description[i + 1] == '"') ++i;
-      }
-      description = unquoted;
-    }
-    metric.description = description;
+    metric.description = fields[2];
     const std::string error = metric.validation_error();
     if (!error.empty()) throw ParseError(path.string(), number, error);
     metrics.push_back(std::move(metric));

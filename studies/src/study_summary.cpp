@@ -119,26 +119,6 @@ std::string number(double value) {
   return out.str();
 }
 
-// The fields of one CSV line as csv_field writes them (RFC 4180 quotes; no line breaks).
-std::vector<std::string> csv_fields(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (c == '"' && quoted && i + 1 < line.size() && line[i + 1] == '"') {
-      fields.back() += '"';
-      ++i;
-    } else if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      fields.emplace_back();
-    } else {
-      fields.back() += c;
-    }
-  }
-  return fields;
-}
-
 // The trials (config/seed-r) an existing summary.csv lists; none when there is none.
 std::set<std::string> listed_trials(const fs::path& summary) {
   std::set<std::string> trials;

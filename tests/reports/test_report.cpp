@@ -14,6 +14,7 @@
 #include <moshape/core/errors.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/reports/process.hpp>
+#include <moshape/runs/output_files.hpp>
 #include <moshape/statistics/statistics.hpp>
 #include <moshape/studies/study.hpp>
 
@@ -260,29 +261,13 @@ TEST_F(Report, ThreeVariantsGetFriedmanAndHolmOverAllComparisons) {
   EXPECT_THAT(linked_files(md), ::testing::Contains("zdt1-eafdiff.png"));
 }
 
-// The fields of every row of a CSV file (RFC 4180 quotes, no line breaks inside a field).
+// The fields of every row of a CSV file.
 std::vector<std::vector<std::string>> csv_rows(const fs::path& path) {
   std::ifstream in(path);
   std::vector<std::vector<std::string>> rows;
   std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> fields(1);
-    bool quoted = false;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-      const char c = line[i];
-      if (c == '"' && quoted && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = !quoted;
-      } else if (c == ',' && !quoted) {
-        fields.emplace_back();
-      } else {
-        fields.back() += c;
-      }
-    }
-    rows.push_back(fields);
-  }
+  while (std::getline(in, line))
+    rows.push_back(csv_fields(line));
   return rows;
 }
 

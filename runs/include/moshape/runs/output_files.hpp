@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace moshape {
 
@@ -79,5 +80,9 @@ bool holds_anything(const std::filesystem::path& path);
 /// One CSV field per RFC 4180: quoted (with quotes doubled) when it holds a comma, a quote or a
 /// line break, else as it is.
 std::string csv_field(const std::string& text);
+
+/// The fields of one CSV line as csv_field writes them (quotes undone; empty fields kept; no
+/// line break inside a field).
+std::vector<std::string> csv_fields(const std::string& line);
 
 }  // namespace moshape
