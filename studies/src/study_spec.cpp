@@ -124,16 +124,36 @@ std::vector<std::string> string_list(const YAML::Node& node, const std::string& 
   return items;
 }
 
+// A `shaping:` list (a spec or a list of specs), each grid expanded.
+std::vector<std::string> shaping_list(const YAML::Node& node, const std::string& source) {
+  std::vector<std::string> variants;
+  for (const std::string& spec : string_list(node, source, "shaping")) {
+    try {
+      for (const std::string& variant : detail::expand_grid(spec))
+        variants.push_back(variant);
+    } catch (const InvalidArgument& error) {
+      throw ParseError(source, line_of(node), error.what());
+    }
+  }
+  if (variants.empty())
+    throw ParseError(source, line_of(node),
+                     "key 'shaping': expected a list of shaping specs, at least one");
+  return variants;
+}
+
 std::string relative_to_file(const std::string& path, const std::string& file) {
   if (path.empty() || fs::path(path).is_absolute()) return path;
   return (fs::path(file).parent_path() / path).lexically_normal().string();
 }
 
-// One entry of `problems:` or `algorithms:`: its label and its run settings.
+// One entry of `problems:` or `algorithms:`: its label, its run settings and the shaping
+// variants it names (an algorithm's replace the study's list; a problem's keep only those).
 struct Entry {
   std::string label;
-  YAML::Node settings;  // a map without `name`
+  YAML::Node settings;  // a map without `name` and `shaping`
   std::size_t line = 0;
+  std::vector<std::string> shaping;  // grid-expanded; empty: the entry names none
+  std::size_t shaping_line = 0;
 };
 
 // `spec_key`: the setting a plain string item stands for (algorithms: "algorithm"), or empty
@@ -170,6 +190,9 @@ std::vector<Entry> entries(const YAML::Node& list, const std::string& source,
       }
       if (name == "name") {
         entry.label = scalar(pair.second, source, "name");
+      } else if (name == "shaping") {
+        entry.shaping = shaping_list(pair.second, source);
+        entry.shaping_line = line_of(pair.second);
       } else {
         entry.settings[pair.first] = pair.second;
       }
@@ -365,7 +388,7 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registri
     algorithms =
         expand_algorithm_grids(entries(root["algorithms"], path, "algorithms", "algorithm"), path);
   } else {
-    algorithms.push_back(Entry{"", YAML::Node(YAML::NodeType::Map), 1});
+    algorithms.push_back(Entry{"", YAML::Node(YAML::NodeType::Map), 1, {}, 0});
   }
   auto algorithm_label = [](const Entry& e) {
     if (!e.label.empty()) return e.label;
@@ -374,20 +397,8 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registri
   };
   check_unique(algorithms, algorithm_label, path, "algorithms");
 
-  std::vector<std::string> shaping = {"none"};
-  std::size_t shaping_line = 1;
-  if (root["shaping"]) {
-    shaping.clear();
-    shaping_line = line_of(root["shaping"]);
-    for (const std::string& spec : string_list(root["shaping"], path, "shaping")) {
-      try {
-        for (const std::string& variant : detail::expand_grid(spec))
-          shaping.push_back(variant);
-      } catch (const InvalidArgument& error) {
-        throw ParseError(path, shaping_line, error.what());
-      }
-    }
-  }
+  const std::vector<std::string> shaping =
+      root["shaping"] ? shaping_list(root["shaping"], path) : std::vector<std::string>{"none"};
   std::vector<std::string> refine = {""};
   if (root["refine"]) {
     refine.clear();
@@ -411,13 +422,42 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registri
     }
   }
   const YAML::Node settings = root["settings"];
-  if (settings) check_keys(settings, run_field_keys(), path, "settings");
+  if (settings) {
+    check_keys(settings, run_field_keys(), path, "settings");
+    if (settings["shaping"]) {
+      throw ParseError(path, line_of(settings["shaping"]),
+                       "settings: key 'shaping' is invalid here; expected the study's `shaping:` "
+                       "list, or `shaping:` in an algorithm or problem entry");
+    }
+  }
+  // A problem's list must name variants that run somewhere: a misspelt one would run nothing.
+  for (const Entry& problem : problems) {
+    for (const std::string& variant : problem.shaping) {
+      const bool somewhere =
+          std::any_of(algorithms.begin(), algorithms.end(), [&](const Entry& algorithm) {
+            const std::vector<std::string>& offered =
+                algorithm.shaping.empty() ? shaping : algorithm.shaping;
+            return std::find(offered.begin(), offered.end(), variant) != offered.end();
+          });
+      if (!somewhere) {
+        throw ParseError(
+            path, problem.shaping_line,
+            invalid_text("", "problem " + problem_label(problem) + ": shaping", variant,
+                         "variants the study's or an algorithm's `shaping:` names"));
+      }
+    }
+  }
   const YAML::Node checkpoint_every = root["checkpoint_every"];
 
   std::set<std::string> ids;
   for (const Entry& problem : problems) {
     for (const Entry& algorithm : algorithms) {
-      for (const std::string& shaping_spec : shaping) {
+      for (const std::string& shaping_spec :
+           algorithm.shaping.empty() ? shaping : algorithm.shaping) {
+        if (!problem.shaping.empty() && std::find(problem.shaping.begin(), problem.shaping.end(),
+                                                  shaping_spec) == problem.shaping.end()) {
+          continue;  // the problem keeps only the variants it names
+        }
         for (const std::string& refine_spec : refine) {
           // A scenario (given by the problem or for all) starts from the paper's Table 1.
           const std::string scenario = !setting(problem.settings, "scenario").empty()

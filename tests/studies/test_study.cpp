@@ -104,6 +104,36 @@ TEST_F(StudyRunner, ASpecExpandsToAGridOfConfigurations) {
                                 "front_size", "entropy", "moshape_version"}));
 }
 
+TEST_F(StudyRunner, EntriesNameTheirOwnShapingVariants) {
+  ShaperRegistry registry = builtin_shaper_registry();
+  // nsga2 replaces the study's list with its own; zdt2 keeps only `none`.
+  const Study study = read_study_spec(
+      spec("entries.yaml",
+           "problems: [{problem: zdt1}, {problem: zdt2, shaping: none}]\n"
+           "algorithms:\n"
+           "  - {algorithm: nsga2, shaping: ['none', 'novelty-bonus:k=[3,5]']}\n"
+           "  - spea2\n"
+           "shaping: [none]\nsettings: {population: 8}\nbudget: {generations: 2}\n"),
+      registry);
+  std::vector<std::string> listed;
+  for (const StudyConfiguration& c : study.configurations)
+    listed.push_back(c.problem + " / " + c.variant);
+  EXPECT_EQ(listed, (std::vector<std::string>{"zdt1 / nsga2 none", "zdt1 / nsga2 novelty-bonus:k=3",
+                                              "zdt1 / nsga2 novelty-bonus:k=5", "zdt1 / spea2 none",
+                                              "zdt2 / nsga2 none", "zdt2 / spea2 none"}));
+  const std::string misspelt = spec(
+      "misspelt.yaml", "problems: [{problem: zdt1, shaping: 'novelty:k=3'}]\nshaping: [none]\n");
+  EXPECT_THAT([&] { read_study_spec(misspelt, registry); },
+              testing::ThrowsMessage<ParseError>(HasSubstr(
+                  misspelt + ":1: problem zdt1: shaping = 'novelty:k=3' is invalid; expected "
+                             "variants the study's or an algorithm's `shaping:` names")));
+  const std::string in_settings =
+      spec("settings.yaml", "problems: [{problem: zdt1}]\nsettings:\n  shaping: none\n");
+  EXPECT_THAT([&] { read_study_spec(in_settings, registry); },
+              testing::ThrowsMessage<ParseError>(
+                  HasSubstr(in_settings + ":3: settings: key 'shaping' is invalid here")));
+}
+
 TEST_F(StudyRunner, SpecErrorsNameFileLineAndWhatWasExpected) {
   ShaperRegistry registry = builtin_shaper_registry();
   const std::string unknown = spec("unknown.yaml", "problems: [{problem: zdt1}]\nseed: 1..3\n");

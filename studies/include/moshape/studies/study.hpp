@@ -11,10 +11,15 @@
 ///                                       #   run setting (reference_point, variables, ...)
 ///       scenario: ../../problems/rover/scenarios/exp1-wall.yaml   # relative to the spec
 ///       reference_point: [-1, -1]
+///     - {problem: zdt1, shaping: none}  #   `shaping:` in a problem keeps only the variants
+///                                       #   it names there (a one-sample behaviour has no
+///                                       #   entropy to reward)
 ///   algorithms:                         # optional; each an algorithm spec (a grid such as
 ///     - nsga2                           #   survival=[crowding,pruning-crowding] expands to one
 ///     - "spea2:archive=[50,100]"        #   entry per value) or a map: `algorithm:` (a spec,
 ///     - {algorithm: nsga2, name: big, population: 200}   # grids too), `name:` and settings
+///     - {algorithm: nsga2, shaping: [none, "entropy-bonus:beta=0.05"]}  # its own variants,
+///                                       #   in place of the study's list below
 ///   shaping:                            # shaping specs; `beta=[0,0.05]` expands to one variant
 ///     - entropy-bonus:beta=[0,0.05],k=5 #   per value
 ///   refine: ["", "bobyqa:members=5"]    # optional; "" = no refinement
