@@ -1,7 +1,12 @@
-// The pagmo2 bridge's cost: pagmo2's NSGA-II on a moshape problem through PagmoProblem against
-// the same fitness code written directly as a pagmo2 UDP, in one run (ZDT1, and the rover's
-// Experiment 1 with Table 1 policies). The bridge adds type erasure, the checks of Problem and
-// the Evaluation (behaviour) a moshape problem returns.
+// The pagmo2 bridge's cost, both ways, in one run:
+// - pagmo2's NSGA-II on a moshape problem through PagmoProblem against the same fitness code
+//   written directly as a pagmo2 UDP (ZDT1, and the rover's Experiment 1 with Table 1
+//   policies): the bridge adds type erasure, the checks of Problem and the Evaluation
+//   (behaviour) a moshape problem returns;
+// - moshape's NSGA-II as a pagmo2 UDA (MoshapeAlgorithm, one evolve of G generations from a
+//   population made by make_population) against the same run started natively
+//   (Algorithm::run): the UDA adds the pagmo population, the behaviours' second evaluation at
+//   the hand-over and the copy back.
 #include <benchmark/benchmark.h>
 
 #include <pagmo/algorithm.hpp>
@@ -10,10 +15,12 @@
 #include <pagmo/problem.hpp>
 
 #include <moshape/pagmo/problem.hpp>
+#include <moshape/pagmo/uda.hpp>
 #include <moshape/problems/rover/rover_problem.hpp>
 #include <moshape/problems/rover/scenario.hpp>
 #include <moshape/problems/synthetic.hpp>
 #include <moshape/problems/zdt.hpp>
+#include <moshape/runs/registries.hpp>
 
 namespace {
 
@@ -80,8 +87,77 @@ void BM_PagmoNsga2Rover_Direct(benchmark::State& state) {
   evolve(state, pagmo::problem(DirectRover{exp1()}), 76, 10);
 }
 
+// moshape's NSGA-II with `shaping` for `generations` from a population of `size`: as a UDA,
+// from a pagmo2 population made (and evaluated) inside the timed loop, as a pagmo2 user has it.
+// Every iteration runs the same seed, so both cases repeat one computation.
+void uda(benchmark::State& state, const moshape::Problem& problem, const std::string& shaping,
+         unsigned size, unsigned generations) {
+  const pagmo::problem wrapped{moshape::PagmoProblem(problem)};
+  for (auto _ : state) {
+    pagmo::population population = moshape::make_population(wrapped, size, 1);
+    pagmo::algorithm algorithm(moshape::MoshapeAlgorithm("nsga2", shaping, generations, 1));
+    population = algorithm.evolve(population);
+    benchmark::DoNotOptimize(population.get_f().data());
+  }
+}
+
+// The same run started natively from the same genomes (drawn once, outside the timing; the run
+// evaluates them), with the seed the UDA's first evolve uses: the same generations, so the
+// difference is what the UDA adds (the pagmo2 population, the second evaluation at the
+// hand-over, the copies).
+void native(benchmark::State& state, const moshape::Problem& problem, const std::string& shaping,
+            unsigned size, unsigned generations) {
+  const moshape::Registries registries = moshape::builtin_registries();
+  moshape::AlgorithmContext context;
+  context.population = size;
+  context.objectives = problem.objective_count();
+  const auto algorithm = registries.algorithms.make("nsga2", context);
+  const auto shaper = registries.shapers.make(shaping);
+  moshape::RunLimits limits;
+  limits.generations = generations;
+  const pagmo::population drawn =
+      moshape::make_population(pagmo::problem(moshape::PagmoProblem(problem)), size, 1);
+  moshape::InitialPopulation initial;
+  for (const pagmo::vector_double& x : drawn.get_x())
+    initial.genomes.emplace_back(
+        Eigen::Map<const moshape::Vector>(x.data(), static_cast<Eigen::Index>(x.size())));
+  for (auto _ : state) {
+    const auto optimizer = algorithm->start(problem, *shaper, limits, 1, initial);
+    while (!optimizer->done())
+      optimizer->step();
+    const moshape::RunResult result = optimizer->result();
+    benchmark::DoNotOptimize(result.objectives.data());
+  }
+}
+
+const moshape::Problem& zdt1() {
+  static const moshape::Problem problem = moshape::make_synthetic_problem("zdt1");
+  return problem;
+}
+const moshape::Problem& rover_problem() {
+  static const moshape::Problem problem(*exp1());
+  return problem;
+}
+
+void BM_MoshapeNsga2Zdt1_Uda(benchmark::State& state) {
+  uda(state, zdt1(), "none", 100, 250);
+}
+void BM_MoshapeNsga2Zdt1_Native(benchmark::State& state) {
+  native(state, zdt1(), "none", 100, 250);
+}
+void BM_MoshapeNsga2RoverBonus_Uda(benchmark::State& state) {
+  uda(state, rover_problem(), "entropy-bonus:beta=0.05,k=5", 76, 200);
+}
+void BM_MoshapeNsga2RoverBonus_Native(benchmark::State& state) {
+  native(state, rover_problem(), "entropy-bonus:beta=0.05,k=5", 76, 200);
+}
+
 }  // namespace
 
+BENCHMARK(BM_MoshapeNsga2Zdt1_Uda)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MoshapeNsga2Zdt1_Native)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MoshapeNsga2RoverBonus_Uda)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MoshapeNsga2RoverBonus_Native)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PagmoNsga2Zdt1_Bridge)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PagmoNsga2Zdt1_Direct)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PagmoNsga2Rover_Bridge)->Unit(benchmark::kMillisecond);

@@ -11,6 +11,7 @@
 #include <pagmo/algorithms/moead.hpp>
 #include <pagmo/algorithms/nsga2.hpp>
 #include <pagmo/algorithms/nspso.hpp>
+#include <pagmo/bfe.hpp>
 
 #include <moshape/core/errors.hpp>
 #include <moshape/core/hypervolume.hpp>
@@ -29,6 +30,14 @@ std::string pagmo_word(std::string word) {
     if (c == '-') c = ' ';
   }
   return word;
+}
+
+// `uda` evaluating each generation's offspring as one batch: pagmo::bfe's default calls the
+// problem's batch_fitness, so the rover runs its episodes side by side as native runs do.
+template <class Uda>
+pagmo::algorithm batched(Uda uda) {
+  uda.set_bfe(pagmo::bfe{});
+  return pagmo::algorithm(std::move(uda));
 }
 
 // Builds the pagmo2 algorithm of one generation (gen = 1) with its seed.
@@ -202,7 +211,7 @@ void register_pagmo_algorithms(AlgorithmRegistry& registry) {
        real_parameter("m", "0.01", "mutation probability", 0, 1),
        real_parameter("eta_m", "50", "distribution index of the mutation", 1, 100)},
       [](const ParameterValues& v, unsigned seed, std::size_t) {
-        return pagmo::algorithm(
+        return batched(
             pagmo::nsga2(1u, v.real("cr"), v.real("eta_c"), v.real("m"), v.real("eta_m"), seed));
       },
       [](const ParameterValues& v, const AlgorithmContext& c) {
@@ -254,7 +263,7 @@ void register_pagmo_algorithms(AlgorithmRegistry& registry) {
        choice_parameter("memory", "true", "keep the swarm's velocities across generations",
                         {"true", "false"})},
       [](const ParameterValues& v, unsigned seed, std::size_t) {
-        return pagmo::algorithm(pagmo::nspso(
+        return batched(pagmo::nspso(
             1u, v.real("omega"), v.real("c1"), v.real("c2"), v.real("chi"), v.real("v_coeff"),
             static_cast<unsigned>(v.integer("leader_selection_range")),
             pagmo_word(v.text("diversity_mechanism")), v.text("memory") == "true", seed));
@@ -273,12 +282,11 @@ void register_pagmo_algorithms(AlgorithmRegistry& registry) {
        choice_parameter("memory", "true", "keep the archive across generations",
                         {"true", "false"})},
       [](const ParameterValues& v, unsigned seed, std::size_t) {
-        return pagmo::algorithm(pagmo::maco(1u, static_cast<unsigned>(v.integer("ker")),
-                                            v.real("q"),
-                                            static_cast<unsigned>(v.integer("threshold")),
-                                            static_cast<unsigned>(v.integer("n_gen_mark")),
-                                            static_cast<unsigned>(v.integer("evalstop")),
-                                            v.real("focus"), v.text("memory") == "true", seed));
+        return batched(pagmo::maco(1u, static_cast<unsigned>(v.integer("ker")), v.real("q"),
+                                   static_cast<unsigned>(v.integer("threshold")),
+                                   static_cast<unsigned>(v.integer("n_gen_mark")),
+                                   static_cast<unsigned>(v.integer("evalstop")), v.real("focus"),
+                                   v.text("memory") == "true", seed));
       },
       [](const ParameterValues& v, const AlgorithmContext& c) {
         require(c.population >= static_cast<std::size_t>(v.integer("ker")), v, c.population,

@@ -7,7 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <pagmo/algorithm.hpp>
+#include <pagmo/algorithms/maco.hpp>
+#include <pagmo/algorithms/nsga2.hpp>
 #include <pagmo/algorithms/nspso.hpp>
+#include <pagmo/bfe.hpp>
+
+#include <map>
+#include <memory>
 
 #include <moshape/algorithms/conformance.hpp>
 #include <moshape/core/errors.hpp>
@@ -121,6 +127,64 @@ TEST(PagmoAlgorithms, OneGenerationEvolvesWithMemoryEqualOneLongEvolve) {
         return pagmo::nspso(gen, 0.6, 2.0, 2.0, 1.0, 0.5, 60u, "crowding distance", true, 7u);
       },
       8, "nspso");
+}
+
+// ZDT1 counting the sizes of the batches it is handed (shared by its copies).
+struct BatchCountingZdt1 {
+  Problem zdt1 = make_synthetic_problem("zdt1", {.variables = 6});
+  std::shared_ptr<std::map<std::size_t, int>> batches =
+      std::make_shared<std::map<std::size_t, int>>();
+  Bounds bounds() const { return zdt1.bounds(); }
+  std::vector<Sense> senses() const { return zdt1.senses(); }
+  Evaluation evaluate(const Vector& x) const { return zdt1.evaluate(x); }
+  bool thread_safe() const { return false; }
+  std::vector<Evaluation> evaluate_batch(std::span<const Vector> xs) const {
+    ++(*batches)[xs.size()];
+    return zdt1.evaluate_batch(xs);
+  }
+  std::size_t batch_size() const { return 8; }
+};
+
+TEST(PagmoAlgorithms, NsgaNspsoAndMacoEvaluateAGenerationAsOneBatch) {
+  Registries registries = builtin_registries();
+  for (const std::string name : {"pagmo-nsga2", "pagmo-nspso", "pagmo-maco", "pagmo-moead"}) {
+    const BatchCountingZdt1 counting;
+    const Problem problem(counting);
+    AlgorithmContext context;
+    context.population = population_for(name);
+    context.objectives = 2;
+    RunLimits limits;
+    limits.generations = 3;
+    registries.algorithms.make(name, context)
+        ->run(problem, *registries.shapers.make("none"), limits, 3, {});
+    const int whole = (*counting.batches)[context.population];
+    if (name == "pagmo-moead") {
+      EXPECT_EQ(whole, 0) << name << ": MOEA/D has no batch path in pagmo2";
+    } else {
+      EXPECT_EQ(whole, 3) << name << ": one batch of the population per generation";
+    }
+  }
+}
+
+// The batch path changes how pagmo2 evaluates, not what it computes.
+TEST(PagmoAlgorithms, BatchedEvolvesEqualOneAtATimeEvolves) {
+  const pagmo::problem problem{PagmoProblem(make_synthetic_problem("zdt1", {.variables = 6}))};
+  const auto compare = [&](auto uda, std::size_t size, const std::string& name) {
+    pagmo::population one_at_a_time = make_population(problem, size, 2);
+    pagmo::population batched = one_at_a_time;
+    pagmo::algorithm plain(uda);
+    uda.set_bfe(pagmo::bfe{});
+    pagmo::algorithm with_bfe(uda);
+    for (int g = 0; g < 4; ++g) {
+      one_at_a_time = plain.evolve(one_at_a_time);
+      batched = with_bfe.evolve(batched);
+    }
+    EXPECT_EQ(batched.get_f(), one_at_a_time.get_f()) << name;
+  };
+  compare(pagmo::nsga2(1u, 0.95, 10., 0.01, 50., 7u), 8, "nsga2");
+  compare(pagmo::nspso(1u, 0.6, 2.0, 2.0, 1.0, 0.5, 60u, "crowding distance", true, 7u), 8,
+          "nspso");
+  compare(pagmo::maco(1u, 63u, 1.0, 1u, 7u, 100000u, 0., true, 7u), 64, "maco");
 }
 
 TEST(PagmoAlgorithms, RefuseWhatPagmoCannotTakeBeforeATrialRuns) {

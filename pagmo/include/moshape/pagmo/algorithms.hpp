@@ -13,6 +13,10 @@
 /// pagmo2's are 32 bits; the population's is the run seed's high and low halves xor-ed, the
 /// algorithm's the low 32 bits of the first draw of make_engine(seed, 1). pagmo-ihs makes one
 /// evaluation per iteration: one moshape generation of it is `population` iterations.
+/// NSGA-II, NSPSO and MACO evaluate a generation as one batch (pagmo::bfe over the problem's
+/// batch_fitness, so the rover runs episodes side by side as a native run does; the results are
+/// those of pagmo2's one-at-a-time path); MOEA/D and IHS have no batch path in pagmo2 and
+/// evaluate one member at a time.
 ///
 /// They optimise the raw objectives: a shaping rule other than `none` is refused by name (apply
 /// one inside pagmo2 with PagmoProblem instead). The behaviour entropy of intermediate
