@@ -12,8 +12,12 @@ script only draws them. Kinds:
            series (drawn from those numbers, not recomputed) and every value as a point
   lines    series of x, y polylines (attainment surfaces)
   eafdiff  rectangles [left, bottom, right, top, difference] coloured by difference, plus lines
+  cd       Demsar's critical-difference diagram: ranks (label, rank; best first), k, cd and
+           groups ([low rank, high rank] of variants the test does not tell apart)
 Each series has a label and a colour index, so a variant has the same colour in every figure.
-Each PNG is written under a temporary name and renamed into place.
+Each PNG is written under a temporary name and renamed into place, cropped to everything drawn
+(bbox_inches="tight"), so no title, label or legend is cut at the edge; legends stand outside the
+plotting area, where they cover no data.
 Needs only python3 and matplotlib (Debian: python3-matplotlib).
 """
 import argparse
@@ -40,7 +44,7 @@ def draw_bands(ax, figure):
         c = colour(s)
         ax.plot(s["x"], s["y"], color=c, linewidth=1.5, label=s["label"])
         ax.fill_between(s["x"], s["lower"], s["upper"], color=c, alpha=0.25, linewidth=0)
-    ax.legend(title="variant (mean ± s.e.)", fontsize=8)
+    outside_legend(ax, title="variant (mean ± s.e.)", title_fontsize=8)
 
 
 def draw_box(ax, figure):
@@ -54,14 +58,60 @@ def draw_box(ax, figure):
         ax.scatter([i + o for o in offsets], s["values"], color=colour(s), s=14, zorder=3,
                    label="%s (%d trials)" % (s["label"], n))
     ax.set_xticks(range(1, len(series) + 1))
-    ax.set_xticklabels([s["label"] for s in series], rotation=15, ha="right", fontsize=8)
-    ax.legend(fontsize=8)
+    ax.set_xticklabels([s["label"] for s in series], rotation=30, ha="right", fontsize=8)
+    outside_legend(ax)
+
+
+def outside_legend(ax, **options):
+    """A legend to the right of the plotting area, where it covers no box, line or median."""
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0,
+              **options)
+
+
+def draw_cd(fig, ax, figure):
+    ranks = figure["ranks"]
+    k = figure["k"]
+    cd = figure["cd"]
+    groups = figure["groups"]
+    left = ranks[:(len(ranks) + 1) // 2]
+    right = ranks[(len(ranks) + 1) // 2:]
+    rows = max(len(left), len(right))
+    fig.set_size_inches(7, 1.4 + 0.28 * rows + 0.12 * len(groups))
+    ax.axis("off")
+    ax.plot([1, k], [0, 0], color="black", linewidth=1)
+    for tick in range(1, k + 1):
+        ax.plot([tick, tick], [0, 0.1], color="black", linewidth=1)
+        ax.text(tick, 0.15, str(tick), ha="center", va="bottom", fontsize=8)
+    ax.plot([1, 1 + cd], [0.65, 0.65], color="black", linewidth=1.5)
+    ax.text(1 + cd / 2, 0.7, "CD = %.3g" % cd, ha="center", va="bottom", fontsize=8)
+    for g, (low, high) in enumerate(groups):
+        y = -0.15 - 0.12 * g
+        ax.plot([low - 0.03, high + 0.03], [y, y], color="black", linewidth=3,
+                solid_capstyle="round")
+    top = -0.25 - 0.12 * len(groups)
+    for i, r in enumerate(left):
+        y = top - 0.28 * i
+        ax.plot([r["rank"], r["rank"], 0.8], [0, y, y], color=colour(r), linewidth=1)
+        ax.text(0.75, y, "%s (%.2f)" % (r["label"], r["rank"]), ha="right", va="center",
+                fontsize=8)
+    for i, r in enumerate(reversed(right)):
+        y = top - 0.28 * i
+        ax.plot([r["rank"], r["rank"], k + 0.2], [0, y, y], color=colour(r), linewidth=1)
+        ax.text(k + 0.25, y, "(%.2f) %s" % (r["rank"], r["label"]), ha="left", va="center",
+                fontsize=8)
+    ax.set_xlim(0.8, k + 0.2)
+    ax.set_ylim(top - 0.28 * rows, 1.0)
+
+
+# Line styles in turn, so a surface that coincides with another still shows (dashes over a line).
+STYLES = ["-", "--", ":", "-."]
 
 
 def draw_lines(ax, figure):
-    for s in figure["series"]:
-        ax.plot(s["x"], s["y"], color=colour(s), linewidth=1.5, label=s["label"])
-    ax.legend(fontsize=8)
+    for i, s in enumerate(figure["series"]):
+        ax.plot(s["x"], s["y"], color=colour(s), linewidth=1.5, label=s["label"],
+                linestyle=STYLES[i % len(STYLES)])
+    outside_legend(ax)
 
 
 def draw_eafdiff(fig, ax, figure):
@@ -75,10 +125,11 @@ def draw_eafdiff(fig, ax, figure):
     collection.set_clim(-1, 1)
     ax.add_collection(collection)
     fig.colorbar(collection, ax=ax, label=figure["colorbar"])
-    for s in figure["series"]:
-        ax.plot(s["x"], s["y"], color=colour(s), linewidth=1.5, label=s["label"])
+    for i, s in enumerate(figure["series"]):
+        ax.plot(s["x"], s["y"], color=colour(s), linewidth=1.5, label=s["label"],
+                linestyle=STYLES[i % len(STYLES)])
     ax.autoscale_view()
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(0.0, -0.2), borderaxespad=0.0)
 
 
 def draw(figure, out_dir):
@@ -92,16 +143,21 @@ def draw(figure, out_dir):
         draw_lines(ax, figure)
     elif kind == "eafdiff":
         draw_eafdiff(fig, ax, figure)
+    elif kind == "cd":
+        draw_cd(fig, ax, figure)
     else:
         raise ValueError("unknown figure kind %r" % kind)
     ax.set_title(figure["title"], fontsize=10)
-    ax.set_xlabel(figure["xlabel"])
-    ax.set_ylabel(figure["ylabel"])
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
+    if kind == "cd":
+        ax.text((1 + figure["k"]) / 2, 0.95, figure["xlabel"], ha="center", va="bottom",
+                fontsize=8)
+    else:
+        ax.set_xlabel(figure["xlabel"])
+        ax.set_ylabel(figure["ylabel"])
+        ax.grid(alpha=0.3)
     path = os.path.join(out_dir, figure["file"])
     temporary = "%s.tmp-%d" % (path, os.getpid())
-    fig.savefig(temporary, dpi=120, format="png")
+    fig.savefig(temporary, dpi=120, format="png", bbox_inches="tight", pad_inches=0.1)
     plt.close(fig)
     os.replace(temporary, path)
 

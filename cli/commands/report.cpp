@@ -35,9 +35,10 @@ int run_report(const std::vector<std::string>& args, Streams streams) {
                "Writes the report of the study in DIR (made by `moshape study`): report.md with\n"
                "what was run, per problem the final-hypervolume table, two-sided Mann-Whitney U\n"
                "and paired Wilcoxon signed-rank tests against the baseline (Holm-adjusted),\n"
-               "Vargha-Delaney A12 and Friedman's test; stats.csv with every number of the\n"
-               "tables; PNG figures beside them (python3 with matplotlib). A partial study is\n"
-               "reported as such.",
+               "Vargha-Delaney A12 with its direction, Friedman's test and, for three or more\n"
+               "variants, Nemenyi's and pairwise Wilcoxon post-hoc tests; stats.csv with every\n"
+               "number of the tables; PNG figures beside them (python3 with matplotlib). A\n"
+               "partial study is reported as such.",
                options);
     return 0;
   }

@@ -95,6 +95,66 @@ std::string file_slug(const std::string& label) {
   return slug.empty() ? "problem" : slug;
 }
 
+namespace {
+
+// The seeds every variant of the problem finished with a value of `measure`: blocks[b][v] is
+// variant v's final value in the b-th such seed.
+std::vector<std::vector<double>> complete_blocks(const ReportProblem& problem,
+                                                 const ReportMeasure& measure) {
+  std::map<std::uint64_t, std::vector<double>> by_seed;
+  for (const ReportVariant& variant : problem.variants) {
+    for (const ReportTrial& trial : variant.trials) {
+      const double value = measure.final_value(trial);
+      if (!std::isnan(value)) by_seed[trial.seed].push_back(value);
+    }
+  }
+  std::vector<std::vector<double>> blocks;
+  for (const auto& entry : by_seed) {
+    if (entry.second.size() == problem.variants.size()) blocks.push_back(entry.second);
+  }
+  return blocks;
+}
+
+}  // namespace
+
+std::optional<PostHoc> post_hoc_of(const ReportProblem& problem, const ReportMeasure& measure) {
+  const std::size_t k = problem.variants.size();
+  std::vector<std::vector<double>> blocks = complete_blocks(problem, measure);
+  if (k < 3 || blocks.size() < 2) return std::nullopt;
+  if (measure.better == Better::lower) {
+    for (std::vector<double>& block : blocks) {
+      for (double& value : block)
+        value = -value;
+    }
+  }
+  PostHoc post;
+  post.seeds = blocks.size();
+  post.nemenyi = nemenyi_test(blocks);
+  post.wilcoxon.assign(k, std::vector<TestResult>(k));
+  post.wilcoxon_holm.assign(k, std::vector<double>(k, 1.0));
+  std::vector<double> p_values;
+  for (std::size_t i = 0; i < k; ++i) {
+    for (std::size_t j = i + 1; j < k; ++j) {
+      std::vector<double> x, y;
+      for (const std::vector<double>& block : blocks) {
+        x.push_back(block[i]);
+        y.push_back(block[j]);
+      }
+      post.wilcoxon[i][j] = wilcoxon_signed_rank(x, y);
+      p_values.push_back(post.wilcoxon[i][j].p_value);
+    }
+  }
+  const std::vector<double> adjusted = holm_adjust(p_values);
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < k; ++i) {
+    for (std::size_t j = i + 1; j < k; ++j)
+      post.wilcoxon_holm[i][j] = adjusted[at++];
+  }
+  post.smallest_wilcoxon_holm =
+      std::min(1.0, static_cast<double>(p_values.size()) * smallest_wilcoxon_p(blocks.size()));
+  return post;
+}
+
 }  // namespace detail
 
 namespace {
@@ -335,17 +395,7 @@ struct FriedmanOutcome {
 FriedmanOutcome friedman_of(const ReportProblem& problem, const ReportMeasure& measure) {
   FriedmanOutcome outcome;
   if (problem.variants.size() < 3) return outcome;
-  std::map<std::uint64_t, std::vector<double>> by_seed;
-  for (const ReportVariant& variant : problem.variants) {
-    for (const ReportTrial& trial : variant.trials) {
-      const double value = measure.final_value(trial);
-      if (!std::isnan(value)) by_seed[trial.seed].push_back(value);
-    }
-  }
-  std::vector<std::vector<double>> blocks;
-  for (const auto& [seed, values] : by_seed) {
-    if (values.size() == problem.variants.size()) blocks.push_back(values);
-  }
+  const std::vector<std::vector<double>> blocks = detail::complete_blocks(problem, measure);
   if (blocks.size() < 2) {
     outcome.skipped = "fewer than 2 seeds finished for every variant";
   } else {
@@ -549,8 +599,10 @@ std::string header_section(const fs::path& directory, const Study& study,
 // One yes/no criterion of the problem's domain (TrialOutcome, e.g. the rover's escape from the
 // local optimum): per variant, the trials that achieved it, with a Wilson 95 % interval.
 std::string outcome_section(const ReportProblem& problem, const TrialOutcome& outcome,
-                            StatsTable& stats) {
+                            StatsTable& stats, std::string& summary) {
   std::ostringstream md;
+  std::vector<std::string> counts;
+  std::size_t any = 0;
   md << "### " << outcome.title << "\n\n"
      << outcome.explanation << " Interval: Wilson score, 95 %.\n\n"
      << "| variant | trials | " << outcome.achieved_column << " | " << outcome.rate_column
@@ -576,6 +628,8 @@ std::string outcome_section(const ReportProblem& problem, const TrialOutcome& ou
       continue;
     }
     const Proportion rate = wilson_interval(achieved, variant.trials.size());
+    counts.push_back(label + " " + std::to_string(achieved) + " of " + std::to_string(rate.trials));
+    any += achieved;
     md << "| " << cell(label) << " | " << rate.trials << " | " << achieved << " | "
        << shown(rate.rate, 3) << " | [" << shown(rate.low, 3) << ", " << shown(rate.high, 3)
        << "] | " << meeting << " of " << members << " |\n";
@@ -587,7 +641,30 @@ std::string outcome_section(const ReportProblem& problem, const TrialOutcome& ou
     stats.add(problem.name, label, "", key + "_wilson_high", rate.high, "Wilson score, 95 %");
   }
   md << "\n";
+  summary = outcome.title + ": " +
+            (any == 0 && !counts.empty() ? "no trial of any variant (" + join(counts) + ")"
+                                         : join(counts)) +
+            ".";
   return md.str();
+}
+
+// The level every verdict of a report is at.
+constexpr double alpha = 0.05;
+
+// Which way an A12 points and how far: "<winner> better, large"; "negligible" near 0.5.
+std::string effect_text(double a12, const std::string& variant, const std::string& baseline) {
+  if (std::isnan(a12)) return "–";
+  const std::string magnitude = a12_magnitude(a12);
+  if (magnitude == "negligible") return "negligible";
+  return (a12 > 0.5 ? variant : baseline) + " better, " + magnitude;
+}
+
+// "" when a two-sample test of n against n0 trials can reach p < alpha, else why it cannot.
+std::string too_few_trials(std::size_t n, std::size_t n0) {
+  const double smallest = smallest_mann_whitney_p(n, n0);
+  if (smallest < alpha) return "";
+  return "too few trials for p < " + shortest_text(alpha) + " (" + std::to_string(n) + " and " +
+         std::to_string(n0) + ": the smallest p any data give is " + shown(smallest, 3) + ")";
 }
 
 // "<quantity>" for hypervolume (the names stats.csv always had), "<metric>_<quantity>" else.
@@ -683,7 +760,10 @@ std::string measure_tests(const ReportProblem& problem, std::size_t p, const Rep
     } else {
       md << "0 | – | – | – | ";
     }
-    md << shown(c.a12, 3) << " | " << a12_magnitude(c.a12) << " |\n";
+    const std::string effect = effect_text(c.a12, label, base);
+    const std::string few =
+        too_few_trials(n, problem.variants[problem.baseline].finals(measure).size());
+    md << shown(c.a12, 3) << " | " << cell(effect) << (few.empty() ? "" : "; " + few) << " |\n";
     stats.add(problem.name, label, base, key("mann_whitney_w"), c.mann_whitney.statistic);
     stats.add(problem.name, label, base, key("mann_whitney_p"), c.mann_whitney.p_value,
               c.mann_whitney.method);
@@ -696,7 +776,7 @@ std::string measure_tests(const ReportProblem& problem, std::size_t p, const Rep
                 c.wilcoxon->method);
       stats.add(problem.name, label, base, key("wilcoxon_p_holm"), c.wilcoxon_holm);
     }
-    stats.add(problem.name, label, base, key("a12"), c.a12, a12_magnitude(c.a12));
+    stats.add(problem.name, label, base, key("a12"), c.a12, effect);
   }
   md << "\n";
   const FriedmanOutcome friedman = friedman_of(problem, measure);
@@ -716,6 +796,177 @@ std::string measure_tests(const ReportProblem& problem, std::size_t p, const Rep
        << ": not computed, " << friedman.skipped << ".\n\n";
   }
   return md.str();
+}
+
+// Which pairs of variants differ, after Friedman's test: mean ranks, Nemenyi's critical
+// difference and every pair by Nemenyi and by Holm-adjusted Wilcoxon signed-rank tests.
+std::string post_hoc_section(const ReportProblem& problem, const ReportMeasure& measure,
+                             const detail::PostHoc& post, Methods& methods, StatsTable& stats) {
+  const auto key = [&](const std::string& quantity) { return quantity_key(measure, quantity); };
+  const auto label = [&](std::size_t v) -> const std::string& {
+    return problem.variants[v].configuration->variant;
+  };
+  const NemenyiOutcome& nemenyi = post.nemenyi;
+  const std::size_t k = nemenyi.mean_ranks.size();
+  std::ostringstream md;
+  md << "### Which variants differ" << (measure.declared ? " by " + measure.name : std::string())
+     << "\n\n"
+     << "Over the " << post.seeds << " seeds every variant finished, ranked within each seed (1 = "
+     << (measure.declared ? "the best " + measure.name : std::string("the highest hypervolume"))
+     << "). Nemenyi's test: two variants differ at α = " << shortest_text(alpha)
+     << " when their mean ranks differ by at least the critical difference CD = q·√(k(k+1)/(6N)) "
+        "= "
+     << shown(nemenyi.critical_difference, 3) << " (k = " << k << ", N = " << post.seeds
+     << "; Demšar 2006). Wilcoxon: the signed-rank test of each pair over the same seeds, "
+        "Holm-adjusted over the problem's "
+     << k * (k - 1) / 2 << " pairs.\n\n";
+  stats.add(problem.name, "", "", key("nemenyi_cd"), nemenyi.critical_difference,
+            "alpha " + shortest_text(alpha));
+  std::vector<std::size_t> order(k);
+  for (std::size_t v = 0; v < k; ++v)
+    order[v] = v;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return nemenyi.mean_ranks[a] < nemenyi.mean_ranks[b];
+  });
+  md << "| variant | mean rank |\n|---|---|\n";
+  for (std::size_t v : order) {
+    md << "| " << cell(label(v)) << " | " << shown(nemenyi.mean_ranks[v], 3) << " |\n";
+    stats.add(problem.name, label(v), "", key("mean_rank"), nemenyi.mean_ranks[v]);
+  }
+  md << "\n";
+  const bool reachable = post.can_reach(alpha);
+  if (!reachable) {
+    md << "**Too few seeds for a verdict:** with " << post.seeds << " seeds and " << k
+       << " variants the smallest p Nemenyi's test can give is "
+       << shown(smallest_nemenyi_p(k, post.seeds), 3)
+       << " and the smallest Holm-adjusted Wilcoxon p " << shown(post.smallest_wilcoxon_holm, 3)
+       << ", both at or above " << shortest_text(alpha)
+       << "; the pairs are listed without one.\n\n";
+  }
+  struct Pair {
+    std::size_t better, worse;
+    double difference;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t a = 0; a < k; ++a) {
+    for (std::size_t b = a + 1; b < k; ++b) {
+      const bool a_first = nemenyi.mean_ranks[a] <= nemenyi.mean_ranks[b];
+      pairs.push_back({a_first ? a : b, a_first ? b : a,
+                       std::abs(nemenyi.mean_ranks[a] - nemenyi.mean_ranks[b])});
+    }
+  }
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [](const Pair& x, const Pair& y) { return x.difference > y.difference; });
+  md << "| pair (better-ranked first) | rank difference | p Nemenyi | p Wilcoxon (Holm) | verdict "
+        "|\n|---|---|---|---|---|\n";
+  std::size_t differing = 0;
+  for (const Pair& pair : pairs) {
+    const std::size_t i = std::min(pair.better, pair.worse), j = std::max(pair.better, pair.worse);
+    const double p_nemenyi = nemenyi.p_values[i][j];
+    const double p_wilcoxon = post.wilcoxon_holm[i][j];
+    const bool by_nemenyi = p_nemenyi < alpha, by_wilcoxon = p_wilcoxon < alpha;
+    std::string verdict = "–";
+    if (reachable) {
+      verdict = by_nemenyi && by_wilcoxon ? label(pair.better) + " better (both tests)"
+                : by_nemenyi              ? label(pair.better) + " better (Nemenyi only)"
+                : by_wilcoxon             ? label(pair.better) + " better (Wilcoxon only)"
+                                          : "no difference shown";
+    }
+    differing += by_nemenyi || by_wilcoxon ? 1 : 0;
+    md << "| " << cell(label(pair.better)) << " – " << cell(label(pair.worse)) << " | "
+       << shown(pair.difference, 3) << " | " << shown(p_nemenyi, 4) << " | " << shown(p_wilcoxon, 4)
+       << methods.mark(post.wilcoxon[i][j].method) << " | " << cell(verdict) << " |\n";
+    stats.add(problem.name, label(pair.better), label(pair.worse), key("nemenyi_p"), p_nemenyi,
+              "Nemenyi, studentized range, infinite degrees of freedom");
+    stats.add(problem.name, label(pair.better), label(pair.worse), key("pairwise_wilcoxon_p"),
+              post.wilcoxon[i][j].p_value, post.wilcoxon[i][j].method);
+    stats.add(problem.name, label(pair.better), label(pair.worse), key("pairwise_wilcoxon_p_holm"),
+              p_wilcoxon);
+  }
+  md << "\n" << differing << " of " << pairs.size() << " pairs differ by at least one test.\n\n";
+  return md.str();
+}
+
+// The sentences a reader should take away from a problem, from the numbers: the best variant,
+// what differs from the baseline after Holm, the top group of Nemenyi's ranks, the domain's
+// outcomes.
+std::string in_short(const ReportProblem& problem, std::size_t p, const ReportMeasure& measure,
+                     const std::vector<Comparison>& comparisons,
+                     const std::optional<detail::PostHoc>& post,
+                     const std::vector<std::string>& outcomes) {
+  const auto label = [&](std::size_t v) -> const std::string& {
+    return problem.variants[v].configuration->variant;
+  };
+  std::vector<std::string> sentences;
+  std::size_t best = ReportProblem::npos;
+  double best_mean = 0.0;
+  for (std::size_t v = 0; v < problem.variants.size(); ++v) {
+    const std::vector<double> values = problem.variants[v].finals(measure);
+    if (values.empty()) continue;
+    const double mean = describe(values).mean;
+    const bool better = measure.better == Better::higher ? mean > best_mean : mean < best_mean;
+    if (best == ReportProblem::npos || better) {
+      best = v;
+      best_mean = mean;
+    }
+  }
+  if (best == ReportProblem::npos) return "";
+  const std::string what = measure.declared ? measure.name : std::string("hypervolume");
+  sentences.push_back(std::string(measure.better == Better::higher ? "Highest" : "Lowest") +
+                      " mean final " + what + ": `" + label(best) + "` (" + shown(best_mean, 4) +
+                      (best == problem.baseline ? ", the baseline" : "") + ").");
+  if (problem.baseline != ReportProblem::npos) {
+    std::vector<std::string> better, worse;
+    std::size_t tested = 0, unreachable = 0;
+    for (const Comparison& c : comparisons) {
+      if (c.problem != p || !c.skipped.empty()) continue;
+      ++tested;
+      const std::size_t n = problem.variants[c.variant].finals(measure).size();
+      const std::size_t n0 = problem.variants[problem.baseline].finals(measure).size();
+      if (!too_few_trials(n, n0).empty()) ++unreachable;
+      if (!(c.mann_whitney_holm < alpha)) continue;
+      const std::string text =
+          "`" + label(c.variant) + "` (" + a12_magnitude(c.a12) + ", A12 " + shown(c.a12, 2) + ")";
+      (c.a12 > 0.5 ? better : worse).push_back(text);
+    }
+    const std::string base = "`" + label(problem.baseline) + "`";
+    if (unreachable == tested && tested > 0) {
+      sentences.push_back("Too few trials for any test against the baseline " + base +
+                          " to reach p < " + shortest_text(alpha) + ".");
+    } else if (better.empty() && worse.empty()) {
+      sentences.push_back("No variant differs from the baseline " + base +
+                          " after Holm's correction (Mann–Whitney, α = " + shortest_text(alpha) +
+                          ").");
+    } else {
+      std::string sentence = "Against the baseline " + base +
+                             " after Holm's correction (Mann–Whitney, α = " + shortest_text(alpha) +
+                             "): ";
+      if (!better.empty()) sentence += "better " + join(better);
+      if (!better.empty() && !worse.empty()) sentence += "; ";
+      if (!worse.empty()) sentence += "worse " + join(worse);
+      const std::size_t rest = tested - better.size() - worse.size();
+      if (rest > 0)
+        sentence += "; " + std::to_string(rest) + " other" + (rest == 1 ? "" : "s") +
+                    " not shown to differ";
+      sentences.push_back(sentence + ".");
+    }
+  }
+  if (post && post->can_reach(alpha)) {
+    const NemenyiOutcome& n = post->nemenyi;
+    const double top = *std::min_element(n.mean_ranks.begin(), n.mean_ranks.end());
+    std::vector<std::string> group;
+    for (std::size_t v = 0; v < n.mean_ranks.size(); ++v) {
+      if (n.mean_ranks[v] - top < n.critical_difference) group.push_back("`" + label(v) + "`");
+    }
+    sentences.push_back("Nemenyi's top group (mean rank within CD = " +
+                        shown(n.critical_difference, 3) + " of the best): " + join(group) + ".");
+  }
+  for (const std::string& outcome : outcomes)
+    sentences.push_back(outcome);
+  std::string md = "**In short** (generated from the numbers below):\n\n";
+  for (const std::string& sentence : sentences)
+    md += "- " + sentence + "\n";
+  return md + "\n";
 }
 
 }  // namespace
@@ -771,12 +1022,28 @@ ReportOutcome write_report(const std::string& directory, const ReportOptions& op
   for (std::size_t p = 0; p < problems.size(); ++p) {
     const ReportProblem& problem = problems[p];
     md << "## " << problem.name << "\n\n";
-    for (const ReportMeasure& measure : problem.measures()) {
-      md << measure_table(problem, measure, stats)
-         << measure_tests(problem, p, measure, comparisons[measure.name], baseline, methods, stats);
+    std::ostringstream body;
+    const std::vector<ReportMeasure> measures = problem.measures();
+    std::optional<detail::PostHoc> headline_post;  // of the first measure, hypervolume
+    for (const ReportMeasure& measure : measures) {
+      body << measure_table(problem, measure, stats)
+           << measure_tests(problem, p, measure, comparisons[measure.name], baseline, methods,
+                            stats);
+      const std::optional<detail::PostHoc> post = detail::post_hoc_of(problem, measure);
+      if (post) body << post_hoc_section(problem, measure, *post, methods, stats);
+      if (&measure == &measures.front()) headline_post = post;
     }
-    for (const TrialOutcome& outcome : problem.outcomes)
-      md << outcome_section(problem, outcome, stats);
+    std::vector<std::string> outcome_summaries;
+    for (const TrialOutcome& outcome : problem.outcomes) {
+      std::string summary;
+      body << outcome_section(problem, outcome, stats, summary);
+      outcome_summaries.push_back(summary);
+    }
+    if (!measures.empty()) {
+      md << in_short(problem, p, measures.front(), comparisons[measures.front().name],
+                     headline_post, outcome_summaries);
+    }
+    md << body.str();
     if (!logs_entropy(problem)) {
       md << "The trials logged no behaviour entropy (the entropy column of generations.csv is "
             "nan), so there is no entropy figure.\n\n";

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -188,6 +189,62 @@ void add_bands(ProblemFigures& out, const ReportProblem& problem, const std::str
   out.figures.push_back({file, title, caption});
 }
 
+// Demsar's critical-difference diagram of the final hypervolume (three or more variants): each
+// variant at its mean rank, bars joining the variants Nemenyi's test does not tell apart (runs of
+// the rank order spanning less than CD; a run inside a longer one is not drawn).
+void add_critical_difference(ProblemFigures& out, const ReportProblem& problem) {
+  const std::vector<ReportMeasure> measures = problem.measures();
+  if (measures.empty()) return;
+  const std::optional<PostHoc> post = post_hoc_of(problem, measures.front());
+  if (!post) return;
+  const NemenyiOutcome& n = post->nemenyi;
+  std::vector<std::size_t> order(n.mean_ranks.size());
+  for (std::size_t v = 0; v < order.size(); ++v)
+    order[v] = v;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return n.mean_ranks[a] < n.mean_ranks[b]; });
+  std::vector<std::string> ranks, groups;
+  for (std::size_t v : order) {
+    ranks.push_back(JsonObject()
+                        .text("label", label_of(problem.variants[v]))
+                        .raw("colour", std::to_string(v))
+                        .raw("rank", json_number(n.mean_ranks[v]))
+                        .str());
+  }
+  std::size_t reached = 0;  // the last position a drawn group covers, plus one
+  for (std::size_t first = 0; first < order.size(); ++first) {
+    std::size_t last = first;
+    while (last + 1 < order.size() &&
+           n.mean_ranks[order[last + 1]] - n.mean_ranks[order[first]] < n.critical_difference)
+      ++last;
+    if (last > first && last + 1 > reached) {
+      groups.push_back(json_numbers({n.mean_ranks[order[first]], n.mean_ranks[order[last]]}));
+      reached = last + 1;
+    }
+  }
+  const std::string file = problem.slug + "-cd.png";
+  const std::string title = problem.name + ": mean ranks of the final hypervolume";
+  out.json.push_back(
+      JsonObject()
+          .text("kind", "cd")
+          .text("file", file)
+          .text("title", title)
+          .text("xlabel", "mean rank over " + std::to_string(post->seeds) + " seeds (1 = best)")
+          .text("ylabel", "")
+          .raw("ranks", json_list(ranks))
+          .raw("groups", json_list(groups))
+          .raw("cd", json_number(n.critical_difference))
+          .raw("k", std::to_string(order.size()))
+          .str());
+  out.figures.push_back(
+      {file, title,
+       "Critical-difference diagram (Demšar 2006): each variant at its mean rank of the final "
+       "hypervolume over the seeds every variant finished; a thick bar joins variants whose mean "
+       "ranks differ by less than Nemenyi's critical difference (CD = " +
+           shortest_text(std::round(n.critical_difference * 1000) / 1000) +
+           ", the scale bar at the top, α = 0.05), which the test does not tell apart."});
+}
+
 ProblemFigures problem_figures(const ReportProblem& problem) {
   ProblemFigures out;
   const std::string& slug = problem.slug;
@@ -241,6 +298,8 @@ ProblemFigures problem_figures(const ReportProblem& problem) {
                            "whiskers reach the furthest trials within 1.5 IQR, and every trial "
                            "is a point."});
   }
+
+  add_critical_difference(out, problem);
 
   add_bands(out, problem, slug + "-entropy.png",
             problem.name + ": behaviour entropy of the population",
@@ -306,6 +365,15 @@ ProblemFigures problem_figures(const ReportProblem& problem) {
     rectangles.push_back(json_numbers(
         {std::min(x0, x1), std::min(y0, y1), std::max(x0, x1), std::max(y0, y1), r.difference}));
   }
+  // "best" is the best of the variants other than the baseline, which may still be worse.
+  const double best_mean = describe(best.hypervolumes()).mean;
+  const double base_mean = describe(base.hypervolumes()).mean;
+  const std::string best_words =
+      best_mean > base_mean
+          ? "the variant of highest mean hypervolume (" + label_of(best) + ")"
+          : "the non-baseline variant of highest mean hypervolume (" + label_of(best) +
+                ", whose mean is " + (best_mean == base_mean ? "equal to" : "below") +
+                " the baseline's)";
   const std::string file = slug + "-eafdiff.png";
   out.json.push_back(
       JsonObject()
@@ -321,10 +389,10 @@ ProblemFigures problem_figures(const ReportProblem& problem) {
           .str());
   out.figures.push_back(
       {file, problem.name + ": EAF difference, " + label_of(best) + " − " + label_of(base),
-       "Empirical attainment function of the best variant (highest mean hypervolume, " +
-           label_of(best) + ") minus that of the baseline (" + label_of(base) +
-           "): red where the best variant's trials reach a region more often, blue where "
-           "the baseline's do; lines: the two median attainment surfaces." +
+       "Empirical attainment function of " + best_words + " minus that of the baseline (" +
+           label_of(base) + "): red where " + label_of(best) +
+           "'s trials reach a region more often, blue where the baseline's do; lines: the two "
+           "median attainment surfaces." +
            (rectangles.empty() ? " The two EAFs are equal everywhere below the reference point."
                                : "")});
   return out;

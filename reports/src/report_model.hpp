@@ -6,12 +6,14 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <moshape/core/types.hpp>
 #include <moshape/reports/report.hpp>
 #include <moshape/runs/single_run.hpp>
+#include <moshape/statistics/statistics.hpp>
 #include <moshape/studies/study.hpp>
 
 namespace moshape::detail {
@@ -59,6 +61,23 @@ struct ReportProblem {
   std::size_t best = npos;  // the non-baseline variant of highest mean hypervolume, or npos
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 };
+
+// The tests after Friedman's of one measure (three or more variants, two or more seeds every
+// variant finished): Nemenyi's over the mean ranks and the Wilcoxon signed-rank test of every
+// pair over the same seeds, Holm-adjusted over the problem's pairs. Index v is problem.variants[v].
+struct PostHoc {
+  std::size_t seeds = 0;
+  NemenyiOutcome nemenyi;                          // mean rank 1 = best in the measure's direction
+  std::vector<std::vector<TestResult>> wilcoxon;   // [i][j], i < j: variant i against j
+  std::vector<std::vector<double>> wilcoxon_holm;  // [i][j], i < j
+  double smallest_wilcoxon_holm = 1.0;             // the least adjusted p any data could give
+  // Whether any pair could reach p < alpha by either test.
+  bool can_reach(double alpha) const {
+    return smallest_nemenyi_p(nemenyi.mean_ranks.size(), seeds) < alpha ||
+           smallest_wilcoxon_holm < alpha;
+  }
+};
+std::optional<PostHoc> post_hoc_of(const ReportProblem& problem, const ReportMeasure& measure);
 
 // A figure a report links: its file (beside report.md), its title and a caption saying how to
 // read it.

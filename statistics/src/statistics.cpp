@@ -10,7 +10,10 @@
 #include <boost/accumulators/statistics/variance.hpp>
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/normal.hpp>
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <boost/math/special_functions/binomial.hpp>
 #include <boost/math/statistics/univariate_statistics.hpp>
+#include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -288,6 +291,97 @@ TestResult friedman_test(const std::vector<std::vector<double>>& blocks) {
   result.p_value =
       boost::math::cdf(boost::math::complement(boost::math::chi_squared(kk - 1), result.statistic));
   return result;
+}
+
+namespace {
+
+// P(range of k independent standard normals <= w): k times the integral over z of phi(z)
+// (Phi(z) - Phi(z - w))^(k - 1) (the largest at z, the others within w below it).
+double normal_range_cdf(double w, std::size_t k) {
+  if (!(w > 0.0)) return 0.0;
+  const boost::math::normal standard;
+  const auto integrand = [&](double z) {
+    const double inside = boost::math::cdf(standard, z) - boost::math::cdf(standard, z - w);
+    return boost::math::pdf(standard, z) * std::pow(inside, static_cast<double>(k - 1));
+  };
+  // The density is negligible outside [-9, 9 + w]; adaptive Gauss-Kronrod to 1e-13.
+  const double integral = boost::math::quadrature::gauss_kronrod<double, 31>::integrate(
+      integrand, -9.0, 9.0 + w, 20, 1e-13);
+  return std::min(1.0, static_cast<double>(k) * integral);
+}
+
+void check_treatments(std::size_t k, const std::string& who) {
+  if (k < 2) throw InvalidArgument(invalid_field(who, "number of treatments", k, "at least 2"));
+}
+
+double rank_standard_error(std::size_t k, std::size_t blocks) {
+  const auto kk = static_cast<double>(k);
+  return std::sqrt(kk * (kk + 1) / (6.0 * static_cast<double>(blocks)));
+}
+
+}  // namespace
+
+double nemenyi_q(double alpha, std::size_t k) {
+  check_treatments(k, "nemenyi_q");
+  if (!(alpha > 0.0 && alpha < 1.0)) {
+    throw InvalidArgument(invalid_field("nemenyi_q", "alpha", alpha, "a value in (0, 1)"));
+  }
+  const auto gap = [&](double w) { return normal_range_cdf(w, k) - (1.0 - alpha); };
+  double high = 1.0;
+  while (gap(high) < 0.0)
+    high *= 2.0;
+  std::uintmax_t iterations = 200;
+  const auto [low, up] = boost::math::tools::toms748_solve(
+      gap, 0.0, high, boost::math::tools::eps_tolerance<double>(50), iterations);
+  return (low + up) / 2.0 / std::sqrt(2.0);
+}
+
+double nemenyi_p(double difference, std::size_t k, std::size_t blocks) {
+  check_treatments(k, "nemenyi_p");
+  if (blocks == 0) {
+    throw InvalidArgument(invalid_field("nemenyi_p", "number of blocks", 0, "at least 1"));
+  }
+  const double w = std::abs(difference) / rank_standard_error(k, blocks) * std::sqrt(2.0);
+  return std::clamp(1.0 - normal_range_cdf(w, k), 0.0, 1.0);
+}
+
+NemenyiOutcome nemenyi_test(const std::vector<std::vector<double>>& blocks, double alpha) {
+  friedman_test(blocks);  // the same checks of the blocks, with the same messages
+  const std::size_t k = blocks.front().size();
+  NemenyiOutcome outcome;
+  outcome.blocks = blocks.size();
+  outcome.alpha = alpha;
+  outcome.mean_ranks.assign(k, 0.0);
+  for (const std::vector<double>& block : blocks) {
+    const Ranking ranking = rank(block);  // 1 = the smallest
+    for (std::size_t t = 0; t < k; ++t)
+      outcome.mean_ranks[t] += static_cast<double>(k) + 1.0 - ranking.ranks[t];
+  }
+  for (double& r : outcome.mean_ranks)
+    r /= static_cast<double>(blocks.size());
+  outcome.critical_difference = nemenyi_q(alpha, k) * rank_standard_error(k, blocks.size());
+  outcome.p_values.assign(k, std::vector<double>(k, 1.0));
+  for (std::size_t i = 0; i < k; ++i) {
+    for (std::size_t j = i + 1; j < k; ++j) {
+      outcome.p_values[i][j] = outcome.p_values[j][i] =
+          nemenyi_p(outcome.mean_ranks[i] - outcome.mean_ranks[j], k, blocks.size());
+    }
+  }
+  return outcome;
+}
+
+double smallest_mann_whitney_p(std::size_t m, std::size_t n) {
+  if (m == 0 || n == 0) return 1.0;
+  return std::min(1.0, 2.0 / boost::math::binomial_coefficient<double>(static_cast<unsigned>(m + n),
+                                                                       static_cast<unsigned>(m)));
+}
+
+double smallest_wilcoxon_p(std::size_t pairs) {
+  return std::min(1.0, 2.0 / std::pow(2.0, static_cast<double>(pairs)));
+}
+
+double smallest_nemenyi_p(std::size_t k, std::size_t blocks) {
+  return nemenyi_p(static_cast<double>(k) - 1.0, k, blocks);
 }
 
 double vargha_delaney_a12(std::span<const double> x, std::span<const double> y) {

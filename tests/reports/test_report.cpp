@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -138,8 +139,20 @@ TEST_F(Report, SmokeStudyHasItsTablesAndEveryFigureItLinks) {
   EXPECT_THAT(md, HasSubstr("| exp1-wall | reward-a (maximise), reward-b (maximise) | [-1, -1] |"));
   EXPECT_THAT(md, HasSubstr("| exp1-wall | none | nsga2 | `none` | – | 75 | 200 generations | "
                             "3 of 3 |"));
-  EXPECT_THAT(md, HasSubstr("## exp1-wall\n\n### Final hypervolume\n\n| variant | n | mean ± s.e. "
+  EXPECT_THAT(md, HasSubstr("### Final hypervolume\n\n| variant | n | mean ± s.e. "
                             "| sd | median | IQR | best | worst |"));
+  // The sentences to take away come first, from the numbers: 3 against 3 trials cannot reach
+  // p < 0.05, and no trial escaped.
+  EXPECT_THAT(md, HasSubstr("## exp1-wall\n\n**In short** (generated from the numbers below):\n\n"
+                            "- Highest mean final hypervolume: `"));
+  EXPECT_THAT(md, HasSubstr("- Too few trials for any test against the baseline `none` to reach "
+                            "p < 0.05.\n"));
+  EXPECT_THAT(md, HasSubstr("- Escape from the local optimum: no trial of any variant (none 0 of "
+                            "3, entropy-bonus:beta=0.05,k=5 0 of 3).\n"));
+  // Every effect says which way it points, and that the test cannot reach significance.
+  EXPECT_THAT(md, ::testing::ContainsRegex(" better, (negligible|small|medium|large); too few "
+                                           "trials for p < 0.05 \\(3 and 3: the smallest p any "
+                                           "data give is 0.1\\) \\|"));
   EXPECT_THAT(md, HasSubstr("| none (baseline) | 3 | "));
   EXPECT_THAT(md, HasSubstr("### Against the baseline `none`"));
   EXPECT_THAT(md, HasSubstr("| entropy-bonus:beta=0.05,k=5 | 3 | "));
@@ -234,6 +247,16 @@ TEST_F(Report, RefusesAnUnknownBaselineAndADirectoryWithoutAStudy) {
   }
 }
 
+// The fields of every row of a CSV file.
+std::vector<std::vector<std::string>> csv_rows(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line))
+    rows.push_back(csv_fields(line));
+  return rows;
+}
+
 TEST_F(Report, ThreeVariantsGetFriedmanAndHolmOverAllComparisons) {
   const fs::path spec = dir_ / "three.yaml";
   std::ofstream(spec) << "name: three\n"
@@ -256,19 +279,26 @@ TEST_F(Report, ThreeVariantsGetFriedmanAndHolmOverAllComparisons) {
   EXPECT_THAT(md, HasSubstr("Friedman rank sum, chi-square approximation with 2 degrees of "
                             "freedom, tie corrected"));
   EXPECT_THAT(slurp(outcome.stats), HasSubstr("\nzdt1,,,friedman_blocks,4,\n"));
+  // After Friedman: mean ranks (summing to k (k + 1) / 2), Nemenyi's CD and all three pairs.
+  EXPECT_THAT(md, HasSubstr("### Which variants differ\n\nOver the 4 seeds every variant "
+                            "finished"));
+  EXPECT_THAT(md, HasSubstr("(k = 3, N = 4; Demšar 2006)"));
+  EXPECT_THAT(md, ::testing::ContainsRegex("[0-3] of 3 pairs differ by at least one test"));
+  EXPECT_THAT(md, HasSubstr("- Nemenyi's top group (mean rank within CD = "));
+  double rank_sum = 0.0, cd = 0.0;
+  int pairs = 0;
+  for (const std::vector<std::string>& row : csv_rows(outcome.stats)) {
+    if (row.size() < 5) continue;
+    if (row[3] == "mean_rank") rank_sum += std::stod(row[4]);
+    if (row[3] == "nemenyi_cd") cd = std::stod(row[4]);
+    if (row[3] == "nemenyi_p") ++pairs;
+  }
+  EXPECT_NEAR(rank_sum, 6.0, 1e-12);
+  EXPECT_NEAR(cd, nemenyi_q(0.05, 3) * std::sqrt(3.0 * 4.0 / (6.0 * 4.0)), 1e-9);
+  EXPECT_EQ(pairs, 3);
   for (const std::string& file : linked_files(md))
     EXPECT_TRUE(fs::exists(dir_ / "study" / "report" / file)) << file;
   EXPECT_THAT(linked_files(md), ::testing::Contains("zdt1-eafdiff.png"));
-}
-
-// The fields of every row of a CSV file.
-std::vector<std::vector<std::string>> csv_rows(const fs::path& path) {
-  std::ifstream in(path);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(in, line))
-    rows.push_back(csv_fields(line));
-  return rows;
 }
 
 TEST_F(Report, ARuleThatChangesNothingIsWarnedAboutByTheStudyAndTheReport) {

@@ -297,5 +297,75 @@ TEST(Holm, NanDoesNotCountAndLargeValuesCapAtOne) {
             "holm_adjust: p_values[0] = 1.5 is invalid; expected a probability in [0, 1]");
 }
 
+// Demsar (2006), Table 5: q_alpha of the Nemenyi test for k = 2..10 at alpha 0.05 and 0.10. The
+// table divides studentized-range quantiles printed to 3 decimals by sqrt(2) and rounds again,
+// so its entries are within 1e-3 of the true values (k = 7: 4.170 / sqrt(2) = 2.9486 -> 2.949;
+// computed 2.94832).
+TEST(Nemenyi, QuantilesEqualDemsarsTable) {
+  const double q05[] = {1.960, 2.343, 2.569, 2.728, 2.850, 2.949, 3.031, 3.102, 3.164};
+  const double q10[] = {1.645, 2.052, 2.291, 2.459, 2.589, 2.693, 2.780, 2.855, 2.920};
+  for (std::size_t k = 2; k <= 10; ++k) {
+    EXPECT_NEAR(nemenyi_q(0.05, k), q05[k - 2], 1e-3) << k;
+    EXPECT_NEAR(nemenyi_q(0.10, k), q10[k - 2], 1e-3) << k;
+  }
+  // k = 2 is the two-sided normal quantile exactly.
+  EXPECT_NEAR(nemenyi_q(0.05, 2), 1.959964, 1e-6);
+}
+
+// Demsar's worked example (section 3.2.2): four variants of C4.5 on 14 data sets with mean ranks
+// 3.143, 2.000, 2.893 and 1.964: CD = 1.25 at 0.05, 1.12 at 0.10, so C4.5 (3.143) differs from
+// the two "+m" variants at 0.10 but not at 0.05, and no other pair differs.
+TEST(Nemenyi, DemsarsWorkedExample) {
+  EXPECT_NEAR(nemenyi_q(0.05, 4) * std::sqrt(4.0 * 5.0 / (6.0 * 14.0)), 1.25, 5e-3);
+  EXPECT_NEAR(nemenyi_q(0.10, 4) * std::sqrt(4.0 * 5.0 / (6.0 * 14.0)), 1.12, 5e-3);
+  for (double difference : {3.143 - 2.000, 3.143 - 1.964}) {
+    EXPECT_GT(nemenyi_p(difference, 4, 14), 0.05) << difference;
+    EXPECT_LT(nemenyi_p(difference, 4, 14), 0.10) << difference;
+  }
+  EXPECT_GT(nemenyi_p(2.893 - 1.964, 4, 14), 0.10);
+  // At the critical difference the p-value is alpha.
+  const double cd = nemenyi_q(0.05, 4) * std::sqrt(4.0 * 5.0 / (6.0 * 14.0));
+  EXPECT_NEAR(nemenyi_p(cd, 4, 14), 0.05, 1e-9);
+}
+
+TEST(Nemenyi, RanksTheLargestFirstAndComparesEveryPair) {
+  // Treatment 0 is largest in every block, 2 smallest; 1 and 3 swap places.
+  const std::vector<std::vector<double>> blocks = {{9, 5, 1, 4}, {8, 4, 0, 5}, {9, 6, 2, 3},
+                                                   {7, 3, 1, 4}, {9, 5, 0, 6}, {8, 5, 1, 2}};
+  const NemenyiOutcome outcome = nemenyi_test(blocks);
+  ASSERT_EQ(outcome.mean_ranks.size(), 4u);
+  EXPECT_DOUBLE_EQ(outcome.mean_ranks[0], 1.0);
+  EXPECT_DOUBLE_EQ(outcome.mean_ranks[2], 4.0);
+  EXPECT_NEAR(outcome.mean_ranks[1] + outcome.mean_ranks[3], 5.0, 1e-12);
+  EXPECT_EQ(outcome.blocks, 6u);
+  EXPECT_NEAR(outcome.critical_difference, nemenyi_q(0.05, 4) * std::sqrt(20.0 / 36.0), 1e-12);
+  EXPECT_DOUBLE_EQ(outcome.p_values[0][0], 1.0);
+  EXPECT_DOUBLE_EQ(outcome.p_values[0][2], outcome.p_values[2][0]);
+  EXPECT_LT(outcome.p_values[0][2], 0.05);  // rank difference 3 > CD 1.91
+  EXPECT_GT(outcome.p_values[1][3], 0.5);   // ranks 2.5 apart by 0 on average
+  EXPECT_THROW(nemenyi_test({{1.0}}), InvalidArgument);
+  EXPECT_THROW(nemenyi_q(0.0, 4), InvalidArgument);
+  EXPECT_THROW(nemenyi_q(0.05, 1), InvalidArgument);
+}
+
+TEST(SmallestP, WhatEachTestCanReach) {
+  EXPECT_DOUBLE_EQ(smallest_mann_whitney_p(1, 2), 2.0 / 3.0);  // C(3, 1) = 3 orderings
+  EXPECT_DOUBLE_EQ(smallest_mann_whitney_p(3, 3), 0.1);        // C(6, 3) = 20
+  EXPECT_DOUBLE_EQ(smallest_mann_whitney_p(0, 3), 1.0);
+  EXPECT_DOUBLE_EQ(smallest_wilcoxon_p(1), 1.0);
+  EXPECT_DOUBLE_EQ(smallest_wilcoxon_p(5), 0.0625);
+  // The exact tests reach their smallest p on perfectly separated samples.
+  EXPECT_DOUBLE_EQ(
+      mann_whitney_u(std::vector<double>{4, 5, 6}, std::vector<double>{1, 2, 3}).p_value,
+      smallest_mann_whitney_p(3, 3));
+  EXPECT_DOUBLE_EQ(
+      wilcoxon_signed_rank(std::vector<double>{2, 3, 4, 5, 6}, std::vector<double>{1, 1, 1, 1, 1})
+          .p_value,
+      smallest_wilcoxon_p(5));
+  // Nemenyi: 3 treatments over 2 blocks can never differ at 0.05.
+  EXPECT_GT(smallest_nemenyi_p(3, 2), 0.05);
+  EXPECT_LT(smallest_nemenyi_p(3, 20), 0.05);
+}
+
 }  // namespace
 }  // namespace moshape

@@ -8,9 +8,12 @@
 /// \verbatim
 ///   report.md      readable on its own: what was run (spec name, configurations, budgets, seeds,
 ///                  reference points, moshape versions, wall time), "k of n trials finished"
-///                  when the study is partial, then per problem the final-hypervolume table, the
-///                  tests against the baseline, Friedman's test with three or more variants, and
-///                  the figures; written last, so every file it links exists
+///                  when the study is partial, then per problem "In short" (sentences
+///                  generated from the numbers: the best variant, what differs from the
+///                  baseline after Holm, Nemenyi's top group, the domain's outcomes), the
+///                  final-hypervolume table, the tests against the baseline, Friedman's test and
+///                  the post-hoc tests with three or more variants, and the figures; written
+///                  last, so every file it links exists
 ///   stats.csv      every number of the tables, tidy: problem,variant,baseline,quantity,value,note
 ///                  (note: the method of a p-value, the label of an effect size)
 ///   figures.json   every number a figure plots, for scripts/report-figures.py
@@ -18,7 +21,9 @@
 ///   <problem>-final.png        final hypervolume per variant, box and points
 ///   <problem>-entropy.png      mean behaviour entropy over generations (when logged)
 ///   <problem>-attainment.png   two objectives: each variant's median attainment surface
-///   <problem>-eafdiff.png      two objectives: EAF of the best variant minus the baseline's
+///   <problem>-eafdiff.png      two objectives: EAF of the best non-baseline variant minus the
+///                              baseline's (the caption says when it is the worse of the two)
+///   <problem>-cd.png           three or more variants: Demsar's critical-difference diagram
 ///   <problem>-<variant>-trajectories.png  rover problems: the median-hypervolume trial's front
 ///   <problem>-geometry.json    rover problems: the scenario as scripts/render-rover.py reads it
 /// \endverbatim
@@ -27,7 +32,12 @@
 ///
 /// Comparisons are per problem: each variant against the baseline, Mann-Whitney U over all their
 /// trials and Wilcoxon signed-rank over the seeds both have; Holm's correction runs over every
-/// comparison of the report, once for the Mann-Whitney and once for the Wilcoxon p-values.
+/// comparison of the report, once for the Mann-Whitney and once for the Wilcoxon p-values. Every
+/// effect says which way it points ("X better, large"), and a test that cannot reach p < 0.05
+/// with the trials at hand says so (statistics.hpp: the smallest p each test can give). With
+/// three or more variants, after Friedman's test over the seeds every variant finished: mean
+/// ranks, Nemenyi's critical difference and p of every pair, and the Wilcoxon signed-rank test
+/// of every pair, Holm-adjusted over the problem's pairs; a verdict per pair at alpha = 0.05.
 
 #include <cstddef>
 #include <string>

@@ -2,7 +2,9 @@
 /// \file
 /// The statistics of a study report: descriptive summaries of a sample, the rank tests that
 /// compare two variants (Mann-Whitney U, Wilcoxon signed-rank), Friedman's test over several,
-/// the Vargha-Delaney A12 effect size and Holm's correction of many p-values.
+/// the Nemenyi post-hoc test after it (with the critical difference of Demsar's diagrams), the
+/// Vargha-Delaney A12 effect size, Holm's correction of many p-values and the smallest p-value
+/// each test can reach with a given number of trials.
 ///
 /// The tests follow R's wilcox.test and friedman.test (R 4.x, default arguments) in every rule:
 /// which cases use the exact distribution, the tie and continuity corrections, how the two-sided
@@ -67,6 +69,42 @@ TestResult wilcoxon_signed_rank(std::span<const double> x, std::span<const doubl
 /// freedom (Boost.Math), tie-corrected as R does. At least 2 treatments and 1 block, every
 /// block of the same size. When every block is wholly tied the p-value is 1.
 TestResult friedman_test(const std::vector<std::vector<double>>& blocks);
+
+/// Nemenyi's post-hoc test after Friedman's (Demsar 2006, section 3.2.2): blocks as in
+/// friedman_test, larger values better (negate a lower-is-better measure first). Treatments are
+/// ranked within each block, 1 = the largest value (ties averaged); two treatments differ at
+/// level alpha when their mean ranks differ by at least the critical difference
+/// CD = q_alpha sqrt(k (k + 1) / (6 N)), q_alpha = nemenyi_q(alpha, k).
+struct NemenyiOutcome {
+  std::vector<double> mean_ranks;  ///< per treatment, in the blocks' order (1 = best)
+  std::size_t blocks = 0;          ///< N
+  double alpha = 0.05;             ///< level of critical_difference
+  double critical_difference = 0.0;
+  /// p_values[i][j]: the two-sided p of treatments i and j (1 on the diagonal), from the
+  /// studentized range distribution of k means with infinite degrees of freedom.
+  std::vector<std::vector<double>> p_values;
+};
+/// Throws InvalidArgument as friedman_test does, and for alpha outside (0, 1).
+NemenyiOutcome nemenyi_test(const std::vector<std::vector<double>>& blocks, double alpha = 0.05);
+
+/// Demsar's q_alpha for k treatments: the 1 - alpha quantile of the studentized range of k
+/// standard normals (infinite degrees of freedom) divided by sqrt(2), computed by quadrature
+/// (Boost.Math) rather than read from a table (k = 4, alpha = 0.05: 2.569). k >= 2.
+double nemenyi_q(double alpha, std::size_t k);
+
+/// The two-sided p-value of a mean-rank difference of `difference` between two of k treatments
+/// over `blocks` blocks: the studentized range's upper tail at difference * sqrt(2) / se, se =
+/// sqrt(k (k + 1) / (6 N)).
+double nemenyi_p(double difference, std::size_t k, std::size_t blocks);
+
+/// The smallest two-sided p-value each test can give with these sample sizes, whatever the
+/// data: a test whose smallest p is above alpha cannot reach significance, and a report says so
+/// instead of printing a verdict. Mann-Whitney with m and n values: 2 / C(m + n, m) (the exact
+/// distribution, all values distinct) - above 50 values the normal approximation gives less.
+/// Wilcoxon with n pairs: 2 / 2^n. Nemenyi: nemenyi_p at the largest difference, k - 1.
+double smallest_mann_whitney_p(std::size_t m, std::size_t n);
+double smallest_wilcoxon_p(std::size_t pairs);
+double smallest_nemenyi_p(std::size_t k, std::size_t blocks);
 
 /// Vargha and Delaney's A12: the probability that a value of x exceeds one of y, ties counted
 /// one half; 0.5 = no difference. Both samples must be non-empty.
