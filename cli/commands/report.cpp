@@ -4,6 +4,7 @@
 #include <ostream>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/core/point_set.hpp>
 #include <moshape/reports/process.hpp>
 #include <moshape/reports/report.hpp>
 
@@ -27,11 +28,16 @@ int run_report(const std::vector<std::string>& args, Streams streams) {
                         "the variant every other one is compared with (default: the study's "
                         "baseline)")("out", po::value<std::string>(),
                                      "report.md to write (default: DIR/report/report.md)")(
-      "no-figures", "write the tables only")("directory", po::value<std::vector<std::string>>(),
-                                             "the study directory (positional)");
+      "no-figures", "write the tables only")(
+      "reference", po::value<std::vector<std::string>>()->composing(),
+      "PROBLEM=POINT, e.g. exp1-wall=\"-1,-1\" (one per problem, repeatable): recompute that "
+      "problem's final hypervolumes from each trial's front.csv with this reference point, in "
+      "the problem's own sense, without rerunning")(
+      "directory", po::value<std::vector<std::string>>(), "the study directory (positional)");
   const ParsedOptions parsed = parse_options(args, options, "directory");
   if (parsed.help) {
-    print_help(streams.out, "moshape report DIR [--baseline VARIANT] [--out FILE]",
+    print_help(streams.out,
+               "moshape report DIR [--baseline VARIANT] [--out FILE] [--reference PROBLEM=POINT]",
                "Writes the report of the study in DIR (made by `moshape study`): report.md with\n"
                "what was run, per problem the final-hypervolume table, two-sided Mann-Whitney U\n"
                "and paired Wilcoxon signed-rank tests against the baseline (Holm-adjusted),\n"
@@ -50,6 +56,21 @@ int run_report(const std::vector<std::string>& args, Streams streams) {
   ReportOptions report_options;
   if (values.count("baseline")) report_options.baseline = values["baseline"].as<std::string>();
   if (values.count("out")) report_options.out = values["out"].as<std::string>();
+  if (values.count("reference")) {
+    for (const std::string& given : values["reference"].as<std::vector<std::string>>()) {
+      const std::size_t at = given.find('=');
+      if (at == std::string::npos || at == 0) {
+        throw Error("--reference = '" + given +
+                    "' is invalid; expected PROBLEM=POINT, e.g. exp1-wall=\"-1,-1\"");
+      }
+      const std::string problem = given.substr(0, at);
+      if (report_options.references.count(problem)) {
+        throw Error("--reference: problem '" + problem + "' is given twice; expected one each");
+      }
+      const Vector point = parse_point(given.substr(at + 1), "--reference " + problem);
+      report_options.references[problem] = std::vector<double>(point.begin(), point.end());
+    }
+  }
   report_options.python = script_interpreter();
   if (!values.count("no-figures")) {  // else both stay empty: no figures
     report_options.figures_script = shipped_script("report-figures.py");

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include <moshape/core/errors.hpp>
+#include <moshape/core/hypervolume.hpp>
 #include <moshape/core/spec.hpp>
 #include <moshape/core/text.hpp>
 #include <moshape/core/version.hpp>
@@ -591,6 +592,15 @@ std::string header_section(const fs::path& directory, const Study& study,
     md << "| " << cell(problem.name) << " | " << cell(join(objectives)) << " | "
        << point_text(problem.reference_point) << " |\n";
   }
+  for (const ReportProblem& problem : problems) {
+    if (problem.run_reference_point.empty()) continue;
+    md << "\n**" << cell(problem.name) << ": reference point changed for this report.** Final "
+       << "hypervolumes recomputed from each trial's front.csv with "
+       << point_text(problem.reference_point) << " (the trials ran with "
+       << point_text(problem.run_reference_point)
+       << "); the curves over generations keep the trials' reference point; no trial was "
+          "rerun and summary.csv is unchanged.\n";
+  }
   md << "\nHypervolume is of the raw objectives of each trial's final non-dominated set "
         "(larger is better); \"best\" and \"worst\" are the largest and smallest.\n\n";
   return md.str();
@@ -798,6 +808,38 @@ std::string measure_tests(const ReportProblem& problem, std::size_t p, const Rep
   return md.str();
 }
 
+// Replaces the reference point of each problem `references` names and recomputes its trials'
+// final hypervolumes from their fronts with it; refuses unknown problems and wrong sizes.
+void apply_references(std::vector<ReportProblem>& problems,
+                      const std::map<std::string, std::vector<double>>& references) {
+  std::vector<std::string> names;
+  for (const ReportProblem& problem : problems)
+    names.push_back(problem.name);
+  for (const auto& entry : references) {
+    const auto found = std::find_if(problems.begin(), problems.end(),
+                                    [&](const ReportProblem& p) { return p.name == entry.first; });
+    if (found == problems.end()) {
+      throw InvalidArgument(
+          invalid_text("", "--reference", entry.first, "a problem of the study: " + join(names)));
+    }
+    if (entry.second.size() != found->senses.size()) {
+      throw InvalidArgument(invalid_text(
+          "", "--reference " + entry.first, point_text(entry.second),
+          std::to_string(found->senses.size()) + " coordinates, one per objective of the problem"));
+    }
+    found->run_reference_point = found->reference_point;
+    found->reference_point = entry.second;
+    Vector minimised(static_cast<Eigen::Index>(entry.second.size()));
+    for (std::size_t i = 0; i < entry.second.size(); ++i)
+      minimised[static_cast<Eigen::Index>(i)] =
+          found->senses[i] == Sense::maximise ? -entry.second[i] : entry.second[i];
+    for (ReportVariant& variant : found->variants) {
+      for (ReportTrial& trial : variant.trials)
+        trial.summary.hypervolume = hypervolume(trial.front, minimised);
+    }
+  }
+}
+
 // Which pairs of variants differ, after Friedman's test: mean ranks, Nemenyi's critical
 // difference and every pair by Nemenyi and by Holm-adjusted Wilcoxon signed-rank tests.
 std::string post_hoc_section(const ReportProblem& problem, const ReportMeasure& measure,
@@ -986,7 +1028,8 @@ ReportOutcome write_report(const std::string& directory, const ReportOptions& op
     throw InvalidArgument(
         invalid_text("", "baseline", baseline, "a variant of the study: " + join(labels)));
   }
-  const std::vector<ReportProblem> problems = load_problems(dir, study, summary, baseline);
+  std::vector<ReportProblem> problems = load_problems(dir, study, summary, baseline);
+  apply_references(problems, options.references);
   ReportOutcome outcome;
   outcome.trials = study.configurations.size() * study.seeds.size();
   outcome.finished = summary.size();

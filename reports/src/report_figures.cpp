@@ -248,21 +248,27 @@ void add_critical_difference(ProblemFigures& out, const ReportProblem& problem) 
 ProblemFigures problem_figures(const ReportProblem& problem) {
   ProblemFigures out;
   const std::string& slug = problem.slug;
-  const std::string reference = problem.reference_point.empty()
-                                    ? std::string("the problem's default reference point")
-                                    : "reference point [" +
-                                          [&] {
-                                            std::vector<std::string> t;
-                                            for (double v : problem.reference_point)
-                                              t.push_back(shortest_text(v));
-                                            return join(t);
-                                          }() +
-                                          "]";
-  add_bands(out, problem, slug + "-hypervolume.png",
-            problem.name + ": hypervolume over generations", "hypervolume (" + reference + ")",
-            "Hypervolume of the non-dominated raw objectives over generations, mean over the "
-            "trials with a shaded band of ± one standard error.",
-            [](const GenerationStats& g) { return g.hypervolume; });
+  const auto reference_text = [](const std::vector<double>& point) {
+    if (point.empty()) return std::string("the problem's default reference point");
+    std::vector<std::string> t;
+    for (double v : point)
+      t.push_back(shortest_text(v));
+    return "reference point [" + join(t) + "]";
+  };
+  const std::string reference = reference_text(problem.reference_point);
+  // The logs were computed with the trials' own reference point, also when the report's differs.
+  const bool changed = !problem.run_reference_point.empty();
+  add_bands(
+      out, problem, slug + "-hypervolume.png", problem.name + ": hypervolume over generations",
+      "hypervolume (" +
+          reference_text(changed ? problem.run_reference_point : problem.reference_point) + ")",
+      "Hypervolume of the non-dominated raw objectives over generations, mean over the "
+      "trials with a shaded band of ± one standard error." +
+          (changed ? " These curves keep the trials' own reference point; the final "
+                     "values of the tables use " +
+                         reference + "."
+                   : std::string()),
+      [](const GenerationStats& g) { return g.hypervolume; });
 
   std::vector<std::string> boxes;
   for (std::size_t v = 0; v < problem.variants.size(); ++v) {

@@ -52,9 +52,12 @@ struct ReportProblem {
   std::vector<std::string> objective_names;
   std::vector<Sense> senses;
   std::vector<double> reference_point;  // the problem's own sense; empty if unknown
-  std::string scenario;                 // rover problems: the scenario file
-  std::vector<TrialOutcome> outcomes;   // its domain's yes/no criteria (TrialOutcome)
-  std::vector<MetricSpec> metrics;      // declared by its trials, in order of first appearance
+  // Non-empty when ReportOptions::references replaced reference_point: the trials' own, which
+  // their logs (the curves over generations) were computed with.
+  std::vector<double> run_reference_point;
+  std::string scenario;                // rover problems: the scenario file
+  std::vector<TrialOutcome> outcomes;  // its domain's yes/no criteria (TrialOutcome)
+  std::vector<MetricSpec> metrics;     // declared by its trials, in order of first appearance
   std::vector<ReportMeasure> measures() const;  // hypervolume, then each metric
   std::vector<ReportVariant> variants;          // in configuration order
   std::size_t baseline = 0;                     // index into variants

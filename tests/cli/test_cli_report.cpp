@@ -92,5 +92,61 @@ TEST_F(CliReport, BaselineOutAndNoFigures) {
             "novelty-bonus:k=3\n");
 }
 
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A wrong reference point costs no rerun: the final values are recomputed from the fronts.
+TEST_F(CliReport, ReferenceRecomputesFinalHypervolumesFromTheFronts) {
+  const std::string study = small_study();
+  const fs::path report = fs::path(study) / "report";
+  ASSERT_EQ(run({"report", study, "--no-figures"}).status, 0);
+  const std::string stats = slurp(report / "stats.csv");
+  const std::string summary = slurp(fs::path(study) / "summary.csv");
+  // The trials' own point: every number is the same as from summary.csv's values.
+  const auto same = run({"report", study, "--no-figures", "--reference", "zdt1=1.1,10"});
+  ASSERT_EQ(same.status, 0) << same.err;
+  EXPECT_EQ(slurp(report / "stats.csv"), stats);
+  EXPECT_THAT(slurp(report / "report.md"),
+              HasSubstr("**zdt1: reference point changed for this report.** Final hypervolumes "
+                        "recomputed from each trial's front.csv with [1.1, 10] (the trials ran "
+                        "with [1.1, 10]); the curves over generations keep the trials' reference "
+                        "point; no trial was rerun and summary.csv is unchanged."));
+  // A point no front reaches: every final hypervolume is 0. A larger box: more.
+  ASSERT_EQ(run({"report", study, "--no-figures", "--reference", "zdt1=0,0"}).status, 0);
+  EXPECT_THAT(slurp(report / "stats.csv"), HasSubstr("\nzdt1,none,,mean,0,\n"));
+  ASSERT_EQ(run({"report", study, "--reference", "zdt1=2 20"}).status, 0);
+  const std::string md = slurp(report / "report.md");
+  EXPECT_THAT(md, HasSubstr("with [2, 20] (the trials ran with [1.1, 10])"));
+  EXPECT_THAT(md, HasSubstr("These curves keep the trials' own reference point; the final values "
+                            "of the tables use reference point [2, 20]."));
+  EXPECT_EQ(slurp(fs::path(study) / "summary.csv"), summary);
+
+  const auto unknown = run({"report", study, "--no-figures", "--reference", "zdt9=1,1"});
+  EXPECT_EQ(unknown.status, 1);
+  EXPECT_EQ(unknown.err,
+            "moshape report: --reference = 'zdt9' is invalid; expected a problem of the study: "
+            "zdt1\n");
+  const auto short_point = run({"report", study, "--no-figures", "--reference", "zdt1=1"});
+  EXPECT_EQ(short_point.status, 1);
+  EXPECT_EQ(short_point.err,
+            "moshape report: --reference zdt1 = '[1]' is invalid; expected 2 coordinates, one per "
+            "objective of the problem\n");
+  const auto no_problem = run({"report", study, "--reference", "1,1"});
+  EXPECT_EQ(no_problem.status, 1);
+  EXPECT_EQ(no_problem.err,
+            "moshape report: --reference = '1,1' is invalid; expected PROBLEM=POINT, e.g. "
+            "exp1-wall=\"-1,-1\"\n");
+  const auto twice = run({"report", study, "--reference", "zdt1=1,1", "--reference", "zdt1=2,2"});
+  EXPECT_EQ(twice.status, 1);
+  EXPECT_THAT(twice.err, HasSubstr("problem 'zdt1' is given twice"));
+  const auto not_numbers = run({"report", study, "--reference", "zdt1=a,1"});
+  EXPECT_EQ(not_numbers.status, 1);
+  EXPECT_THAT(not_numbers.err, HasSubstr("--reference zdt1 = 'a,1' is invalid"));
+}
+
 }  // namespace
 }  // namespace moshape::cli

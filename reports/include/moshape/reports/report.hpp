@@ -40,6 +40,7 @@
 /// of every pair, Holm-adjusted over the problem's pairs; a verdict per pair at alpha = 0.05.
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,11 @@ namespace moshape {
 struct ReportOptions {
   std::string baseline;  ///< a variant label; empty = the study's baseline
   std::string out;       ///< path of report.md; empty = DIR/report/report.md
+  /// Problem name -> a reference point in the problem's own sense: that problem's final
+  /// hypervolumes are recomputed from each trial's front.csv with it, without rerunning (the
+  /// report says so; curves over generations keep the trials' own reference point, and
+  /// summary.csv is never rewritten). One coordinate per objective.
+  std::map<std::string, std::vector<double>> references;
   /// Figures: the interpreter and the two drawing scripts. An empty figures_script draws no
   /// figures (the report says so); an empty render_script draws no rover trajectories.
   std::string python = "/usr/bin/python3";
@@ -68,8 +74,9 @@ struct ReportOutcome {
 
 /// Writes the report of the study in `directory`, from its trial directories as they are (it
 /// never writes summary.csv, which only `moshape study` rebuilds). Throws
-/// InvalidArgument when `directory` has no study.yaml or the baseline is not a variant of the
-/// study (naming the variants), and what read_study throws for a damaged study.yaml. A failing
+/// InvalidArgument when `directory` has no study.yaml, the baseline is not a variant of the
+/// study (naming the variants), or a reference names a problem the study lacks or has the
+/// wrong number of coordinates, and what read_study throws for a damaged study.yaml. A failing
 /// drawing script does not stop the report: its tables are written and report.md says which figures
 /// are missing and why.
 ReportOutcome write_report(const std::string& directory, const ReportOptions& options = {});
