@@ -29,6 +29,9 @@ int run_report(const std::vector<std::string>& args, Streams streams) {
                         "baseline)")("out", po::value<std::string>(),
                                      "report.md to write (default: DIR/report/report.md)")(
       "no-figures", "write the tables only")(
+      "latex",
+      "also write tables.tex beside report.md: the final values and the tests in "
+      "booktabs form")(
       "reference", po::value<std::vector<std::string>>()->composing(),
       "PROBLEM=POINT, e.g. exp1-wall=\"-1,-1\" (one per problem, repeatable): recompute that "
       "problem's final hypervolumes from each trial's front.csv with this reference point, in "
@@ -56,6 +59,7 @@ int run_report(const std::vector<std::string>& args, Streams streams) {
   ReportOptions report_options;
   if (values.count("baseline")) report_options.baseline = values["baseline"].as<std::string>();
   if (values.count("out")) report_options.out = values["out"].as<std::string>();
+  report_options.latex = values.count("latex") > 0;
   if (values.count("reference")) {
     for (const std::string& given : values["reference"].as<std::vector<std::string>>()) {
       const std::size_t at = given.find('=');
@@ -87,6 +91,7 @@ int run_report(const std::vector<std::string>& args, Streams streams) {
   streams.out << "report: " << outcome.report << " (" << outcome.finished << " of "
               << outcome.trials << " trials, " << outcome.figures.size() << " figures)\n"
               << "stats: " << outcome.stats << '\n';
+  if (!outcome.latex.empty()) streams.out << "latex: " << outcome.latex << '\n';
   return 0;
 }
 

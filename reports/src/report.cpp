@@ -156,11 +156,20 @@ std::optional<PostHoc> post_hoc_of(const ReportProblem& problem, const ReportMea
   return post;
 }
 
+std::string effect_text(double a12, const std::string& variant, const std::string& baseline) {
+  if (std::isnan(a12)) return "–";
+  const std::string magnitude = a12_magnitude(a12);
+  if (magnitude == "negligible") return "negligible";
+  return (a12 > 0.5 ? variant : baseline) + " better, " + magnitude;
+}
+
 }  // namespace detail
 
 namespace {
 
 namespace fs = std::filesystem;
+using detail::Comparison;
+using detail::effect_text;
 using detail::ReportMeasure;
 using detail::ReportProblem;
 using detail::ReportTrial;
@@ -304,18 +313,6 @@ std::vector<ReportProblem> load_problems(const fs::path& directory, const Study&
   }
   return problems;
 }
-
-// One variant against the baseline of its problem, by one measure.
-struct Comparison {
-  std::size_t problem = 0;
-  std::size_t variant = 0;
-  std::string skipped;  // why there is no test, "" when there is
-  TestResult mann_whitney;
-  double a12 = nan;  // the probability that the variant is better (its measure's direction)
-  std::optional<TestResult> wilcoxon;  // when the two share seeds
-  double mann_whitney_holm = nan;
-  double wilcoxon_holm = nan;
-};
 
 // Values whose larger is better: a lower-is-better measure's negated, so A12 reads one way.
 std::vector<double> oriented(std::vector<double> values, Better better) {
@@ -660,14 +657,6 @@ std::string outcome_section(const ReportProblem& problem, const TrialOutcome& ou
 
 // The level every verdict of a report is at.
 constexpr double alpha = 0.05;
-
-// Which way an A12 points and how far: "<winner> better, large"; "negligible" near 0.5.
-std::string effect_text(double a12, const std::string& variant, const std::string& baseline) {
-  if (std::isnan(a12)) return "–";
-  const std::string magnitude = a12_magnitude(a12);
-  if (magnitude == "negligible") return "negligible";
-  return (a12 > 0.5 ? variant : baseline) + " better, " + magnitude;
-}
 
 // "" when a two-sample test of n against n0 trials can reach p < alpha, else why it cannot.
 std::string too_few_trials(std::size_t n, std::size_t n0) {
@@ -1055,7 +1044,7 @@ ReportOutcome write_report(const std::string& directory, const ReportOptions& op
   if (!figures.problems.empty()) md << "**Figures:** " << figures.problems << "\n\n";
   Methods methods;
   // Comparisons by every measure a problem has, Holm-adjusted per measure and test.
-  std::map<std::string, std::vector<Comparison>> comparisons;
+  detail::Comparisons comparisons;
   for (const ReportProblem& problem : problems) {
     for (const ReportMeasure& measure : problem.measures()) {
       if (!comparisons.count(measure.name))
@@ -1099,6 +1088,10 @@ ReportOutcome write_report(const std::string& directory, const ReportOptions& op
   }
   if (!methods.notes().empty()) md << "## Methods\n\n" << methods.notes();
   replace_whole_file(outcome.stats, stats.text());
+  if (options.latex) {
+    outcome.latex = (folder / "tables.tex").string();
+    replace_whole_file(outcome.latex, detail::latex_tables(problems, comparisons));
+  }
   replace_whole_file(report, md.str());  // last: everything it links exists
   for (const auto& list : figures.per_problem) {
     for (const detail::ReportFigure& figure : list)

@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -64,6 +66,29 @@ struct ReportProblem {
   std::size_t best = npos;  // the non-baseline variant of highest mean hypervolume, or npos
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 };
+
+// One variant against the baseline of its problem, by one measure.
+struct Comparison {
+  std::size_t problem = 0;  // index into the report's problems
+  std::size_t variant = 0;  // index into the problem's variants
+  std::string skipped;      // why there is no test, "" when there is
+  TestResult mann_whitney;
+  double a12 = std::numeric_limits<double>::quiet_NaN();  // P(the variant is better)
+  std::optional<TestResult> wilcoxon;                     // when the two share seeds
+  double mann_whitney_holm = std::numeric_limits<double>::quiet_NaN();
+  double wilcoxon_holm = std::numeric_limits<double>::quiet_NaN();
+};
+
+// Which way an A12 points and how far: "<winner> better, large"; "negligible" near 0.5.
+std::string effect_text(double a12, const std::string& variant, const std::string& baseline);
+
+// Comparisons per measure name, Holm-adjusted over the report (report.cpp).
+using Comparisons = std::map<std::string, std::vector<Comparison>>;
+
+// The --latex tables (booktabs) of every problem and measure: the final values and the tests
+// against the baseline, the best mean in bold (report_latex.cpp).
+std::string latex_tables(const std::vector<ReportProblem>& problems,
+                         const Comparisons& comparisons);
 
 // The tests after Friedman's of one measure (three or more variants, two or more seeds every
 // variant finished): Nemenyi's over the mean ranks and the Wilcoxon signed-rank test of every

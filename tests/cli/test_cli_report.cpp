@@ -148,5 +148,37 @@ TEST_F(CliReport, ReferenceRecomputesFinalHypervolumesFromTheFronts) {
   EXPECT_THAT(not_numbers.err, HasSubstr("--reference zdt1 = 'a,1' is invalid"));
 }
 
+TEST_F(CliReport, LatexTablesInBooktabsForm) {
+  const std::string study = small_study();
+  const auto result = run({"report", study, "--no-figures", "--latex"});
+  ASSERT_EQ(result.status, 0) << result.err;
+  const fs::path tex_path = fs::path(study) / "report" / "tables.tex";
+  EXPECT_THAT(result.out, HasSubstr("latex: " + tex_path.string() + "\n"));
+  const std::string tex = slurp(tex_path);
+  EXPECT_THAT(tex,
+              HasSubstr("\\begin{tabular}{lrrrr}\n\\toprule\nVariant & $n$ & Mean $\\pm$ "
+                        "s.e. & Median & IQR \\\\\n\\midrule\n\\texttt{none} (baseline) & 2 & "));
+  EXPECT_THAT(tex, HasSubstr("\\caption{zdt1: final hypervolume (higher is better)"));
+  // A declared metric's name is escaped for LaTeX; the test table names the baseline.
+  EXPECT_THAT(tex, HasSubstr("final igd\\_plus (lower is better)"));
+  EXPECT_THAT(tex, HasSubstr("against the baseline \\texttt{none}."));
+  EXPECT_THAT(tex, HasSubstr("\\texttt{novelty-bonus:k=3} & $"));
+  // One bold best mean per table of final values, and every environment closed.
+  const auto count = [&](const std::string& word) {
+    std::size_t n = 0;
+    for (std::size_t at = tex.find(word); at != std::string::npos; at = tex.find(word, at + 1))
+      ++n;
+    return n;
+  };
+  EXPECT_EQ(count("\\textbf{"), count("\\begin{tabular}{lrrrr}"));
+  EXPECT_EQ(count("\\begin{table}"), count("\\end{table}"));
+  EXPECT_EQ(count("\\toprule"), count("\\bottomrule"));
+  EXPECT_EQ(count("{"), count("}"));
+  // Without --latex there is none.
+  fs::remove(tex_path);
+  ASSERT_EQ(run({"report", study, "--no-figures"}).status, 0);
+  EXPECT_FALSE(fs::exists(tex_path));
+}
+
 }  // namespace
 }  // namespace moshape::cli

@@ -16,6 +16,8 @@
 ///                  last, so every file it links exists
 ///   stats.csv      every number of the tables, tidy: problem,variant,baseline,quantity,value,note
 ///                  (note: the method of a p-value, the label of an effect size)
+///   tables.tex     with ReportOptions::latex: the final-value tables and the tests against the
+///                  baseline of every problem and measure in booktabs form, best mean in bold
 ///   figures.json   every number a figure plots, for scripts/report-figures.py
 ///   <problem>-hypervolume.png  hypervolume over generations, mean +- standard error per variant
 ///   <problem>-final.png        final hypervolume per variant, box and points
@@ -55,6 +57,7 @@ struct ReportOptions {
   /// report says so; curves over generations keep the trials' own reference point, and
   /// summary.csv is never rewritten). One coordinate per objective.
   std::map<std::string, std::vector<double>> references;
+  bool latex = false;  ///< also write tables.tex (booktabs)
   /// Figures: the interpreter and the two drawing scripts. An empty figures_script draws no
   /// figures (the report says so); an empty render_script draws no rover trajectories.
   std::string python = "/usr/bin/python3";
@@ -66,6 +69,7 @@ struct ReportOptions {
 struct ReportOutcome {
   std::string report;                ///< path of report.md
   std::string stats;                 ///< path of stats.csv
+  std::string latex;                 ///< path of tables.tex; empty without ReportOptions::latex
   std::size_t trials = 0;            ///< in the study
   std::size_t finished = 0;          ///< of which have finished (the report covers these)
   std::vector<std::string> figures;  ///< the PNG files written, paths
