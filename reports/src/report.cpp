@@ -156,6 +156,23 @@ std::optional<PostHoc> post_hoc_of(const ReportProblem& problem, const ReportMea
   return post;
 }
 
+std::pair<std::size_t, double> best_by_mean(const ReportProblem& problem,
+                                            const ReportMeasure& measure) {
+  std::size_t best = ReportProblem::npos;
+  double best_mean = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t v = 0; v < problem.variants.size(); ++v) {
+    const std::vector<double> values = problem.variants[v].finals(measure);
+    if (values.empty()) continue;
+    const double mean = describe(values).mean;
+    const bool better = measure.better == Better::higher ? mean > best_mean : mean < best_mean;
+    if (best == ReportProblem::npos || better) {
+      best = v;
+      best_mean = mean;
+    }
+  }
+  return {best, best_mean};
+}
+
 std::string effect_text(double a12, const std::string& variant, const std::string& baseline) {
   if (std::isnan(a12)) return "–";
   const std::string magnitude = a12_magnitude(a12);
@@ -168,6 +185,7 @@ std::string effect_text(double a12, const std::string& variant, const std::strin
 namespace {
 
 namespace fs = std::filesystem;
+using detail::best_by_mean;
 using detail::Comparison;
 using detail::effect_text;
 using detail::ReportMeasure;
@@ -929,18 +947,7 @@ std::string in_short(const ReportProblem& problem, std::size_t p, const ReportMe
     return problem.variants[v].configuration->variant;
   };
   std::vector<std::string> sentences;
-  std::size_t best = ReportProblem::npos;
-  double best_mean = 0.0;
-  for (std::size_t v = 0; v < problem.variants.size(); ++v) {
-    const std::vector<double> values = problem.variants[v].finals(measure);
-    if (values.empty()) continue;
-    const double mean = describe(values).mean;
-    const bool better = measure.better == Better::higher ? mean > best_mean : mean < best_mean;
-    if (best == ReportProblem::npos || better) {
-      best = v;
-      best_mean = mean;
-    }
-  }
+  const auto [best, best_mean] = best_by_mean(problem, measure);
   if (best == ReportProblem::npos) return "";
   const std::string what = measure.declared ? measure.name : std::string("hypervolume");
   sentences.push_back(std::string(measure.better == Better::higher ? "Highest" : "Lowest") +

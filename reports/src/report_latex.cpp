@@ -63,18 +63,7 @@ std::string latex_number(double value, int digits = 4) {
 
 std::string values_table(const ReportProblem& problem, const ReportMeasure& measure) {
   const std::string what = measure.declared ? measure.name : std::string("hypervolume");
-  std::size_t best = ReportProblem::npos;
-  double best_mean = 0.0;
-  for (std::size_t v = 0; v < problem.variants.size(); ++v) {
-    const std::vector<double> values = problem.variants[v].finals(measure);
-    if (values.empty()) continue;
-    const double mean = describe(values).mean;
-    const bool better = measure.better == Better::higher ? mean > best_mean : mean < best_mean;
-    if (best == ReportProblem::npos || better) {
-      best = v;
-      best_mean = mean;
-    }
-  }
+  const auto [best, best_mean] = best_by_mean(problem, measure);
   std::ostringstream tex;
   tex << "\\begin{table}[ht]\n\\centering\n\\caption{" << latex_text(problem.name) << ": final "
       << latex_text(what) << " (" << to_string(measure.better)

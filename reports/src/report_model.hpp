@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <moshape/core/types.hpp>
@@ -78,6 +79,11 @@ struct Comparison {
   double mann_whitney_holm = std::numeric_limits<double>::quiet_NaN();
   double wilcoxon_holm = std::numeric_limits<double>::quiet_NaN();
 };
+
+// The variant of the best mean final value by `measure` (its own direction) and that mean;
+// npos and NaN when no variant has a value.
+std::pair<std::size_t, double> best_by_mean(const ReportProblem& problem,
+                                            const ReportMeasure& measure);
 
 // Which way an A12 points and how far: "<winner> better, large"; "negligible" near 0.5.
 std::string effect_text(double a12, const std::string& variant, const std::string& baseline);
