@@ -124,16 +124,64 @@ std::vector<std::string> string_list(const YAML::Node& node, const std::string& 
   return items;
 }
 
-// A `shaping:` list (a spec or a list of specs), each grid expanded.
-std::vector<std::string> shaping_list(const YAML::Node& node, const std::string& source) {
+// Display names of shaping variants (`{name: ..., shaping: ...}` items), by spec.
+using ShapingNames = std::map<std::string, std::string>;
+
+// One named item of a `shaping:` list: exactly one spec (no grid), recorded in `names`.
+std::string named_shaping(const YAML::Node& item, const std::string& source, ShapingNames& names) {
+  check_keys(item, {"name", "shaping"}, source, "shaping variant");
+  const std::string name = trim(scalar(required(item, "name", source), source, "name"));
+  const std::string spec = trim(scalar(required(item, "shaping", source), source, "shaping"));
+  if (name.empty()) {
+    throw ParseError(source, line_of(item),
+                     "shaping variant: name = '' is invalid; expected a name");
+  }
+  std::vector<std::string> expanded;
+  try {
+    expanded = detail::expand_grid(spec);
+  } catch (const InvalidArgument& error) {
+    throw ParseError(source, line_of(item), error.what());
+  }
+  if (expanded.size() != 1) {
+    throw ParseError(source, line_of(item),
+                     "shaping variant '" + name + "': shaping = '" + spec + "' is invalid; " +
+                         "expected one spec for one name (it expands to " +
+                         std::to_string(expanded.size()) + " variants)");
+  }
+  const auto [at, added] = names.emplace(expanded.front(), name);
+  if (!added && at->second != name) {
+    throw ParseError(source, line_of(item),
+                     "shaping variant '" + name + "': '" + expanded.front() +
+                         "' is already named '" + at->second + "'; expected one name per spec");
+  }
+  return expanded.front();
+}
+
+// A `shaping:` list (a spec or a list of specs and `{name:, shaping:}` items), each grid
+// expanded; names go to `names`.
+std::vector<std::string> shaping_list(const YAML::Node& node, const std::string& source,
+                                      ShapingNames& names) {
   std::vector<std::string> variants;
-  for (const std::string& spec : string_list(node, source, "shaping")) {
+  const auto add = [&](const YAML::Node& item) {
+    if (item.IsMap()) {
+      variants.push_back(named_shaping(item, source, names));
+      return;
+    }
+    const std::string spec = item.IsNull() ? std::string() : scalar(item, source, "shaping");
     try {
       for (const std::string& variant : detail::expand_grid(spec))
         variants.push_back(variant);
     } catch (const InvalidArgument& error) {
-      throw ParseError(source, line_of(node), error.what());
+      throw ParseError(source, line_of(item), error.what());
     }
+  };
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node)
+      add(item);
+  } else if (node.IsScalar() || node.IsMap()) {
+    add(node);
+  } else {
+    throw ParseError(source, line_of(node), "key 'shaping': expected a list");
   }
   if (variants.empty())
     throw ParseError(source, line_of(node),
@@ -159,7 +207,8 @@ struct Entry {
 // `spec_key`: the setting a plain string item stands for (algorithms: "algorithm"), or empty
 // when every item must be a map.
 std::vector<Entry> entries(const YAML::Node& list, const std::string& source,
-                           const std::string& key, const std::string& spec_key = "") {
+                           const std::string& key, ShapingNames& names,
+                           const std::string& spec_key = "") {
   if (!list.IsSequence() || list.size() == 0) {
     throw ParseError(source, line_of(list), "key '" + key + "': expected a non-empty list of maps");
   }
@@ -191,7 +240,7 @@ std::vector<Entry> entries(const YAML::Node& list, const std::string& source,
       if (name == "name") {
         entry.label = scalar(pair.second, source, "name");
       } else if (name == "shaping") {
-        entry.shaping = shaping_list(pair.second, source);
+        entry.shaping = shaping_list(pair.second, source, names);
         entry.shaping_line = line_of(pair.second);
       } else {
         entry.settings[pair.first] = pair.second;
@@ -381,12 +430,13 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registri
   load_run_plugins(plugin_holder, registries);
 
   if (!root["problems"]) throw ParseError(path, 1, "study spec: missing key 'problems'");
-  const std::vector<Entry> problems = entries(root["problems"], path, "problems", "problem");
+  ShapingNames names;
+  const std::vector<Entry> problems = entries(root["problems"], path, "problems", names, "problem");
   check_unique(problems, problem_label, path, "problems");
   std::vector<Entry> algorithms;
   if (root["algorithms"]) {
-    algorithms =
-        expand_algorithm_grids(entries(root["algorithms"], path, "algorithms", "algorithm"), path);
+    algorithms = expand_algorithm_grids(
+        entries(root["algorithms"], path, "algorithms", names, "algorithm"), path);
   } else {
     algorithms.push_back(Entry{"", YAML::Node(YAML::NodeType::Map), 1, {}, 0});
   }
@@ -397,8 +447,9 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registri
   };
   check_unique(algorithms, algorithm_label, path, "algorithms");
 
-  const std::vector<std::string> shaping =
-      root["shaping"] ? shaping_list(root["shaping"], path) : std::vector<std::string>{"none"};
+  const std::vector<std::string> shaping = root["shaping"]
+                                               ? shaping_list(root["shaping"], path, names)
+                                               : std::vector<std::string>{"none"};
   std::vector<std::string> refine = {""};
   if (root["refine"]) {
     refine.clear();
@@ -507,14 +558,23 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registri
           c.settings.seed = 0;
           c.shaping = c.settings.shaping;
           c.refine = c.settings.refine;
+          const auto named = names.find(shaping_spec);
           c.variant =
-              (algorithms.size() > 1 ? c.algorithm + " " : "") + shaping_spec +
+              (algorithms.size() > 1 ? c.algorithm + " " : "") +
+              (named == names.end() ? shaping_spec : named->second) +
               (refine.size() > 1 ? " + " + (refine_spec.empty() ? "no refine" : refine_spec) : "");
           c.id = detail::config_identity(c.settings, resolved.scenario_digest);
           if (!ids.insert(c.id).second) {
             throw InvalidArgument(path + ": configuration " + c.problem + " / " + c.variant +
                                   " is the same as an earlier one (id " + c.id +
                                   "); expected distinct variants");
+          }
+          for (const StudyConfiguration& other : study.configurations) {
+            if (other.problem == c.problem && other.variant == c.variant) {
+              throw InvalidArgument(path + ": configuration " + c.problem + " / " + c.variant +
+                                    ": two different configurations have this variant name; "
+                                    "expected one name per variant");
+            }
           }
           study.configurations.push_back(std::move(c));
           resolved_runs.push_back(std::move(resolved));

@@ -134,6 +134,56 @@ TEST_F(StudyRunner, EntriesNameTheirOwnShapingVariants) {
                   HasSubstr(in_settings + ":3: settings: key 'shaping' is invalid here")));
 }
 
+// A shaping variant takes a display name; the name is its label (baseline:, the report) but not
+// part of its identity.
+TEST_F(StudyRunner, ShapingVariantsTakeNamesThatAreNotTheirIdentity) {
+  ShaperRegistry registry = builtin_shaper_registry();
+  const std::string body_end = "settings: {population: 8}\nbudget: {generations: 2}\n";
+  const Study named =
+      read_study_spec(spec("named.yaml",
+                           "problems: [{problem: zdt1}]\n"
+                           "shaping:\n"
+                           "  - {name: no bonus, shaping: none}\n"
+                           "  - {name: \"β = 0.05\", shaping: \"entropy-bonus:beta=0.05,k=5\"}\n"
+                           "  - novelty-bonus:k=3\n"
+                           "baseline: no bonus\n" +
+                               body_end),
+                      registry);
+  ASSERT_EQ(named.configurations.size(), 3u);
+  EXPECT_EQ(named.configurations[0].variant, "no bonus");
+  EXPECT_EQ(named.configurations[1].variant, "β = 0.05");
+  EXPECT_EQ(named.configurations[2].variant, "novelty-bonus:k=3");
+  EXPECT_EQ(named.baseline, "no bonus");
+  EXPECT_THAT(named.configurations[1].shaping, HasSubstr("entropy-bonus:beta=0.05"));
+  const Study plain =
+      read_study_spec(spec("plain.yaml",
+                           "problems: [{problem: zdt1}]\n"
+                           "shaping: [none, \"entropy-bonus:beta=0.05,k=5\", novelty-bonus:k=3]\n" +
+                               body_end),
+                      registry);
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_EQ(named.configurations[i].id, plain.configurations[i].id) << i;
+
+  const auto refused = [&](const std::string& file, const std::string& shaping,
+                           const std::string& message) {
+    const std::string path =
+        spec(file, "problems: [{problem: zdt1}]\nshaping:\n" + shaping + body_end);
+    EXPECT_THAT([&] { read_study_spec(path, registry); },
+                testing::ThrowsMessage<Error>(HasSubstr(message)))
+        << shaping;
+  };
+  refused("grid.yaml", "  - {name: many, shaping: \"novelty-bonus:k=[3,5]\"}\n",
+          "shaping variant 'many': shaping = 'novelty-bonus:k=[3,5]' is invalid; expected one "
+          "spec for one name (it expands to 2 variants)");
+  refused("twice.yaml", "  - {name: a, shaping: none}\n  - {name: b, shaping: none}\n",
+          "shaping variant 'b': 'none' is already named 'a'; expected one name per spec");
+  refused("same-name.yaml",
+          "  - {name: a, shaping: none}\n  - {name: a, shaping: novelty-bonus:k=3}\n",
+          "configuration zdt1 / a: two different configurations have this variant name");
+  refused("no-name.yaml", "  - {shaping: none}\n", "key 'name'");
+  refused("extra.yaml", "  - {name: a, shaping: none, beta: 1}\n", "beta");
+}
+
 TEST_F(StudyRunner, SpecErrorsNameFileLineAndWhatWasExpected) {
   ShaperRegistry registry = builtin_shaper_registry();
   const std::string unknown = spec("unknown.yaml", "problems: [{problem: zdt1}]\nseed: 1..3\n");

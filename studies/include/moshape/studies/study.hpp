@@ -22,10 +22,12 @@
 ///                                       #   in place of the study's list below
 ///   shaping:                            # shaping specs; `beta=[0,0.05]` expands to one variant
 ///     - entropy-bonus:beta=[0,0.05],k=5 #   per value
+///     - {name: "no bonus", shaping: none}  # a display name (one spec, no grid): the variant's
+///                                       #   label, not part of its identity
 ///   refine: ["", "bobyqa:members=5"]    # optional; "" = no refinement
 ///   budget: {generations: 2000}         # or {evaluations: N}
 ///   seeds: 1..10                        # or a list [1, 2, 5]
-///   baseline: entropy-bonus:beta=0,k=5  # a variant label (default: the first variant)
+///   baseline: entropy-bonus:beta=0,k=5  # a variant label or name (default: the first variant)
 ///   plugins: [librules.so]              # plug-ins (rules, algorithms, problems), relative to
 ///                                       #   the spec
 ///   log_every: 10                       # generations.csv every 10th generation (and the last)
