@@ -689,6 +689,13 @@ std::string quantity_key(const ReportMeasure& measure, const std::string& quanti
   return measure.declared ? measure.name + "_" + quantity : quantity;
 }
 
+// What a variant ran, for stats.csv's note of its `n` row (a variant's label may be a name):
+// its canonical shaping spec, and its refinement when it has one.
+std::string spec_note(const ReportProblem& problem, std::size_t v) {
+  const StudyConfiguration& c = *problem.variants[v].configuration;
+  return "shaping " + c.shaping + (c.refine.empty() ? std::string() : "; refine " + c.refine);
+}
+
 // The final values per variant: n, mean, spread, and the best and worst trial in the measure's
 // own direction.
 std::string measure_table(const ReportProblem& problem, const ReportMeasure& measure,
@@ -710,7 +717,7 @@ std::string measure_table(const ReportProblem& problem, const ReportMeasure& mea
     const std::vector<double> values = problem.variants[v].finals(measure);
     if (values.empty()) {
       md << "| " << name << " | 0 | – | – | – | – | – | – |\n";
-      stats.add(problem.name, label, "", quantity_key(measure, "n"), 0);
+      stats.add(problem.name, label, "", quantity_key(measure, "n"), 0, spec_note(problem, v));
       continue;
     }
     const DescriptiveStatistics d = describe(values);
@@ -728,8 +735,10 @@ std::string measure_table(const ReportProblem& problem, const ReportMeasure& mea
                                                    {"iqr", d.iqr},
                                                    {"best", best},
                                                    {"worst", worst}};
-    for (const auto& [quantity, value] : rows)
-      stats.add(problem.name, label, "", quantity_key(measure, quantity), value);
+    for (const auto& [quantity, value] : rows) {
+      stats.add(problem.name, label, "", quantity_key(measure, quantity), value,
+                std::string(quantity) == "n" ? spec_note(problem, v) : std::string());
+    }
   }
   return md.str();
 }
