@@ -181,8 +181,9 @@ TEST_F(Report, StatsCsvHoldsTheTableNumbers) {
   // The n row's note is what the variant ran: its label may be a display name.
   EXPECT_THAT(csv, HasSubstr("\nexp1-wall,none,,n,3,shaping none\n"));
   EXPECT_THAT(
-      csv, HasSubstr("\nexp1-wall,\"entropy-bonus:beta=0.05,k=5\",,n,3,shaping entropy-bonus:beta="
-                     "0.05,schedule=constant,k=5,estimator=proxy,floor=1e-12\n"));
+      csv,
+      HasSubstr("\nexp1-wall,\"entropy-bonus:beta=0.05,k=5\",,n,3,\"shaping entropy-bonus:beta="
+                "0.05,schedule=constant,k=5,estimator=proxy,floor=1e-12\"\n"));
   // The mean of the baseline's final hypervolumes, from summary.csv's rows.
   const Study read = read_study(study.string());
   std::vector<double> values;
