@@ -90,7 +90,8 @@ int run_report(const std::vector<std::string>& args, Streams streams) {
     streams.err << "moshape report: " << outcome.figure_problems << '\n';
   streams.out << "report: " << outcome.report << " (" << outcome.finished << " of "
               << outcome.trials << " trials, " << outcome.figures.size() << " figures)\n"
-              << "stats: " << outcome.stats << '\n';
+              << "stats: " << outcome.stats << '\n'
+              << "html: " << outcome.html << '\n';
   if (!outcome.latex.empty()) streams.out << "latex: " << outcome.latex << '\n';
   return 0;
 }

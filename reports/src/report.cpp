@@ -1104,6 +1104,8 @@ ReportOutcome write_report(const std::string& directory, const ReportOptions& op
   }
   if (!methods.notes().empty()) md << "## Methods\n\n" << methods.notes();
   replace_whole_file(outcome.stats, stats.text());
+  outcome.html = (folder / "index.html").string();
+  replace_whole_file(outcome.html, detail::html_report(md.str(), folder));
   if (options.latex) {
     outcome.latex = (folder / "tables.tex").string();
     replace_whole_file(outcome.latex, detail::latex_tables(problems, comparisons));

@@ -96,6 +96,12 @@ using Comparisons = std::map<std::string, std::vector<Comparison>>;
 std::string latex_tables(const std::vector<ReportProblem>& problems,
                          const Comparisons& comparisons);
 
+// report/index.html from report.md's text: self-contained (the figures in `folder` embedded as
+// data: URIs, no network), tables sortable by a click, and a self-test the page runs when opened
+// as index.html#selftest, writing "selftest: ok, ..." or "selftest: failed: ..." into a
+// <pre id="selftest"> (report_html.cpp).
+std::string html_report(const std::string& markdown, const std::filesystem::path& folder);
+
 // The tests after Friedman's of one measure (three or more variants, two or more seeds every
 // variant finished): Nemenyi's over the mean ranks and the Wilcoxon signed-rank test of every
 // pair over the same seeds, Holm-adjusted over the problem's pairs. Index v is problem.variants[v].

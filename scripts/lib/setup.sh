@@ -14,6 +14,7 @@ MOSHAPE_PACKAGES=(
   libpagmo-dev
   libopenmpi-dev openmpi-bin
   python3 python3-matplotlib
+  chromium
   doxygen
 )
 

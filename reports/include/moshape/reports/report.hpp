@@ -14,6 +14,10 @@
 ///                  final-hypervolume table, the tests against the baseline, Friedman's test and
 ///                  the post-hoc tests with three or more variants, and the figures; written
 ///                  last, so every file it links exists
+///   index.html     the same report as one self-contained page: figures embedded, tables
+///                  sortable by a click on a header, no network needed (a file:// URL works);
+///                  index.html#selftest checks itself (figures shown, a sort that sorts, no
+///                  script error) and writes the verdict into <pre id="selftest">
 ///   stats.csv      every number of the tables, tidy: problem,variant,baseline,quantity,value,note
 ///                  (note: the method of a p-value, the label of an effect size)
 ///   tables.tex     with ReportOptions::latex: the final-value tables and the tests against the
@@ -70,6 +74,7 @@ struct ReportOutcome {
   std::string report;                ///< path of report.md
   std::string stats;                 ///< path of stats.csv
   std::string latex;                 ///< path of tables.tex; empty without ReportOptions::latex
+  std::string html;                  ///< path of index.html
   std::size_t trials = 0;            ///< in the study
   std::size_t finished = 0;          ///< of which have finished (the report covers these)
   std::vector<std::string> figures;  ///< the PNG files written, paths
