@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Draw the figures of a moshape study report as PNG files.
 
-Usage: report-figures.py FIGURES.json --out-dir DIR
+Usage: report-figures.py FIGURES.json --out-dir DIR [--check-layout]
 
 FIGURES.json is what `moshape report` writes (reports/src/report_figures.cpp): a list of figures,
 each with its file name, kind, title, axis labels and every number it plots. Statistics (means,
@@ -18,6 +18,9 @@ Each series has a label and a colour index, so a variant has the same colour in 
 Each PNG is written under a temporary name and renamed into place, cropped to everything drawn
 (bbox_inches="tight"), so no title, label or legend is cut at the edge; legends stand outside the
 plotting area, where they cover no data.
+With --check-layout every figure is also checked as drawn (check_layout): each text inside the
+saved image, and no legend over the plotting area; a figure that fails is named on stderr and the
+exit status is 1 (the tests run it so).
 Needs only python3 and matplotlib (Debian: python3-matplotlib).
 """
 import argparse
@@ -132,7 +135,48 @@ def draw_eafdiff(fig, ax, figure):
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(0.0, -0.2), borderaxespad=0.0)
 
 
-def draw(figure, out_dir):
+def check_layout(fig):
+    """What is wrong with the layout of a drawn figure, as sentences; [] when nothing.
+
+    Every visible text (titles, labels, ticks, legends) must lie inside the image savefig writes
+    (the tight box, plus its padding), and no legend may overlap an axes' plotting area, where
+    it would cover data (a box's median, a curve)."""
+    from matplotlib.text import Text
+    fig.canvas.draw()  # the layout as savefig will draw it
+    renderer = fig.canvas.get_renderer()
+    saved = fig.get_tightbbox(renderer).padded(0.1)  # inches, as savefig(bbox_inches="tight")
+    box = [v * fig.dpi for v in (saved.x0, saved.y0, saved.x1, saved.y1)]
+    # Tick labels count only where their tick is drawn (inside the axis' view interval).
+    ticks, drawn = set(), []
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            low, high = sorted(axis.get_view_interval())
+            span = (high - low) * 1e-9
+            for tick in axis.get_major_ticks() + axis.get_minor_ticks():
+                for label in (tick.label1, tick.label2):
+                    ticks.add(id(label))
+                    if low - span <= tick.get_loc() <= high + span:
+                        drawn.append(label)
+    texts = [t for t in fig.findobj(Text) if id(t) not in ticks] + drawn
+    problems = []
+    for text in texts:
+        if not text.get_visible() or not text.get_text().strip():
+            continue
+        e = text.get_window_extent(renderer)
+        if e.x0 < box[0] - 1 or e.y0 < box[1] - 1 or e.x1 > box[2] + 1 or e.y1 > box[3] + 1:
+            problems.append("text %r reaches outside the image" % text.get_text()[:40])
+    for ax in fig.axes:
+        if not ax.axison:
+            continue
+        area = ax.get_window_extent(renderer)
+        for other in fig.axes:
+            legend = other.get_legend()
+            if legend is not None and legend.get_window_extent(renderer).overlaps(area):
+                problems.append("a legend covers the plotting area")
+    return problems
+
+
+def draw(figure, out_dir, check=False):
     fig, ax = plt.subplots(figsize=(7, 4.5))
     kind = figure["kind"]
     if kind == "bands":
@@ -155,24 +199,28 @@ def draw(figure, out_dir):
         ax.set_xlabel(figure["xlabel"])
         ax.set_ylabel(figure["ylabel"])
         ax.grid(alpha=0.3)
+    problems = check_layout(fig) if check else []
     path = os.path.join(out_dir, figure["file"])
     temporary = "%s.tmp-%d" % (path, os.getpid())
     fig.savefig(temporary, dpi=120, format="png", bbox_inches="tight", pad_inches=0.1)
     plt.close(fig)
     os.replace(temporary, path)
+    if problems:
+        raise ValueError("layout: " + "; ".join(problems))
 
 
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("figures")
     parser.add_argument("--out-dir", required=True)
+    parser.add_argument("--check-layout", action="store_true")
     args = parser.parse_args(argv)
     with open(args.figures) as f:
         figures = json.load(f)["figures"]
     failed = 0
     for figure in figures:
         try:
-            draw(figure, args.out_dir)
+            draw(figure, args.out_dir, args.check_layout)
         except Exception as error:  # one bad figure must not cost the others
             print("%s: %s" % (figure.get("file", "?"), error), file=sys.stderr)
             failed += 1

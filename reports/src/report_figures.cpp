@@ -389,7 +389,7 @@ ProblemFigures problem_figures(const ReportProblem& problem) {
                 problem.name + ": EAF difference, " + label_of(best) + " − " + label_of(base))
           .text("xlabel", axis_label(problem, 0))
           .text("ylabel", axis_label(problem, 1))
-          .text("colorbar", "EAF(" + label_of(best) + ") − EAF(" + label_of(base) + ")")
+          .text("colorbar", "EAF(first) − EAF(second), as titled")
           .raw("rectangles", json_list(rectangles))
           .raw("series", json_list({surface_of[problem.best], surface_of[problem.baseline]}))
           .str());
