@@ -173,6 +173,20 @@ std::pair<std::size_t, double> best_by_mean(const ReportProblem& problem,
   return {best, best_mean};
 }
 
+EntropyLog entropy_log(const ReportProblem& problem) {
+  EntropyLog log = EntropyLog::none;
+  for (const ReportVariant& variant : problem.variants) {
+    for (const ReportTrial& trial : variant.trials) {
+      for (const GenerationStats& g : trial.log) {
+        if (!std::isfinite(g.entropy)) continue;
+        if (g.entropy != 0.0) return EntropyLog::varying;
+        log = EntropyLog::all_zero;
+      }
+    }
+  }
+  return log;
+}
+
 std::string effect_text(double a12, const std::string& variant, const std::string& baseline) {
   if (std::isnan(a12)) return "–";
   const std::string magnitude = a12_magnitude(a12);
@@ -418,17 +432,6 @@ FriedmanOutcome friedman_of(const ReportProblem& problem, const ReportMeasure& m
     outcome.test = friedman_test(blocks);
   }
   return outcome;
-}
-
-bool logs_entropy(const ReportProblem& problem) {
-  for (const ReportVariant& variant : problem.variants) {
-    for (const ReportTrial& trial : variant.trials) {
-      for (const GenerationStats& g : trial.log) {
-        if (std::isfinite(g.entropy)) return true;
-      }
-    }
-  }
-  return false;
 }
 
 // Numbers as tables show them: `digits` significant digits, "–" for NaN.
@@ -1092,9 +1095,14 @@ ReportOutcome write_report(const std::string& directory, const ReportOptions& op
                      headline_post, outcome_summaries);
     }
     md << body.str();
-    if (!logs_entropy(problem)) {
+    const detail::EntropyLog entropy = detail::entropy_log(problem);
+    if (entropy == detail::EntropyLog::none) {
       md << "The trials logged no behaviour entropy (the entropy column of generations.csv is "
             "nan), so there is no entropy figure.\n\n";
+    } else if (entropy == detail::EntropyLog::all_zero) {
+      md << "The logged behaviour entropy is 0 in every generation of every trial: each member's "
+            "behaviour is a single sample, which has no spread to measure, so there is no "
+            "entropy figure.\n\n";
     }
     if (p < figures.per_problem.size() && !figures.per_problem[p].empty()) {
       md << "### Figures\n\n";

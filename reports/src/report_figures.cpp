@@ -307,12 +307,14 @@ ProblemFigures problem_figures(const ReportProblem& problem) {
 
   add_critical_difference(out, problem);
 
-  add_bands(out, problem, slug + "-entropy.png",
-            problem.name + ": behaviour entropy of the population",
-            "mean kNN entropy of the behaviours (k = 5)",
-            "Mean kNN entropy (the paper's proxy, k = 5) of the population's behaviours over "
-            "generations, mean over the trials ± one standard error: is diversity kept?",
-            [](const GenerationStats& g) { return g.entropy; });
+  if (entropy_log(problem) == EntropyLog::varying) {
+    add_bands(out, problem, slug + "-entropy.png",
+              problem.name + ": behaviour entropy of the population",
+              "mean kNN entropy of the behaviours (k = 5)",
+              "Mean kNN entropy (the paper's proxy, k = 5) of the population's behaviours over "
+              "generations, mean over the trials ± one standard error: is diversity kept?",
+              [](const GenerationStats& g) { return g.entropy; });
+  }
 
   for (const ReportMeasure& measure : problem.measures()) {
     if (!measure.declared) continue;

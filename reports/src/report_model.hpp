@@ -85,6 +85,12 @@ struct Comparison {
 std::pair<std::size_t, double> best_by_mean(const ReportProblem& problem,
                                             const ReportMeasure& measure);
 
+// What the trials' logs say about behaviour entropy: nothing (NaN throughout), 0 throughout
+// (behaviours of one sample, e.g. a synthetic problem's decision vector), or a curve worth a
+// figure.
+enum class EntropyLog { none, all_zero, varying };
+EntropyLog entropy_log(const ReportProblem& problem);
+
 // Which way an A12 points and how far: "<winner> better, large"; "negligible" near 0.5.
 std::string effect_text(double a12, const std::string& variant, const std::string& baseline);
 

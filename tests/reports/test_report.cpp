@@ -304,6 +304,12 @@ TEST_F(Report, ThreeVariantsGetFriedmanAndHolmOverAllComparisons) {
   for (const std::string& file : linked_files(md))
     EXPECT_TRUE(fs::exists(dir_ / "study" / "report" / file)) << file;
   EXPECT_THAT(linked_files(md), ::testing::Contains("zdt1-eafdiff.png"));
+  // ZDT1's behaviour is one sample per member: its entropy is 0 throughout, said in words
+  // instead of a flat curve.
+  EXPECT_THAT(md, HasSubstr("The logged behaviour entropy is 0 in every generation of every "
+                            "trial: each member's behaviour is a single sample"));
+  EXPECT_THAT(linked_files(md), Not(::testing::Contains("zdt1-entropy.png")));
+  EXPECT_THAT(linked_files(md), ::testing::Contains("zdt1-cd.png"));
 }
 
 TEST_F(Report, ARuleThatChangesNothingIsWarnedAboutByTheStudyAndTheReport) {

@@ -25,7 +25,8 @@
 ///   figures.json   every number a figure plots, for scripts/report-figures.py
 ///   <problem>-hypervolume.png  hypervolume over generations, mean +- standard error per variant
 ///   <problem>-final.png        final hypervolume per variant, box and points
-///   <problem>-entropy.png      mean behaviour entropy over generations (when logged)
+///   <problem>-entropy.png      mean behaviour entropy over generations (when logged and not 0
+///                              throughout, as for behaviours of one sample; the text says so)
 ///   <problem>-attainment.png   two objectives: each variant's median attainment surface
 ///   <problem>-eafdiff.png      two objectives: EAF of the best non-baseline variant minus the
 ///                              baseline's (the caption says when it is the worse of the two)
