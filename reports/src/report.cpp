@@ -574,7 +574,12 @@ std::string header_section(const fs::path& directory, const Study& study,
      << "- seeds: " << seed_list(study.seeds) << " (" << study.seeds.size()
      << " per configuration, the same for every configuration, so comparisons are paired by "
         "seed)\n"
-     << "- baseline: `" << baseline << "`\n"
+     << "- baseline: `" << baseline << "`"
+     << (!study.baseline_given && baseline == study.baseline
+             ? " (the spec names none, so the report takes the first variant; `baseline:` in "
+               "the spec or `--baseline` choose another)"
+             : "")
+     << "\n"
      << "- trials: " << finished << " of " << trials << " finished; compute time "
      << duration(time.compute) << " (sum of the trials' times), wall time " << duration(time.span)
      << " (first trial's start to last trial's end)\n\n"

@@ -29,8 +29,9 @@ namespace fs = std::filesystem;
 const std::vector<std::string> spec_keys = {
     "name",  "problems", "algorithms", "shaping",   "refine",           "budget",
     "seeds", "baseline", "plugins",    "log_every", "checkpoint_every", "settings"};
-const std::vector<std::string> resolved_keys = {
-    "moshape_version", "name", "seeds", "baseline", "log_every", "plugins", "configurations"};
+const std::vector<std::string> resolved_keys = {"moshape_version", "name",           "seeds",
+                                                "baseline",        "baseline_given", "log_every",
+                                                "plugins",         "configurations"};
 
 std::size_t line_of(const YAML::Node& node) {
   return node.Mark().line + 1;
@@ -370,6 +371,7 @@ void write_study_yaml(std::ostream& out, const Study& study,
     seeds.push_back(std::to_string(seed));
   yaml << YAML::Key << "seeds" << YAML::Value << YAML::Flow << seeds;
   yaml << YAML::Key << "baseline" << YAML::Value << study.baseline;
+  if (!study.baseline_given) yaml << YAML::Key << "baseline_given" << YAML::Value << false;
   yaml << YAML::Key << "log_every" << YAML::Value << study.log_every;
   yaml << YAML::Key << "plugins" << YAML::Value << YAML::Flow << study.plugins;
   yaml << YAML::Key << "configurations" << YAML::Value << YAML::BeginSeq;
@@ -596,6 +598,7 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registri
     }
   } else {
     study.baseline = variants.front();
+    study.baseline_given = false;
   }
   return study;
 }
@@ -606,6 +609,14 @@ Study read_resolved(const YAML::Node& root, const std::string& path) {
   study.name = scalar(required(root, "name", path), path, "name");
   study.seeds = parse_seeds(required(root, "seeds", path), path);
   study.baseline = root["baseline"] ? scalar(root["baseline"], path, "baseline") : "";
+  if (root["baseline_given"]) {
+    const std::string given = scalar(root["baseline_given"], path, "baseline_given");
+    if (given != "true" && given != "false") {
+      throw ParseError(path, line_of(root["baseline_given"]),
+                       invalid_text("", "baseline_given", given, "true or false"));
+    }
+    study.baseline_given = given == "true";
+  }
   const YAML::Node log_every = required(root, "log_every", path);
   study.log_every =
       unsigned_number(scalar(log_every, path, "log_every"), log_every, path, "log_every");

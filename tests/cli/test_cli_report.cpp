@@ -47,6 +47,13 @@ class CliReport : public ::testing::Test {
   fs::path dir_;
 };
 
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 TEST_F(CliReport, HelpAndUsageErrors) {
   const auto help = run({"report", "--help"});
   EXPECT_EQ(help.status, 0);
@@ -71,6 +78,10 @@ TEST_F(CliReport, WritesTheReportAndSaysWhere) {
   EXPECT_THAT(result.out, HasSubstr("stats: " + study + "/report/stats.csv\n"));
   EXPECT_TRUE(fs::exists(fs::path(study) / "report" / "zdt1-hypervolume.png"));
   EXPECT_TRUE(fs::exists(fs::path(study) / "report" / "zdt1-attainment.png"));
+  // The spec names no baseline: the report says which variant it took.
+  EXPECT_THAT(slurp(fs::path(study) / "report" / "report.md"),
+              HasSubstr("- baseline: `none` (the spec names none, so the report takes the first "
+                        "variant; `baseline:` in the spec or `--baseline` choose another)\n"));
 }
 
 TEST_F(CliReport, BaselineOutAndNoFigures) {
@@ -85,18 +96,12 @@ TEST_F(CliReport, BaselineOutAndNoFigures) {
   std::stringstream md;
   md << in.rdbuf();
   EXPECT_THAT(md.str(), HasSubstr("### Against the baseline `novelty-bonus:k=3`"));
+  EXPECT_THAT(md.str(), HasSubstr("- baseline: `novelty-bonus:k=3`\n"));
   const auto unknown = run({"report", study, "--baseline", "nsga2"});
   EXPECT_EQ(unknown.status, 1);
   EXPECT_EQ(unknown.err,
             "moshape report: baseline = 'nsga2' is invalid; expected a variant of the study: none, "
             "novelty-bonus:k=3\n");
-}
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 // A wrong reference point costs no rerun: the final values are recomputed from the fronts.

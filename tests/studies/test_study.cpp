@@ -154,6 +154,7 @@ TEST_F(StudyRunner, ShapingVariantsTakeNamesThatAreNotTheirIdentity) {
   EXPECT_EQ(named.configurations[1].variant, "β = 0.05");
   EXPECT_EQ(named.configurations[2].variant, "novelty-bonus:k=3");
   EXPECT_EQ(named.baseline, "no bonus");
+  EXPECT_TRUE(named.baseline_given);
   EXPECT_THAT(named.configurations[1].shaping, HasSubstr("entropy-bonus:beta=0.05"));
   const Study plain =
       read_study_spec(spec("plain.yaml",
@@ -163,6 +164,8 @@ TEST_F(StudyRunner, ShapingVariantsTakeNamesThatAreNotTheirIdentity) {
                       registry);
   for (std::size_t i = 0; i < 3; ++i)
     EXPECT_EQ(named.configurations[i].id, plain.configurations[i].id) << i;
+  EXPECT_EQ(plain.baseline, "none");  // the first variant, taken because the spec names none
+  EXPECT_FALSE(plain.baseline_given);
 
   const auto refused = [&](const std::string& file, const std::string& shaping,
                            const std::string& message) {

@@ -89,6 +89,9 @@ struct Study {
   std::vector<StudyConfiguration> configurations;  ///< in spec order
   std::vector<std::uint64_t> seeds;                ///< in spec order, distinct
   std::string baseline;                            ///< a variant label
+  /// False when the spec named no baseline and the first variant was taken (study.yaml says
+  /// `baseline_given: false` then; the report says which variant it took).
+  bool baseline_given = true;
   std::size_t log_every = 1;  ///< generations.csv keeps every log_every-th generation and the last
   std::vector<std::string> plugins;  ///< absolute paths
   std::string moshape_version;       ///< of the moshape that wrote study.yaml (read_study)
