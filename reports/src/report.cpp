@@ -888,14 +888,8 @@ std::string post_hoc_section(const ReportProblem& problem, const ReportMeasure& 
      << k * (k - 1) / 2 << " pairs.\n\n";
   stats.add(problem.name, "", "", key("nemenyi_cd"), nemenyi.critical_difference,
             "alpha " + shortest_text(alpha));
-  std::vector<std::size_t> order(k);
-  for (std::size_t v = 0; v < k; ++v)
-    order[v] = v;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return nemenyi.mean_ranks[a] < nemenyi.mean_ranks[b];
-  });
   md << "| variant | mean rank |\n|---|---|\n";
-  for (std::size_t v : order) {
+  for (std::size_t v : post.rank_order()) {
     md << "| " << cell(label(v)) << " | " << shown(nemenyi.mean_ranks[v], 3) << " |\n";
     stats.add(problem.name, label(v), "", key("mean_rank"), nemenyi.mean_ranks[v]);
   }
@@ -1043,6 +1037,8 @@ ReportOutcome write_report(const std::string& directory, const ReportOptions& op
   }
   std::vector<ReportProblem> problems = load_problems(dir, study, summary, baseline);
   apply_references(problems, options.references);
+  for (ReportProblem& problem : problems)
+    problem.hypervolume_post_hoc = detail::post_hoc_of(problem, problem.measures().front());
   ReportOutcome outcome;
   outcome.trials = study.configurations.size() * study.seeds.size();
   outcome.finished = summary.size();
@@ -1080,14 +1076,13 @@ ReportOutcome write_report(const std::string& directory, const ReportOptions& op
     md << "## " << problem.name << "\n\n";
     std::ostringstream body;
     const std::vector<ReportMeasure> measures = problem.measures();
-    std::optional<detail::PostHoc> headline_post;  // of the first measure, hypervolume
     for (const ReportMeasure& measure : measures) {
       body << measure_table(problem, measure, stats)
            << measure_tests(problem, p, measure, comparisons[measure.name], baseline, methods,
                             stats);
-      const std::optional<detail::PostHoc> post = detail::post_hoc_of(problem, measure);
+      const std::optional<detail::PostHoc> post =
+          measure.declared ? detail::post_hoc_of(problem, measure) : problem.hypervolume_post_hoc;
       if (post) body << post_hoc_section(problem, measure, *post, methods, stats);
-      if (&measure == &measures.front()) headline_post = post;
     }
     std::vector<std::string> outcome_summaries;
     for (const TrialOutcome& outcome : problem.outcomes) {
@@ -1097,7 +1092,7 @@ ReportOutcome write_report(const std::string& directory, const ReportOptions& op
     }
     if (!measures.empty()) {
       md << in_short(problem, p, measures.front(), comparisons[measures.front().name],
-                     headline_post, outcome_summaries);
+                     problem.hypervolume_post_hoc, outcome_summaries);
     }
     md << body.str();
     const detail::EntropyLog entropy = detail::entropy_log(problem);

@@ -193,16 +193,10 @@ void add_bands(ProblemFigures& out, const ReportProblem& problem, const std::str
 // variant at its mean rank, bars joining the variants Nemenyi's test does not tell apart (runs of
 // the rank order spanning less than CD; a run inside a longer one is not drawn).
 void add_critical_difference(ProblemFigures& out, const ReportProblem& problem) {
-  const std::vector<ReportMeasure> measures = problem.measures();
-  if (measures.empty()) return;
-  const std::optional<PostHoc> post = post_hoc_of(problem, measures.front());
+  const std::optional<PostHoc>& post = problem.hypervolume_post_hoc;
   if (!post) return;
   const NemenyiOutcome& n = post->nemenyi;
-  std::vector<std::size_t> order(n.mean_ranks.size());
-  for (std::size_t v = 0; v < order.size(); ++v)
-    order[v] = v;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return n.mean_ranks[a] < n.mean_ranks[b]; });
+  const std::vector<std::size_t> order = post->rank_order();
   std::vector<std::string> ranks, groups;
   for (std::size_t v : order) {
     ranks.push_back(JsonObject()

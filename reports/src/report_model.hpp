@@ -3,6 +3,7 @@
 // problem, its objectives and reference point, and per variant the finished trials with their
 // logs and fronts. report.cpp builds it and writes the tables; report_figures.cpp draws it.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -49,6 +50,31 @@ struct ReportVariant {
   const ReportTrial* median_trial() const;  // the lower median by hypervolume; null if none
 };
 
+// The tests after Friedman's of one measure (three or more variants, two or more seeds every
+// variant finished): Nemenyi's over the mean ranks and the Wilcoxon signed-rank test of every
+// pair over the same seeds, Holm-adjusted over the problem's pairs. Index v is problem.variants[v].
+struct PostHoc {
+  std::size_t seeds = 0;
+  NemenyiOutcome nemenyi;                          // mean rank 1 = best in the measure's direction
+  std::vector<std::vector<TestResult>> wilcoxon;   // [i][j], i < j: variant i against j
+  std::vector<std::vector<double>> wilcoxon_holm;  // [i][j], i < j
+  double smallest_wilcoxon_holm = 1.0;             // the least adjusted p any data could give
+  // Variant indices from the best mean rank to the worst (ties in variant order).
+  std::vector<std::size_t> rank_order() const {
+    std::vector<std::size_t> order(nemenyi.mean_ranks.size());
+    for (std::size_t v = 0; v < order.size(); ++v)
+      order[v] = v;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return nemenyi.mean_ranks[a] < nemenyi.mean_ranks[b];
+    });
+    return order;
+  }
+  // Whether any pair could reach p < alpha by either test.
+  bool can_reach(double alpha) const {
+    return smallest_nemenyi_p(nemenyi.mean_ranks.size(), seeds) < alpha ||
+           smallest_wilcoxon_holm < alpha;
+  }
+};
 struct ReportProblem {
   std::string name;
   std::string slug;  // file-name form of the name
@@ -65,6 +91,8 @@ struct ReportProblem {
   std::vector<ReportVariant> variants;          // in configuration order
   std::size_t baseline = 0;                     // index into variants
   std::size_t best = npos;  // the non-baseline variant of highest mean hypervolume, or npos
+  // post_hoc_of the final hypervolume, computed once by write_report for its text and figures.
+  std::optional<PostHoc> hypervolume_post_hoc;
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 };
 
@@ -108,21 +136,6 @@ std::string latex_tables(const std::vector<ReportProblem>& problems,
 // <pre id="selftest"> (report_html.cpp).
 std::string html_report(const std::string& markdown, const std::filesystem::path& folder);
 
-// The tests after Friedman's of one measure (three or more variants, two or more seeds every
-// variant finished): Nemenyi's over the mean ranks and the Wilcoxon signed-rank test of every
-// pair over the same seeds, Holm-adjusted over the problem's pairs. Index v is problem.variants[v].
-struct PostHoc {
-  std::size_t seeds = 0;
-  NemenyiOutcome nemenyi;                          // mean rank 1 = best in the measure's direction
-  std::vector<std::vector<TestResult>> wilcoxon;   // [i][j], i < j: variant i against j
-  std::vector<std::vector<double>> wilcoxon_holm;  // [i][j], i < j
-  double smallest_wilcoxon_holm = 1.0;             // the least adjusted p any data could give
-  // Whether any pair could reach p < alpha by either test.
-  bool can_reach(double alpha) const {
-    return smallest_nemenyi_p(nemenyi.mean_ranks.size(), seeds) < alpha ||
-           smallest_wilcoxon_holm < alpha;
-  }
-};
 std::optional<PostHoc> post_hoc_of(const ReportProblem& problem, const ReportMeasure& measure);
 
 // A figure a report links: its file (beside report.md), its title and a caption saying how to

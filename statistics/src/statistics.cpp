@@ -249,23 +249,33 @@ TestResult wilcoxon_signed_rank(std::span<const double> x, std::span<const doubl
   return result;
 }
 
-TestResult friedman_test(const std::vector<std::vector<double>>& blocks) {
+namespace {
+
+// The rules of a blocks x treatments table (friedman_test, nemenyi_test), refused naming `who`.
+void check_blocks(const std::vector<std::vector<double>>& blocks, const std::string& who) {
   if (blocks.empty()) {
-    throw InvalidArgument(invalid_field("friedman_test", "number of blocks", 0, "at least 1"));
+    throw InvalidArgument(invalid_field(who, "number of blocks", 0, "at least 1"));
   }
   const std::size_t k = blocks.front().size();
-  if (k < 2) {
-    throw InvalidArgument(invalid_field("friedman_test", "number of treatments", k, "at least 2"));
-  }
-  std::vector<double> rank_sums(k, 0.0);
-  double tie_sum = 0.0;
+  if (k < 2) throw InvalidArgument(invalid_field(who, "number of treatments", k, "at least 2"));
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     if (blocks[b].size() != k) {
-      throw InvalidArgument(invalid_field("friedman_test", "size of block " + std::to_string(b),
+      throw InvalidArgument(invalid_field(who, "size of block " + std::to_string(b),
                                           blocks[b].size(),
                                           std::to_string(k) + ", the size of block 0"));
     }
-    check_finite(blocks[b], "friedman_test", "block " + std::to_string(b));
+    check_finite(blocks[b], who, "block " + std::to_string(b));
+  }
+}
+
+}  // namespace
+
+TestResult friedman_test(const std::vector<std::vector<double>>& blocks) {
+  check_blocks(blocks, "friedman_test");
+  const std::size_t k = blocks.front().size();
+  std::vector<double> rank_sums(k, 0.0);
+  double tie_sum = 0.0;
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
     const Ranking ranking = rank(blocks[b]);
     for (std::size_t t = 0; t < k; ++t)
       rank_sums[t] += ranking.ranks[t];
@@ -346,7 +356,7 @@ double nemenyi_p(double difference, std::size_t k, std::size_t blocks) {
 }
 
 NemenyiOutcome nemenyi_test(const std::vector<std::vector<double>>& blocks, double alpha) {
-  friedman_test(blocks);  // the same checks of the blocks, with the same messages
+  check_blocks(blocks, "nemenyi_test");
   const std::size_t k = blocks.front().size();
   NemenyiOutcome outcome;
   outcome.blocks = blocks.size();

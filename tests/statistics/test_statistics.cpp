@@ -344,6 +344,13 @@ TEST(Nemenyi, RanksTheLargestFirstAndComparesEveryPair) {
   EXPECT_LT(outcome.p_values[0][2], 0.05);  // rank difference 3 > CD 1.91
   EXPECT_GT(outcome.p_values[1][3], 0.5);   // ranks 2.5 apart by 0 on average
   EXPECT_THROW(nemenyi_test({{1.0}}), InvalidArgument);
+  try {
+    nemenyi_test({{1.0, 2.0}, {1.0}});
+    ADD_FAILURE() << "a short block was accepted";
+  } catch (const InvalidArgument& error) {
+    EXPECT_STREQ(error.what(),
+                 "nemenyi_test: size of block 1 = 1 is invalid; expected 2, the size of block 0");
+  }
   EXPECT_THROW(nemenyi_q(0.0, 4), InvalidArgument);
   EXPECT_THROW(nemenyi_q(0.05, 1), InvalidArgument);
 }
