@@ -87,6 +87,35 @@ endif()
 if(MOSHAPE_BUILD_TESTS OR MOSHAPE_BUILD_BENCHMARKS OR MOSHAPE_BUILD_DOCS)
   enable_testing()
 endif()
+
+# The Python package (python/): built when Python 3 and pybind11 are found, unless
+# MOSHAPE_WITH_PYTHON=OFF; never in a sanitizer tree, whose libraries Python cannot load
+# without preloading the sanitizer runtime. The system interpreter is preferred over one that
+# merely comes first on PATH (a pyenv shim, say), since numpy and pytest are its packages.
+set(MOSHAPE_WITH_PYTHON AUTO CACHE STRING "Build the Python package (AUTO, ON, OFF)")
+set(moshape_WITH_PYTHON OFF)
+if(NOT MOSHAPE_WITH_PYTHON STREQUAL "OFF" AND NOT MOSHAPE_SANITIZE AND NOT MOSHAPE_BUILD_FUZZERS)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  if(MOSHAPE_WITH_PYTHON STREQUAL "ON")
+    find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+    find_package(pybind11 CONFIG REQUIRED)
+  else()
+    find_package(Python3 QUIET COMPONENTS Interpreter Development.Module)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(MOSHAPE_PYTHON_INSTALL_DIR
+      "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+      CACHE STRING "Where `cmake --install` puts the Python package, relative to the prefix")
+    add_subdirectory(python)
+    set(moshape_WITH_PYTHON ON)
+  else()
+    message(STATUS "Python 3 development files or pybind11 not found: the Python package is not built")
+  endif()
+endif()
 if(MOSHAPE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -37,24 +37,6 @@ void check_memory(unsigned long long n, unsigned long long m, unsigned long long
   }
 }
 
-ObjectiveMatrix sample_set(const std::string& kind, Eigen::Index n, Eigen::Index m,
-                           Engine& engine) {
-  if (kind == "sphere") return sphere_front_sample(n, m, engine);
-  ObjectiveMatrix points(n, m);
-  if (kind == "gaussian") {
-    for (Eigen::Index i = 0; i < n; ++i) {
-      for (Eigen::Index j = 0; j < m; ++j)
-        points(i, j) = standard_normal(engine);
-    }
-  } else {
-    for (Eigen::Index i = 0; i < n; ++i) {
-      for (Eigen::Index j = 0; j < m; ++j)
-        points(i, j) = uniform01(engine);
-    }
-  }
-  return points;
-}
-
 }  // namespace
 
 int run_generate(const std::vector<std::string>& args, Streams streams) {
@@ -78,7 +60,7 @@ int run_generate(const std::vector<std::string>& args, Streams streams) {
   }
   const po::variables_map& values = parsed.values;
   if (values.count("input")) throw Error("generate takes no positional arguments");
-  const std::string& kind = choice_value(values, "kind", {"sphere", "gaussian", "uniform"});
+  const std::string& kind = choice_value(values, "kind", point_set_kinds());
   const auto n = static_cast<Eigen::Index>(integer_value(values, "points", 1));
   const auto m = static_cast<Eigen::Index>(integer_value(values, "dimension", 1));
   const long long sets = integer_value(values, "sets", 1);
@@ -87,7 +69,7 @@ int run_generate(const std::vector<std::string>& args, Streams streams) {
   Engine engine = make_engine(unsigned_value(values, "seed"));
   std::vector<ObjectiveMatrix> output;
   for (long long s = 0; s < sets; ++s)
-    output.push_back(sample_set(kind, n, m, engine));
+    output.push_back(point_set_of_kind(kind, n, m, engine));
   write_point_sets(streams.out, output);
   return 0;
 }

@@ -1,5 +1,6 @@
 // moshape hv: exact hypervolume of point sets.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -66,15 +67,46 @@ bool some_point_dominates(const ObjectiveMatrix& points, const Vector& reference
   return false;
 }
 
+// --maximise: every objective when given alone, else one flag per objective (0/1, true/false,
+// separated by blanks or commas), as moocore's Python package takes `maximise`.
+std::vector<Sense> maximise_senses(const po::variables_map& values, Eigen::Index objectives) {
+  const auto m = static_cast<std::size_t>(objectives);
+  if (values.count("maximise") == 0) return std::vector<Sense>(m, Sense::minimise);
+  const std::string text = values["maximise"].as<std::string>();
+  if (text == "all") return std::vector<Sense>(m, Sense::maximise);
+  std::vector<Sense> senses;
+  std::string flags = text;
+  for (char& c : flags) {
+    if (c == ',') c = ' ';
+  }
+  std::istringstream words(flags);
+  for (std::string word; words >> word;) {
+    if (word == "1" || word == "true") {
+      senses.push_back(Sense::maximise);
+    } else if (word == "0" || word == "false") {
+      senses.push_back(Sense::minimise);
+    } else {
+      senses.clear();
+      break;
+    }
+  }
+  if (senses.size() != m) {
+    throw Error("--maximise = '" + text + "' is invalid; expected no value (every objective " +
+                "maximised) or one flag per objective (" + std::to_string(m) +
+                " here), each 0/1 or true/false, e.g. --maximise=0,1,0");
+  }
+  return senses;
+}
+
 }  // namespace
 
 int run_hv(const std::vector<std::string>& args, Streams streams) {
   po::options_description options("options");
   options.add_options()("reference,r", po::value<std::string>(),
                         "reference point, e.g. -r \"1.1 1.1\" (required)")(
-      "maximise", po::bool_switch(),
-      "objectives are maximised (points and reference are in "
-      "the maximised sense); default: minimised")("contributions", po::bool_switch(),
+      "maximise", po::value<std::string>()->implicit_value("all"),
+      "objectives that are maximised (points and reference in their own sense): alone, every "
+      "one; --maximise=0,1,0 one flag per objective; default: all minimised")("contributions", po::bool_switch(),
                                                   "print each point's exclusive contribution (one "
                                                   "line per point) instead of one value per set")(
       "algorithm", po::value<std::string>()->default_value("automatic"),
@@ -83,9 +115,12 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
       "print 'seconds: <s>' (wall) and 'cpu_seconds: <s>' (processor time, as "
       "moocore's hv reports it) to stderr: computation only, parsing excluded")(
       "input", po::value<std::vector<std::string>>(), "point-set files ('-' = stdin)");
-  const ParsedOptions parsed = parse_options(args, options, "input");
+  // A bare --maximise never takes the next word (a file) as its flags: those need '='.
+  std::vector<std::string> words = args;
+  std::replace(words.begin(), words.end(), std::string("--maximise"), std::string("--maximise=all"));
+  const ParsedOptions parsed = parse_options(words, options, "input");
   if (parsed.help) {
-    print_help(streams.out, "moshape hv -r \"R1 R2 ...\" [--maximise] [--time] [FILE...]",
+    print_help(streams.out, "moshape hv -r \"R1 R2 ...\" [--maximise[=FLAGS]] [--time] [FILE...]",
                "Exact hypervolume of each point set. Input: whitespace-separated numbers, one\n"
                "point per line, sets separated by blank lines, '#' comments (moocore/WFG format);\n"
                "stdin when no FILE or '-'. Prints one value per set, 17 significant digits.",
@@ -97,10 +132,16 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
     throw Error("missing reference point: give -r \"R1 R2 ...\" with one value per objective");
   }
   Vector reference = parse_point(values["reference"].as<std::string>(), "--reference");
-  const bool maximise = values["maximise"].as<bool>();
+  const std::vector<Sense> senses = maximise_senses(values, reference.size());
+  const auto maximised = [&](Sense sense) { return sense == Sense::maximise; };
+  const char* better = std::all_of(senses.begin(), senses.end(), maximised)   ? "greater"
+                       : std::any_of(senses.begin(), senses.end(), maximised) ? "better"
+                                                                              : "less";
   const bool contributions = values["contributions"].as<bool>();
   const HypervolumeAlgorithm algorithm = algorithm_option(values);
-  if (maximise) reference = -reference;
+  for (Eigen::Index k = 0; k < reference.size(); ++k) {
+    if (senses[static_cast<std::size_t>(k)] == Sense::maximise) reference[k] = -reference[k];
+  }
 
   // Parse (and check) everything before computing anything, so a bad file prints nothing.
   std::vector<InputSets> inputs = read_inputs(input_files(values, "input"), streams);
@@ -108,7 +149,7 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
     for (PointSet& set : input.sets) {
       check_dimension(set, input.source, reference);
       refuse_nonfinite(set, input.source, "point", "objective");
-      if (maximise) set.points = -set.points;
+      flip_to_minimisation(set.points, senses);
     }
   }
 
@@ -118,7 +159,7 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
     for (std::size_t i = 0; i < input.sets.size(); ++i) {
       if (!some_point_dominates(input.sets[i].points, reference)) {
         streams.err << "moshape hv: warning: " << set_name(input, i)
-                    << ": hypervolume 0: no point is strictly " << (maximise ? "greater" : "less")
+                    << ": hypervolume 0: no point is strictly " << better
                     << " than the reference point in every objective\n";
       }
     }

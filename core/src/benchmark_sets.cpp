@@ -28,4 +28,29 @@ ObjectiveMatrix sphere_front_sample(Eigen::Index n, Eigen::Index m, Engine& engi
   return points;
 }
 
+const std::vector<std::string>& point_set_kinds() {
+  static const std::vector<std::string> kinds = {"sphere", "gaussian", "uniform"};
+  return kinds;
+}
+
+ObjectiveMatrix point_set_of_kind(const std::string& kind, Eigen::Index n, Eigen::Index m,
+                                  Engine& engine) {
+  if (kind == "sphere") return sphere_front_sample(n, m, engine);
+  if (kind != "gaussian" && kind != "uniform") {
+    throw InvalidArgument("point set kind '" + kind + "' is unknown; expected one of: sphere, " +
+                          "gaussian, uniform");
+  }
+  if (n < 0 || m < 1) {
+    throw InvalidArgument("point_set_of_kind: expected n >= 0 and m >= 1, got n = " +
+                          std::to_string(n) + ", m = " + std::to_string(m));
+  }
+  ObjectiveMatrix points(n, m);
+  const bool gaussian = kind == "gaussian";
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < m; ++j)
+      points(i, j) = gaussian ? standard_normal(engine) : uniform01(engine);
+  }
+  return points;
+}
+
 }  // namespace moshape

@@ -30,7 +30,7 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
 // ---------------------------------------------------------------------------------------------
 
 // A NaN or infinite coordinate would silently poison every distance of its row.
-void check_samples_finite(const SampleMatrix& samples) {
+void check_samples_finite(SampleView samples) {
   const double* data = samples.data();
   const Eigen::Index size = samples.size();
   bool all_finite = true;
@@ -138,7 +138,7 @@ inline void squared_distances_after(const double* columns, Eigen::Index n, Eigen
 // Writes the squared k-th nearest-other distance of every sample to `kth`. Each pair's distance
 // is computed once (upper triangle) and offered to both rows' k-best lists.
 template <int D>
-void brute_force_kth_squared(const SampleMatrix& samples, int k, BruteForceScratch scratch,
+void brute_force_kth_squared(SampleView samples, int k, BruteForceScratch scratch,
                              double* kth) {
   const Eigen::Index n = samples.rows();
   const Eigen::Index d = samples.cols();
@@ -162,7 +162,7 @@ void brute_force_kth_squared(const SampleMatrix& samples, int k, BruteForceScrat
 }
 
 // Compile-time dimensions let the compiler unroll the coordinate loop for the common small d.
-void brute_force_dispatch(const SampleMatrix& samples, int k, BruteForceScratch scratch,
+void brute_force_dispatch(SampleView samples, int k, BruteForceScratch scratch,
                           double* kth) {
   switch (samples.cols()) {
     case 1:
@@ -288,7 +288,7 @@ __attribute__((target("avx2"))) void network_avx2(const double* columns, Eigen::
 }
 #endif
 
-bool network_applies(const SampleMatrix& samples, int k) {
+bool network_applies(SampleView samples, int k) {
   return k <= network_max_k && samples.cols() >= 1 && samples.cols() <= network_max_d;
 }
 
@@ -375,7 +375,7 @@ constexpr std::size_t kd_leaf_size = 10;
 // same branches (warm caches). The tree stores only index ranges, cuts and boxes, so it stays
 // valid under this relabelling.
 template <int DIM>
-void kd_tree_kth_squared(const SampleMatrix& samples, int k, double* reordered, double* kth) {
+void kd_tree_kth_squared(SampleView samples, int k, double* reordered, double* kth) {
   using Metric = nanoflann::L2_Simple_Adaptor<double, RowMajorCloud, double, std::uint32_t>;
   using Tree = nanoflann::KDTreeSingleIndexAdaptor<Metric, RowMajorCloud, DIM, std::uint32_t>;
   const auto n = static_cast<std::size_t>(samples.rows());
@@ -406,7 +406,7 @@ void kd_tree_kth_squared(const SampleMatrix& samples, int k, double* reordered, 
   }
 }
 
-void kd_tree_dispatch(const SampleMatrix& samples, int k, double* reordered, double* kth) {
+void kd_tree_dispatch(SampleView samples, int k, double* reordered, double* kth) {
   switch (samples.cols()) {
     case 1:
       return kd_tree_kth_squared<1>(samples, k, reordered, kth);
@@ -442,7 +442,7 @@ Eigen::Index brute_force_limit(Eigen::Index d) {
   return 30000;
 }
 
-bool use_brute_force(const SampleMatrix& samples, NeighbourSearch search) {
+bool use_brute_force(SampleView samples, NeighbourSearch search) {
   switch (search) {
     case NeighbourSearch::brute_force:
       return true;
@@ -461,7 +461,7 @@ double log_unit_ball_volume(Eigen::Index d) {
 }
 
 // Turns squared k-th distances into the estimate (in place: kth becomes eps + floor).
-double estimate_from_kth_squared(std::span<double> kth, const SampleMatrix& samples,
+double estimate_from_kth_squared(std::span<double> kth, SampleView samples,
                                  const EntropySettings& settings) {
   for (double& value : kth)
     value = std::sqrt(value) + settings.floor;
@@ -540,7 +540,7 @@ void EntropySettings::validate() const {
   if (!error.empty()) throw InvalidArgument(error);
 }
 
-double EntropyWorkspace::estimate(const SampleMatrix& samples, const EntropySettings& settings) {
+double EntropyWorkspace::estimate(SampleView samples, const EntropySettings& settings) {
   settings.validate();
   check_samples_finite(samples);
   const Eigen::Index n = samples.rows();
@@ -601,7 +601,7 @@ void detail::release_entropy_workspace() {
   thread_workspace().release();
 }
 
-double knn_entropy(const SampleMatrix& samples, const EntropySettings& settings) {
+double knn_entropy(SampleView samples, const EntropySettings& settings) {
   return thread_workspace().estimate(samples, settings);
 }
 
@@ -609,7 +609,7 @@ double mean_knn_entropy(const std::vector<SampleMatrix>& sets, const EntropySett
   if (sets.empty()) return std::numeric_limits<double>::quiet_NaN();
   EntropyWorkspace& workspace = thread_workspace();
   double sum = 0.0;
-  for (const SampleMatrix& samples : sets)
+  for (SampleView samples : sets)
     sum += workspace.estimate(samples, settings);
   return sum / static_cast<double>(sets.size());
 }

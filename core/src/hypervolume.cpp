@@ -24,7 +24,7 @@ std::string describe(double value) {
 
 namespace hv_detail {
 
-void validate_input(const ObjectiveMatrix& points, const Vector& reference, const char* caller) {
+void validate_input(ObjectiveView points, const Vector& reference, const char* caller) {
   const std::string where = std::string(caller) + ": ";
   if (points.cols() < 1) {
     throw InvalidArgument(where + "points must have at least 1 objective column, got " +
@@ -54,7 +54,7 @@ void validate_input(const ObjectiveMatrix& points, const Vector& reference, cons
   }
 }
 
-PointsView view_of(const ObjectiveMatrix& points) {
+PointsView view_of(ObjectiveView points) {
   return {points.data(), static_cast<std::size_t>(points.rows()),
           static_cast<std::size_t>(points.cols())};
 }
@@ -112,7 +112,7 @@ HypervolumeAlgorithm automatic_choice(std::size_t dim) {
 
 }  // namespace
 
-double hypervolume(const ObjectiveMatrix& points, const Vector& reference,
+double hypervolume(ObjectiveView points, const Vector& reference,
                    HypervolumeAlgorithm algorithm) {
   hv_detail::validate_input(points, reference, "hypervolume");
   const hv_detail::PointsView view = hv_detail::view_of(points);
@@ -146,7 +146,7 @@ double hypervolume(const ObjectiveMatrix& points, const Vector& reference,
   return 0.0;
 }
 
-Vector hypervolume_contributions(const ObjectiveMatrix& points, const Vector& reference) {
+Vector hypervolume_contributions(ObjectiveView points, const Vector& reference) {
   hv_detail::validate_input(points, reference, "hypervolume_contributions");
   const hv_detail::PointsView view = hv_detail::view_of(points);
   const double* ref = reference.data();
@@ -162,7 +162,7 @@ Vector hypervolume_contributions(const ObjectiveMatrix& points, const Vector& re
   }
 }
 
-std::vector<Eigen::Index> smallest_contributors(const ObjectiveMatrix& points,
+std::vector<Eigen::Index> smallest_contributors(ObjectiveView points,
                                                 const Vector& reference, std::size_t k) {
   const Vector contributions = hypervolume_contributions(points, reference);
   std::vector<Eigen::Index> order(static_cast<std::size_t>(contributions.size()));

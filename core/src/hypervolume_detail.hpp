@@ -127,8 +127,8 @@ void radix_sort(std::vector<Item>& items, std::vector<Item>& scratch) {
 
 // Throws InvalidArgument unless the reference matches the columns (>= 1), the reference is
 // finite and no point value is NaN or -inf. `caller` prefixes the message.
-void validate_input(const ObjectiveMatrix& points, const Vector& reference, const char* caller);
-PointsView view_of(const ObjectiveMatrix& points);
+void validate_input(ObjectiveView points, const Vector& reference, const char* caller);
+PointsView view_of(ObjectiveView points);
 
 // ---------------------------------------------------------------------------------------------
 // Kernels.

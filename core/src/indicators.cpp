@@ -11,7 +11,7 @@ namespace moshape {
 
 namespace {
 
-void check_set(const ObjectiveMatrix& set, const char* function, const char* argument) {
+void check_set(ObjectiveView set, const char* function, const char* argument) {
   if (set.rows() == 0) {
     throw InvalidArgument(std::string(function) + ": " + argument +
                           " is empty; expected at least one point");
@@ -27,7 +27,7 @@ void check_set(const ObjectiveMatrix& set, const char* function, const char* arg
   }
 }
 
-void check_sets(const ObjectiveMatrix& approximation, const ObjectiveMatrix& reference_set,
+void check_sets(ObjectiveView approximation, ObjectiveView reference_set,
                 const char* function) {
   check_set(approximation, function, "approximation");
   check_set(reference_set, function, "reference_set");
@@ -65,8 +65,8 @@ double squared_plus_distance(const double* z, const double* a, Eigen::Index m) {
 
 // Mean over reference points z of sqrt(min_a distance2(z, a)).
 template <class SquaredDistance>
-double mean_nearest_distance(const ObjectiveMatrix& approximation,
-                             const ObjectiveMatrix& reference_set, SquaredDistance distance2) {
+double mean_nearest_distance(ObjectiveView approximation,
+                             ObjectiveView reference_set, SquaredDistance distance2) {
   const Eigen::Index m = reference_set.cols();
   double total = 0.0;
   for (Eigen::Index r = 0; r < reference_set.rows(); ++r) {
@@ -82,18 +82,18 @@ double mean_nearest_distance(const ObjectiveMatrix& approximation,
 
 }  // namespace
 
-double igd(const ObjectiveMatrix& approximation, const ObjectiveMatrix& reference_set) {
+double igd(ObjectiveView approximation, ObjectiveView reference_set) {
   check_sets(approximation, reference_set, "igd");
   return mean_nearest_distance(approximation, reference_set, squared_distance);
 }
 
-double igd_plus(const ObjectiveMatrix& approximation, const ObjectiveMatrix& reference_set) {
+double igd_plus(ObjectiveView approximation, ObjectiveView reference_set) {
   check_sets(approximation, reference_set, "igd_plus");
   return mean_nearest_distance(approximation, reference_set, squared_plus_distance);
 }
 
-double additive_epsilon(const ObjectiveMatrix& approximation,
-                        const ObjectiveMatrix& reference_set) {
+double additive_epsilon(ObjectiveView approximation,
+                        ObjectiveView reference_set) {
   check_sets(approximation, reference_set, "additive_epsilon");
   const Eigen::Index m = reference_set.cols();
   double epsilon = -std::numeric_limits<double>::infinity();

@@ -15,7 +15,7 @@ namespace {
 
 // NaN compares false with everything, which would make dominance intransitive and the sorts
 // below meaningless; reject it at the boundary.
-void check_no_nan(const ObjectiveMatrix& points, const char* function) {
+void check_no_nan(ObjectiveView points, const char* function) {
   const double* data = points.data();
   bool any_nan = false;
   for (Eigen::Index i = 0; i < points.size(); ++i)
@@ -34,7 +34,7 @@ void check_no_nan(const ObjectiveMatrix& points, const char* function) {
 
 // Point indices in lexicographic order of their objective vectors (ties by index). In this
 // order a point can only be dominated by points before it, and duplicates are adjacent.
-std::vector<std::size_t> lexicographic_order(const ObjectiveMatrix& points) {
+std::vector<std::size_t> lexicographic_order(ObjectiveView points) {
   std::vector<std::size_t> order(static_cast<std::size_t>(points.rows()));
   std::iota(order.begin(), order.end(), std::size_t{0});
   const Eigen::Index m = points.cols();
@@ -58,7 +58,7 @@ void sort_each_front(std::vector<std::vector<std::size_t>>& fronts) {
 // have strictly decreasing f2 (duplicates aside), so a point is dominated by a front iff the
 // front's last member has f2 <= its own. The fronts' last f2 values are non-decreasing in the
 // front index, so the first front that does not dominate the point is found by binary search.
-std::vector<std::vector<std::size_t>> sort_two_objectives(const ObjectiveMatrix& points) {
+std::vector<std::vector<std::size_t>> sort_two_objectives(ObjectiveView points) {
   struct Point {
     double f1, f2;
     std::size_t index;
@@ -101,7 +101,7 @@ std::vector<std::vector<std::size_t>> sort_two_objectives(const ObjectiveMatrix&
 
 // Does any member of `front` dominate point p? Scans the most recently added members first:
 // they are the lexicographically closest to p, hence the likeliest dominators.
-bool front_dominates(const ObjectiveMatrix& points, const std::vector<std::size_t>& front,
+bool front_dominates(ObjectiveView points, const std::vector<std::size_t>& front,
                      std::size_t p) {
   const double* target = points.row(static_cast<Eigen::Index>(p)).data();
   const Eigen::Index m = points.cols();
@@ -116,7 +116,7 @@ bool front_dominates(const ObjectiveMatrix& points, const std::vector<std::size_
 // placed. "Front j holds a dominator of p" is monotone in j (a dominator in front j has its own
 // dominator in front j - 1, which dominates p too), so p's front is found by binary search.
 // Worst case O(M N^2) comparisons, typically far fewer than Deb's fast non-dominated sort.
-std::vector<std::vector<std::size_t>> sort_any_objectives(const ObjectiveMatrix& points) {
+std::vector<std::vector<std::size_t>> sort_any_objectives(ObjectiveView points) {
   std::vector<std::vector<std::size_t>> fronts;
   for (const std::size_t p : lexicographic_order(points)) {
     std::size_t low = 0;  // invariant: fronts before `low` dominate p, fronts from `high` do not
@@ -135,7 +135,7 @@ std::vector<std::vector<std::size_t>> sort_any_objectives(const ObjectiveMatrix&
   return fronts;
 }
 
-void check_front_indices(const ObjectiveMatrix& points, const std::vector<std::size_t>& front) {
+void check_front_indices(ObjectiveView points, const std::vector<std::size_t>& front) {
   const auto n = static_cast<std::size_t>(points.rows());
   for (std::size_t i = 0; i < front.size(); ++i) {
     if (front[i] >= n) {
@@ -157,7 +157,7 @@ bool dominates(const double* a, const double* b, Eigen::Index m) {
   return strictly_better;
 }
 
-std::vector<std::vector<std::size_t>> non_dominated_sort(const ObjectiveMatrix& points) {
+std::vector<std::vector<std::size_t>> non_dominated_sort(ObjectiveView points) {
   check_no_nan(points, "non_dominated_sort");
   if (points.rows() == 0) return {};
   if (points.cols() == 0) {
@@ -171,7 +171,7 @@ std::vector<std::vector<std::size_t>> non_dominated_sort(const ObjectiveMatrix& 
   return fronts;
 }
 
-std::vector<std::size_t> non_domination_ranks(const ObjectiveMatrix& points) {
+std::vector<std::size_t> non_domination_ranks(ObjectiveView points) {
   std::vector<std::size_t> ranks(static_cast<std::size_t>(points.rows()));
   const auto fronts = non_dominated_sort(points);
   for (std::size_t f = 0; f < fronts.size(); ++f) {
@@ -181,7 +181,7 @@ std::vector<std::size_t> non_domination_ranks(const ObjectiveMatrix& points) {
   return ranks;
 }
 
-std::vector<std::size_t> non_dominated_indices(const ObjectiveMatrix& points) {
+std::vector<std::size_t> non_dominated_indices(ObjectiveView points) {
   check_no_nan(points, "non_dominated_indices");
   // In lexicographic order a dominated point is dominated by some non-dominated point found
   // earlier, so comparing against the non-dominated set so far is enough.
@@ -193,7 +193,7 @@ std::vector<std::size_t> non_dominated_indices(const ObjectiveMatrix& points) {
   return front;
 }
 
-DistinctFront distinct_non_dominated(const ObjectiveMatrix& points) {
+DistinctFront distinct_non_dominated(ObjectiveView points) {
   DistinctFront distinct;
   std::map<std::vector<double>, std::size_t> position;  // vector -> its place in `distinct`
   for (const std::size_t p : non_dominated_indices(points)) {
@@ -211,7 +211,7 @@ DistinctFront distinct_non_dominated(const ObjectiveMatrix& points) {
   return distinct;
 }
 
-std::vector<double> crowding_distance(const ObjectiveMatrix& points,
+std::vector<double> crowding_distance(ObjectiveView points,
                                       const std::vector<std::size_t>& front) {
   check_front_indices(points, front);
   check_no_nan(points, "crowding_distance");

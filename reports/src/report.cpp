@@ -259,10 +259,11 @@ std::vector<std::string> variant_labels(const Study& study) {
 
 std::vector<ReportProblem> load_problems(const fs::path& directory, const Study& study,
                                          const std::vector<TrialSummary>& summary,
-                                         const std::string& baseline) {
+                                         const std::string& baseline,
+                                         const Registries* given) {
   // A plug-in's problems are built by its code: the study's plug-ins are loaded when a problem
   // is not built in (a study of shaping plug-ins alone needs none of them here).
-  Registries registries = builtin_registries();
+  Registries registries = given != nullptr ? *given : builtin_registries();
   const bool foreign = std::any_of(
       study.configurations.begin(), study.configurations.end(), [&](const StudyConfiguration& c) {
         return c.settings.scenario.empty() &&
@@ -1035,7 +1036,7 @@ ReportOutcome write_report(const std::string& directory, const ReportOptions& op
     throw InvalidArgument(
         invalid_text("", "baseline", baseline, "a variant of the study: " + join(labels)));
   }
-  std::vector<ReportProblem> problems = load_problems(dir, study, summary, baseline);
+  std::vector<ReportProblem> problems = load_problems(dir, study, summary, baseline, options.registries);
   apply_references(problems, options.references);
   for (ReportProblem& problem : problems)
     problem.hypervolume_post_hoc = detail::post_hoc_of(problem, problem.measures().front());

@@ -14,6 +14,7 @@ MOSHAPE_PACKAGES=(
   libpagmo-dev
   libopenmpi-dev openmpi-bin
   python3 python3-matplotlib
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-scipy python3-pandas
   chromium
   doxygen
 )

@@ -481,7 +481,9 @@ StudyOutcome run_study(const std::string& spec, const std::string& directory,
   const detail::MpiWorld& world = detail::mpi_world();
   const bool root = world.rank == 0;
   const fs::path dir(directory);
-  Registries registry = builtin_registries();
+  Registries builtin;
+  if (options.registries == nullptr) builtin = builtin_registries();
+  Registries& registry = options.registries != nullptr ? *options.registries : builtin;
   PreparedStudy prepared;
   // Every step that can fail is agreed on by all ranks before the next, so that a rank that
   // cannot read the spec (or rank 0 refusing the directory) stops every rank with its message.

@@ -32,6 +32,36 @@ TEST(CliHv, MaximiseFlipsPointsAndReference) {
   EXPECT_EQ(result.out, "5\n");
 }
 
+TEST(CliHv, MaximiseTakesOneFlagPerObjective) {
+  // moocore's test case: maximise [F, T, F] at (2, -2, 2) gives 5.
+  const auto result = run({"hv", "-r", "2 -2 2", "--maximise=0,1,0"}, "1 0 1\n0 -1 0\n");
+  EXPECT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(result.out, "5\n");
+  EXPECT_EQ(run({"hv", "-r", "2 -2 2", "--maximise=false true false"}, "1 0 1\n0 -1 0\n").out,
+            "5\n");
+  const auto nothing = run({"hv", "-r", "0 0", "--maximise=1,0"}, "-1 1\n");
+  EXPECT_EQ(nothing.err,
+            "moshape hv: warning: <stdin> set 1 (line 1): hypervolume 0: no point is strictly "
+            "better than the reference point in every objective\n");
+  const auto wrong = run({"hv", "-r", "2 -2 2", "--maximise=0,1"}, "1 0 1\n");
+  EXPECT_EQ(wrong.status, 1);
+  EXPECT_EQ(wrong.out, "");
+  EXPECT_EQ(wrong.err,
+            "moshape hv: --maximise = '0,1' is invalid; expected no value (every objective "
+            "maximised) or one flag per objective (3 here), each 0/1 or true/false, e.g. "
+            "--maximise=0,1,0\n");
+}
+
+TEST(CliHv, MaximiseAloneDoesNotTakeTheFileAfterIt) {
+  const auto dir = std::filesystem::temp_directory_path() / "moshape_cli_hv_maximise";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "rewards.txt") << "3 1\n1 3\n";
+  const auto result = run({"hv", "-r", "0 0", "--maximise", (dir / "rewards.txt").string()});
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(result.out, "5\n");
+}
+
 TEST(CliHv, NegativeReferenceValuesAreNotTakenForFlags) {
   const auto result = run({"hv", "-r", "-1 -1"}, "-2 -3\n");
   EXPECT_EQ(result.status, 0) << result.err;

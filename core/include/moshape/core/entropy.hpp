@@ -43,14 +43,21 @@ struct EntropySettings {
 
 /// Entropy estimate of `samples`. Returns 0 when N <= k (too few samples to estimate); samples
 /// with no column and N > k are refused (InvalidArgument naming the shape).
-double knn_entropy(const SampleMatrix& samples, const EntropySettings& settings = {});
+double knn_entropy(SampleView samples, const EntropySettings& settings = {});
+// The same for a matrix or a matrix expression (evaluated first); a matrix is not copied.
+inline double knn_entropy(const SampleMatrix& samples, const EntropySettings& settings = {}) {
+  return knn_entropy(SampleView(samples), settings);
+}
 
 /// Reusable scratch memory so that repeated small estimates (one per individual per
 /// generation) do not allocate. Not thread-safe: use one per thread.
 class EntropyWorkspace {
  public:
   /// knn_entropy(samples, settings), reusing this workspace's memory.
-  double estimate(const SampleMatrix& samples, const EntropySettings& settings);
+  double estimate(SampleView samples, const EntropySettings& settings);
+  double estimate(const SampleMatrix& samples, const EntropySettings& settings) {
+    return estimate(SampleView(samples), settings);
+  }
   /// Frees the scratch memory (the next estimate allocates it again).
   void release();
 

@@ -27,18 +27,31 @@ std::string to_string(HypervolumeAlgorithm algorithm);  ///< the enumerator's na
 
 /// Hypervolume of `points` (rows) w.r.t. `reference`. Throws InvalidArgument when the
 /// dimensions disagree or a value is NaN.
-double hypervolume(const ObjectiveMatrix& points, const Vector& reference,
+double hypervolume(ObjectiveView points, const Vector& reference,
                    HypervolumeAlgorithm algorithm = HypervolumeAlgorithm::automatic);
 
 /// Exclusive contribution of every point: HV(all) - HV(all but that point). Exact for any
 /// dimension; fast dedicated algorithms in 2-D and 3-D. Duplicated points contribute 0.
 /// O(n log n) in 2-D and 3-D.
-Vector hypervolume_contributions(const ObjectiveMatrix& points, const Vector& reference);
+Vector hypervolume_contributions(ObjectiveView points, const Vector& reference);
 
 /// Row indices of the min(k, rows) points with the smallest exclusive contributions, ascending
 /// by contribution, ties by index (what an SMS-EMOA-style truncation step removes first).
 /// Throws like hypervolume_contributions.
-std::vector<Eigen::Index> smallest_contributors(const ObjectiveMatrix& points,
+std::vector<Eigen::Index> smallest_contributors(ObjectiveView points,
                                                 const Vector& reference, std::size_t k);
+
+// The same for a matrix or a matrix expression (evaluated first); a matrix is not copied.
+inline double hypervolume(const ObjectiveMatrix& points, const Vector& reference,
+                          HypervolumeAlgorithm algorithm = HypervolumeAlgorithm::automatic) {
+  return hypervolume(ObjectiveView(points), reference, algorithm);
+}
+inline Vector hypervolume_contributions(const ObjectiveMatrix& points, const Vector& reference) {
+  return hypervolume_contributions(ObjectiveView(points), reference);
+}
+inline std::vector<Eigen::Index> smallest_contributors(const ObjectiveMatrix& points,
+                                                       const Vector& reference, std::size_t k) {
+  return smallest_contributors(ObjectiveView(points), reference, k);
+}
 
 }  // namespace moshape

@@ -8,13 +8,25 @@ namespace moshape {
 
 /// Inverted generational distance: mean over reference points of the Euclidean distance to
 /// the nearest point of `approximation`.
-double igd(const ObjectiveMatrix& approximation, const ObjectiveMatrix& reference_set);
+double igd(ObjectiveView approximation, ObjectiveView reference_set);
 
 /// IGD+ (Ishibuchi et al. 2015): as IGD with d+(z, a) = ||max(a - z, 0)||.
-double igd_plus(const ObjectiveMatrix& approximation, const ObjectiveMatrix& reference_set);
+double igd_plus(ObjectiveView approximation, ObjectiveView reference_set);
 
 /// Additive epsilon indicator: the smallest eps such that every reference point is weakly
 /// dominated by some approximation point translated by -eps.
-double additive_epsilon(const ObjectiveMatrix& approximation, const ObjectiveMatrix& reference_set);
+double additive_epsilon(ObjectiveView approximation, ObjectiveView reference_set);
+
+// The same for matrices or matrix expressions (evaluated first); a matrix is not copied.
+inline double igd(const ObjectiveMatrix& approximation, const ObjectiveMatrix& reference_set) {
+  return igd(ObjectiveView(approximation), ObjectiveView(reference_set));
+}
+inline double igd_plus(const ObjectiveMatrix& approximation, const ObjectiveMatrix& reference_set) {
+  return igd_plus(ObjectiveView(approximation), ObjectiveView(reference_set));
+}
+inline double additive_epsilon(const ObjectiveMatrix& approximation,
+                               const ObjectiveMatrix& reference_set) {
+  return additive_epsilon(ObjectiveView(approximation), ObjectiveView(reference_set));
+}
 
 }  // namespace moshape

@@ -19,13 +19,13 @@ inline bool dominates(const ObjectiveMatrix& points, Eigen::Index a, Eigen::Inde
 /// Fronts of non-dominated sorting: fronts[0] is the non-dominated set, fronts[1] the
 /// non-dominated set of the rest, ... Indices within a front are ascending.
 /// O(N log N) for two objectives; a general algorithm for more.
-std::vector<std::vector<std::size_t>> non_dominated_sort(const ObjectiveMatrix& points);
+std::vector<std::vector<std::size_t>> non_dominated_sort(ObjectiveView points);
 
 /// rank[i] = index of the front that holds point i.
-std::vector<std::size_t> non_domination_ranks(const ObjectiveMatrix& points);
+std::vector<std::size_t> non_domination_ranks(ObjectiveView points);
 
 /// Indices (ascending) of the points no other point dominates. Duplicates are all kept.
-std::vector<std::size_t> non_dominated_indices(const ObjectiveMatrix& points);
+std::vector<std::size_t> non_dominated_indices(ObjectiveView points);
 
 /// The distinct non-dominated objective vectors: members[i] is the lowest index holding the i-th
 /// one (ascending), counts[i] how many points hold exactly that vector. A front of 75 members of
@@ -35,12 +35,30 @@ struct DistinctFront {
   std::vector<std::size_t> counts;   ///< points holding it
 };
 /// The distinct non-dominated vectors of `points` (rows, minimised).
-DistinctFront distinct_non_dominated(const ObjectiveMatrix& points);
+DistinctFront distinct_non_dominated(ObjectiveView points);
 
 /// Crowding distance (Deb et al. 2002) of the members of one front, in the order of `front`.
 /// Boundary members get +infinity; each objective's contribution is normalised by its range in
 /// the front (a zero range contributes nothing).
-std::vector<double> crowding_distance(const ObjectiveMatrix& points,
+std::vector<double> crowding_distance(ObjectiveView points,
                                       const std::vector<std::size_t>& front);
+
+// The same for a matrix or a matrix expression (evaluated first); a matrix is not copied.
+inline std::vector<std::vector<std::size_t>> non_dominated_sort(const ObjectiveMatrix& points) {
+  return non_dominated_sort(ObjectiveView(points));
+}
+inline std::vector<std::size_t> non_domination_ranks(const ObjectiveMatrix& points) {
+  return non_domination_ranks(ObjectiveView(points));
+}
+inline std::vector<std::size_t> non_dominated_indices(const ObjectiveMatrix& points) {
+  return non_dominated_indices(ObjectiveView(points));
+}
+inline DistinctFront distinct_non_dominated(const ObjectiveMatrix& points) {
+  return distinct_non_dominated(ObjectiveView(points));
+}
+inline std::vector<double> crowding_distance(const ObjectiveMatrix& points,
+                                             const std::vector<std::size_t>& front) {
+  return crowding_distance(ObjectiveView(points), front);
+}
 
 }  // namespace moshape

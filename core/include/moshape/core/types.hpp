@@ -22,6 +22,23 @@ using ObjectiveMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Ei
 /// Behaviour samples of one individual: rows are samples (e.g. time steps), columns features.
 using SampleMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+/// A read-only view of row-major values owned elsewhere: an ObjectiveMatrix or SampleMatrix, a
+/// C-contiguous numpy array, one sample set of a larger buffer. The indicator, Pareto and
+/// entropy functions read their point sets through it, so a caller's contiguous buffer is never
+/// copied; a matrix converts to it implicitly, so callers pass matrices as before. It must not
+/// outlive the memory it views.
+class RowMajorView : public Eigen::Map<const ObjectiveMatrix> {
+ public:
+  using Base = Eigen::Map<const ObjectiveMatrix>;
+  /// `rows` rows of `cols` contiguous values each, starting at `data`.
+  RowMajorView(const double* data, Eigen::Index rows, Eigen::Index cols)
+      : Base(data, rows, cols) {}
+  // NOLINTNEXTLINE(google-explicit-constructor): a matrix is a view of itself.
+  RowMajorView(const ObjectiveMatrix& matrix) : Base(matrix.data(), matrix.rows(), matrix.cols()) {}
+};
+using ObjectiveView = RowMajorView;  ///< objective values, one row per point
+using SampleView = RowMajorView;     ///< behaviour samples, one row per sample
+
 /// A decision vector, an objective vector or a reference point.
 using Vector = Eigen::VectorXd;
 

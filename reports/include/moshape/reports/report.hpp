@@ -53,6 +53,8 @@
 
 namespace moshape {
 
+struct Registries;  // runs/registries.hpp
+
 /// What write_report() compares against and how it draws figures.
 struct ReportOptions {
   std::string baseline;  ///< a variant label; empty = the study's baseline
@@ -68,6 +70,10 @@ struct ReportOptions {
   std::string python = "/usr/bin/python3";
   std::string figures_script;  ///< scripts/report-figures.py
   std::string render_script;   ///< scripts/render-rover.py
+  /// Where the study's problems are built from (for their names, senses and hooks): a caller's
+  /// own components, such as the Python package's; null = the built-ins and the study's
+  /// plug-ins.
+  const Registries* registries = nullptr;
 };
 
 /// What write_report() wrote.

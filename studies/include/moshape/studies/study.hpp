@@ -174,6 +174,9 @@ struct StudyOptions {
   /// checkpoints (trials/ID/seed-R.checkpoint), no new one starts, and run_study returns
   /// with StudyOutcome::cancelled set. May be null.
   const CancelToken* cancel = nullptr;
+  /// Where the spec's problems, algorithms and rules are looked up (and its plug-ins loaded
+  /// into): a caller's own components, such as the Python package's; null = builtin_registries().
+  Registries* registries = nullptr;
 };
 
 /// What run_study() did, and the summary it rebuilt.
