@@ -33,11 +33,16 @@ install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/render-rover.py
   ${PROJECT_SOURCE_DIR}/scripts/report-figures.py
   DESTINATION ${MOSHAPE_PYTHON_INSTALL_DIR}/moshape/scripts)
 
-# pytest under ctest, label `python`, importing the package from the build tree.
+# pytest under ctest, one test per file, label `python`, importing the package from the build
+# tree and checking it against the moshape program beside it.
 if(MOSHAPE_BUILD_TESTS)
-  add_test(NAME python_package
-    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(python_package PROPERTIES LABELS python
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MOSHAPE_CLI=$<TARGET_FILE:moshape>;MOSHAPE_SOURCE=${PROJECT_SOURCE_DIR}")
+  file(GLOB moshape_python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+  foreach(test_file ${moshape_python_tests})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    add_test(NAME python_${test_name}
+      COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(python_${test_name} PROPERTIES LABELS python
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MOSHAPE_CLI=$<TARGET_FILE:moshape>;MOSHAPE_SOURCE=${PROJECT_SOURCE_DIR}")
+  endforeach()
 endif()

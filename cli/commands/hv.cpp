@@ -106,9 +106,10 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
                         "reference point, e.g. -r \"1.1 1.1\" (required)")(
       "maximise", po::value<std::string>()->implicit_value("all"),
       "objectives that are maximised (points and reference in their own sense): alone, every "
-      "one; --maximise=0,1,0 one flag per objective; default: all minimised")("contributions", po::bool_switch(),
-                                                  "print each point's exclusive contribution (one "
-                                                  "line per point) instead of one value per set")(
+      "one; --maximise=0,1,0 one flag per objective; default: all minimised")(
+      "contributions", po::bool_switch(),
+      "print each point's exclusive contribution (one "
+      "line per point) instead of one value per set")(
       "algorithm", po::value<std::string>()->default_value("automatic"),
       ("one of: " + join(algorithm_names())).c_str())(
       "time", po::bool_switch(),
@@ -117,7 +118,8 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
       "input", po::value<std::vector<std::string>>(), "point-set files ('-' = stdin)");
   // A bare --maximise never takes the next word (a file) as its flags: those need '='.
   std::vector<std::string> words = args;
-  std::replace(words.begin(), words.end(), std::string("--maximise"), std::string("--maximise=all"));
+  std::replace(words.begin(), words.end(), std::string("--maximise"),
+               std::string("--maximise=all"));
   const ParsedOptions parsed = parse_options(words, options, "input");
   if (parsed.help) {
     print_help(streams.out, "moshape hv -r \"R1 R2 ...\" [--maximise[=FLAGS]] [--time] [FILE...]",

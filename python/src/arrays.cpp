@@ -25,7 +25,8 @@ namespace {
 
 ArrayArgument array_argument(py::handle value, int rank, const std::string& function,
                              const std::string& argument, const std::string& expected) {
-  if (value.is_none()) refuse(function, argument, "is None; expected an array of shape " + expected);
+  if (value.is_none())
+    refuse(function, argument, "is None; expected an array of shape " + expected);
   py::array given;
   try {
     given = py::array::ensure(value);
@@ -49,7 +50,8 @@ ArrayArgument array_argument(py::handle value, int rank, const std::string& func
   }
   ArrayArgument result;
   result.copied = !DoubleArray::check_(given);
-  result.array = result.copied ? DoubleArray::ensure(given) : py::reinterpret_borrow<DoubleArray>(given);
+  result.array =
+      result.copied ? DoubleArray::ensure(given) : py::reinterpret_borrow<DoubleArray>(given);
   if (!result.array) throw py::error_already_set();
   return result;
 }
@@ -86,21 +88,22 @@ std::vector<bool> maximise_flags(py::handle maximise, Eigen::Index objectives,
     flags = py::array::ensure(maximise);
   } catch (const py::error_already_set&) {
   }
-  if (!flags || flags.ndim() != 1 || flags.dtype().kind() != 'b' ||
-      flags.shape(0) != objectives) {
+  if (!flags || flags.ndim() != 1 || flags.dtype().kind() != 'b' || flags.shape(0) != objectives) {
     throw py::value_error(function + ": maximise is " + std::string(py::repr(maximise)) +
                           "; expected a bool, or one bool per objective (" +
                           std::to_string(objectives) + " here)");
   }
   std::vector<bool> result;
-  for (const py::handle flag : maximise) result.push_back(flag.cast<bool>());
+  for (const py::handle flag : maximise)
+    result.push_back(flag.cast<bool>());
   return result;
 }
 
 MinimisedPoints::MinimisedPoints(const ArrayArgument& points, const std::vector<bool>& maximise)
     : data_(points.data()), rows_(points.dim(0)), cols_(points.dim(1)) {
   bool any = false;
-  for (const bool flag : maximise) any = any || flag;
+  for (const bool flag : maximise)
+    any = any || flag;
   if (!any) return;
   flipped_ = rows_of(points);
   for (Eigen::Index column = 0; column < cols_; ++column) {
@@ -116,8 +119,8 @@ void flip_maximised(Vector& point, const std::vector<bool>& maximise) {
 }
 
 py::array_t<double> to_numpy(const ObjectiveMatrix& matrix) {
-  py::array_t<double> array({static_cast<py::ssize_t>(matrix.rows()),
-                             static_cast<py::ssize_t>(matrix.cols())});
+  py::array_t<double> array(
+      {static_cast<py::ssize_t>(matrix.rows()), static_cast<py::ssize_t>(matrix.cols())});
   if (matrix.size() > 0) {
     std::memcpy(array.mutable_data(), matrix.data(),
                 static_cast<std::size_t>(matrix.size()) * sizeof(double));
@@ -137,7 +140,8 @@ py::array_t<double> to_numpy(const Vector& vector) {
 py::array_t<std::int64_t> to_numpy(const std::vector<std::size_t>& indices) {
   py::array_t<std::int64_t> array(static_cast<py::ssize_t>(indices.size()));
   std::int64_t* out = array.mutable_data();
-  for (std::size_t i = 0; i < indices.size(); ++i) out[i] = static_cast<std::int64_t>(indices[i]);
+  for (std::size_t i = 0; i < indices.size(); ++i)
+    out[i] = static_cast<std::int64_t>(indices[i]);
   return array;
 }
 

@@ -6,6 +6,7 @@
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 
 #include <cstddef>
 #include <string>
@@ -22,7 +23,7 @@ using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecas
 
 /// An argument read as float64 in C order, with its shape checked.
 struct ArrayArgument {
-  DoubleArray array;  ///< the caller's array itself when it had that layout, else its conversion
+  DoubleArray array;    ///< the caller's array itself when it had that layout, else its conversion
   bool copied = false;  ///< whether a conversion was needed
 
   const double* data() const { return array.data(); }

@@ -4,6 +4,7 @@
 // runs so that Ctrl-C (KeyboardInterrupt) stops it at the next generation.
 
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 
 #include <chrono>
 #include <future>
@@ -42,7 +43,7 @@ void release_python_components();
 class SharedObject {
  public:
   SharedObject() = default;
-  explicit SharedObject(py::object object);  ///< call with the GIL held
+  explicit SharedObject(py::object object);           ///< call with the GIL held
   const py::object& get() const { return *object_; }  ///< use with the GIL held
 
  private:

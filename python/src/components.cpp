@@ -53,7 +53,9 @@ Registries& module_registries() {
   return *registries;
 }
 
-const std::set<std::string>& python_component_names() { return component_names(); }
+const std::set<std::string>& python_component_names() {
+  return component_names();
+}
 
 void release_python_components() {
   registries_holder().reset();
@@ -196,7 +198,8 @@ class PythonProblem {
   std::vector<std::string> objective_names() const {
     if (!objective_names_.empty()) return objective_names_;
     std::vector<std::string> names;
-    for (std::size_t k = 0; k < senses_.size(); ++k) names.push_back("f" + std::to_string(k + 1));
+    for (std::size_t k = 0; k < senses_.size(); ++k)
+      names.push_back("f" + std::to_string(k + 1));
     return names;
   }
   bool thread_safe() const { return false; }
@@ -261,7 +264,8 @@ class PythonProblem {
                        const py::object& behaviours, const std::string& owner) const {
     const auto n = static_cast<py::ssize_t>(xs.size());
     if (behaviours.is_none()) {
-      for (std::size_t i = 0; i < xs.size(); ++i) results[i].behaviour = xs[i].transpose();
+      for (std::size_t i = 0; i < xs.size(); ++i)
+        results[i].behaviour = xs[i].transpose();
       return;
     }
     if (array_rank(behaviours) == 3) {
@@ -285,9 +289,9 @@ class PythonProblem {
                             " behaviours; expected " + std::to_string(n) + ", one per genome");
     }
     for (py::ssize_t i = 0; i < n; ++i) {
-      const ArrayArgument b = array_argument(list[static_cast<std::size_t>(i)], 2,
-                                             owner + ": evaluate", "behaviours[" +
-                                             std::to_string(i) + "]", "(samples, features)");
+      const ArrayArgument b =
+          array_argument(list[static_cast<std::size_t>(i)], 2, owner + ": evaluate",
+                         "behaviours[" + std::to_string(i) + "]", "(samples, features)");
       results[static_cast<std::size_t>(i)].behaviour = rows_of(b);
     }
   }
@@ -344,18 +348,21 @@ std::string register_problem(const std::string& name, py::object problem,
 py::object python_view(const PopulationView& population) {
   py::object namespace_type = py::module_::import("types").attr("SimpleNamespace");
   py::list behaviours;
-  for (const SampleMatrix& b : population.behaviours) behaviours.append(to_numpy(b));
+  for (const SampleMatrix& b : population.behaviours)
+    behaviours.append(to_numpy(b));
   py::list senses;
-  for (const Sense sense : population.senses) senses.append(sense == Sense::minimise ? "min" : "max");
+  for (const Sense sense : population.senses)
+    senses.append(sense == Sense::minimise ? "min" : "max");
   py::array_t<std::uint64_t> ids(static_cast<py::ssize_t>(population.ids.size()));
-  for (std::size_t i = 0; i < population.ids.size(); ++i) ids.mutable_data()[i] = population.ids[i];
+  for (std::size_t i = 0; i < population.ids.size(); ++i)
+    ids.mutable_data()[i] = population.ids[i];
   std::vector<std::size_t> ages(population.ages.begin(), population.ages.end());
   return namespace_type(
       py::arg("raw") = to_numpy(population.raw), py::arg("behaviours") = behaviours,
       py::arg("senses") = senses, py::arg("generation") = population.generation,
       py::arg("progress") = population.progress,
-      py::arg("genomes") = rows_to_numpy(
-          std::vector<Vector>(population.genomes.begin(), population.genomes.end())),
+      py::arg("genomes") =
+          rows_to_numpy(std::vector<Vector>(population.genomes.begin(), population.genomes.end())),
       py::arg("ids") = ids, py::arg("ages") = to_numpy(ages));
 }
 
@@ -373,9 +380,10 @@ class PythonShaper : public Shaper {
     try {
       const py::object shaped = rule_.get().attr("shape")(python_view(population));
       const auto n = population.raw.rows();
-      const std::string expected = "(" + std::to_string(n) + ", >= " +
-                                   std::to_string(population.raw.cols()) + ")";
-      const ArrayArgument values = array_argument(shaped, 2, owner + ": shape", "its result", expected);
+      const std::string expected =
+          "(" + std::to_string(n) + ", >= " + std::to_string(population.raw.cols()) + ")";
+      const ArrayArgument values =
+          array_argument(shaped, 2, owner + ": shape", "its result", expected);
       if (values.dim(0) != n || values.dim(1) < population.raw.cols()) {
         throw py::value_error(owner + ": shape returned an array of shape " +
                               shape_text(values.array) + "; expected " + expected +
@@ -431,8 +439,7 @@ std::string register_shaping(const std::string& name, py::object rule, const std
     try {
       py::object instance = instance_of(given.get(), parameter_kwargs(specs, values));
       if (!py::hasattr(instance, "shape")) {
-        throw py::value_error("shaping rule '" + name +
-                              "': the object has no shape(view) method");
+        throw py::value_error("shaping rule '" + name + "': the object has no shape(view) method");
       }
       const ShaperScope scope = scope_of(instance);
       return std::make_unique<PythonShaper>(SharedObject(std::move(instance)),

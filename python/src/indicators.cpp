@@ -45,8 +45,7 @@ double hypervolume_of(py::handle points, py::handle reference, py::handle maximi
   return hypervolume(minimised.view(), input.reference);
 }
 
-py::array_t<double> contributions_of(py::handle points, py::handle reference,
-                                     py::handle maximise) {
+py::array_t<double> contributions_of(py::handle points, py::handle reference, py::handle maximise) {
   const HypervolumeInput input =
       hypervolume_input(points, reference, maximise, "hypervolume_contributions");
   const MinimisedPoints minimised(input.points, input.maximise);
@@ -66,8 +65,8 @@ py::object entropy_of(py::handle samples, int k, const std::string& estimator, d
   settings.validate();
   const int rank = array_rank(samples);
   if (rank != 3) {
-    const ArrayArgument set =
-        array_argument(samples, 2, "entropy", "samples", "(N samples, d features), or a batch (S, N, d)");
+    const ArrayArgument set = array_argument(samples, 2, "entropy", "samples",
+                                             "(N samples, d features), or a batch (S, N, d)");
     double estimate = 0.0;
     {
       py::gil_scoped_release release;
@@ -101,18 +100,16 @@ auto sorted(py::handle points, py::handle maximise, const std::string& function,
 
 using Distance = double (*)(ObjectiveView, ObjectiveView);
 
-double distance_indicator(py::handle approximation, py::handle reference_set,
-                          py::handle maximise, const std::string& function,
-                          Distance indicator) {
+double distance_indicator(py::handle approximation, py::handle reference_set, py::handle maximise,
+                          const std::string& function, Distance indicator) {
   const ArrayArgument approx =
       array_argument(approximation, 2, function, "approximation", points_shape);
   const ArrayArgument reference =
       array_argument(reference_set, 2, function, "reference_set", points_shape);
   const std::vector<bool> flags = maximise_flags(maximise, approx.dim(1), function);
   if (reference.dim(1) != approx.dim(1)) {
-    throw py::value_error(function + ": reference_set has shape " +
-                          shape_text(reference.array) + " but approximation has " +
-                          std::to_string(approx.dim(1)) +
+    throw py::value_error(function + ": reference_set has shape " + shape_text(reference.array) +
+                          " but approximation has " + std::to_string(approx.dim(1)) +
                           " objectives; expected the same number of columns");
   }
   const MinimisedPoints a(approx, flags);
@@ -149,8 +146,8 @@ void bind_indicators(py::module_& m) {
                      "handled. Any m >= 1.\n\n") +
          maximise_doc + "\n\nRaises ValueError for a wrong dtype, rank or shape, or NaN.")
             .c_str());
-  m.def("hypervolume_contributions", &contributions_of, py::arg("points"),
-        py::arg("reference"), py::arg("maximise") = false,
+  m.def("hypervolume_contributions", &contributions_of, py::arg("points"), py::arg("reference"),
+        py::arg("maximise") = false,
         (std::string("Each point's exclusive contribution HV(all) - HV(all but that point), an "
                      "(n,) array; duplicates contribute 0.\n\n") +
          maximise_doc)
@@ -169,7 +166,8 @@ void bind_indicators(py::module_& m) {
         const auto fronts = sorted(points, maximise, "non_dominated_sort",
                                    [](ObjectiveView v) { return non_dominated_sort(v); });
         py::list result;
-        for (const auto& front : fronts) result.append(to_numpy(front));
+        for (const auto& front : fronts)
+          result.append(to_numpy(front));
         return result;
       },
       py::arg("points"), py::arg("maximise") = false,
@@ -219,8 +217,7 @@ void bind_indicators(py::module_& m) {
       py::arg("approximation"), py::arg("reference_set"), py::arg("maximise") = false,
       "Additive epsilon indicator: the smallest amount by which the approximation, shifted, "
       "weakly dominates every reference_set point.");
-  m.def("generate", &generate_set, py::arg("kind"), py::arg("n"), py::arg("m"),
-        py::arg("seed") = 1,
+  m.def("generate", &generate_set, py::arg("kind"), py::arg("n"), py::arg("m"), py::arg("seed") = 1,
         "n points of m values, reproducible from `seed`, as `moshape generate` draws them: "
         "'sphere' (mutually non-dominated points on the concave unit-sphere front, the "
         "hypervolume benchmark input), 'gaussian' (N(0, 1)) or 'uniform' (U[0, 1)).");

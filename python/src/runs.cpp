@@ -34,7 +34,8 @@ std::vector<std::string> setting_items(const py::handle value) {
   std::vector<std::string> items;
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value) ||
       py::isinstance<py::array>(value)) {
-    for (const py::handle v : value) items.push_back(item(v));
+    for (const py::handle v : value)
+      items.push_back(item(v));
   } else {
     items.push_back(item(value));
   }
@@ -78,7 +79,8 @@ ResolvedRun resolved_of(const std::string& function, const py::kwargs& settings)
     throw;
   }
   const py::object warn = py::module_::import("warnings").attr("warn");
-  for (const std::string& warning : run.warnings) warn(function + ": " + warning);
+  for (const std::string& warning : run.warnings)
+    warn(function + ": " + warning);
   return run;
 }
 
@@ -92,7 +94,8 @@ py::dict stats_dict(const GenerationStats& stats) {
   d["refinement_evaluations"] = stats.refinement_evaluations;
   d["refinement_nonfinite"] = stats.refinement_nonfinite;
   d["entropy"] = stats.entropy;
-  for (const auto& [name, value] : stats.metrics) d[py::str(name)] = value;
+  for (const auto& [name, value] : stats.metrics)
+    d[py::str(name)] = value;
   return d;
 }
 
@@ -102,7 +105,8 @@ py::dict generations_table(const std::vector<GenerationStats>& rows,
                            const std::vector<MetricSpec>& metrics) {
   const auto column = [&](auto read) {
     py::array_t<double> values(static_cast<py::ssize_t>(rows.size()));
-    for (std::size_t i = 0; i < rows.size(); ++i) values.mutable_data()[i] = read(rows[i]);
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      values.mutable_data()[i] = read(rows[i]);
     return values;
   };
   const auto counts = [&](auto read) {
@@ -133,7 +137,8 @@ py::dict generations_table(const std::vector<GenerationStats>& rows,
 
 py::list sense_words(const std::vector<Sense>& senses) {
   py::list words;
-  for (const Sense sense : senses) words.append(sense == Sense::minimise ? "min" : "max");
+  for (const Sense sense : senses)
+    words.append(sense == Sense::minimise ? "min" : "max");
   return words;
 }
 
@@ -145,7 +150,8 @@ ObjectiveMatrix in_problem_sense(ObjectiveMatrix values, const std::vector<Sense
 
 py::list behaviour_list(const std::vector<SampleMatrix>& behaviours) {
   py::list list;
-  for (const SampleMatrix& b : behaviours) list.append(to_numpy(b));
+  for (const SampleMatrix& b : behaviours)
+    list.append(to_numpy(b));
   return list;
 }
 
@@ -195,7 +201,8 @@ py::dict population_dict(const OptimizerPopulation& population, const std::vecto
   d["objectives"] = to_numpy(in_problem_sense(population.objectives, senses));
   d["behaviours"] = behaviour_list(population.behaviours);
   py::array_t<std::uint64_t> ids(static_cast<py::ssize_t>(population.ids.size()));
-  for (std::size_t i = 0; i < population.ids.size(); ++i) ids.mutable_data()[i] = population.ids[i];
+  for (std::size_t i = 0; i < population.ids.size(); ++i)
+    ids.mutable_data()[i] = population.ids[i];
   d["ids"] = ids;
   return d;
 }
@@ -209,7 +216,8 @@ class PythonOptimizer {
                             "' runs only to completion; use run() for it");
     }
     call([&] {
-      optimizer_ = run_.algorithm->start(*run_.problem, *run_.shaper, run_.limits, run_.config.seed);
+      optimizer_ =
+          run_.algorithm->start(*run_.problem, *run_.shaper, run_.limits, run_.config.seed);
     });
   }
 
@@ -257,8 +265,7 @@ void bind_runs(py::module_& m) {
   py::class_<RunOutcome>(m, "RunResult",
                          "What run() returns: the final population, its front and the log.")
       .def_property_readonly(
-          "genomes",
-          [](const RunOutcome& r) { return rows_to_numpy(r.outcome.result.genomes); },
+          "genomes", [](const RunOutcome& r) { return rows_to_numpy(r.outcome.result.genomes); },
           "The final population's (or archive's) decision vectors, an (N, d) array.")
       .def_property_readonly(
           "objectives",
@@ -284,18 +291,19 @@ void bind_runs(py::module_& m) {
           },
           "Every generation's statistics (generations.csv's columns) as a dict of arrays; "
           "`generations` is the same as a pandas DataFrame when pandas is installed.")
-      .def_property_readonly(
-          "objective_names", [](const RunOutcome& r) { return r.outcome.objective_names; })
+      .def_property_readonly("objective_names",
+                             [](const RunOutcome& r) { return r.outcome.objective_names; })
       .def_property_readonly("senses",
                              [](const RunOutcome& r) { return sense_words(r.outcome.senses); })
-      .def_property_readonly(
-          "evaluations", [](const RunOutcome& r) { return r.outcome.result.evaluations; })
+      .def_property_readonly("evaluations",
+                             [](const RunOutcome& r) { return r.outcome.result.evaluations; })
       .def_property_readonly(
           "hypervolume",
           [](const RunOutcome& r) { return r.outcome.generations.back().hypervolume; },
           "The final hypervolume, as generations.csv's last row has it.")
-      .def_property_readonly("identity", [](const RunOutcome& r) { return r.outcome.identity; },
-                             "The run's identity (as run.yaml records it).")
+      .def_property_readonly(
+          "identity", [](const RunOutcome& r) { return r.outcome.identity; },
+          "The run's identity (as run.yaml records it).")
       .def_property_readonly(
           "config", [](const RunOutcome& r) { return run_yaml(r.outcome.resolved); },
           "The resolved settings as run.yaml text: moshape run --config repeats the run.")

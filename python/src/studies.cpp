@@ -62,9 +62,8 @@ std::vector<std::string> python_components_in(const std::string& spec) {
   std::set<std::string> named;
   const std::set<std::string>& python = python_component_names();
   for (const StudyConfiguration& c : study.configurations) {
-    for (const std::string& name :
-         {parse_spec(c.settings.problem, "problem spec").name,
-          parse_spec(c.settings.shaping, "shaping spec").name}) {
+    for (const std::string& name : {parse_spec(c.settings.problem, "problem spec").name,
+                                    parse_spec(c.settings.shaping, "shaping spec").name}) {
       if (python.count(name) > 0) named.insert(name);
     }
   }
@@ -79,8 +78,8 @@ py::dict run_study_from(const std::string& spec, const std::string& out, std::si
     py::module_::import("warnings")
         .attr("warn")("study: the spec names components written in Python (" + join(python) +
                       "), which run under the GIL: its trials run one at a time (jobs = 1 " +
-                      "instead of " + (jobs == 0 ? std::string("one per core") : std::to_string(jobs)) +
-                      ")");
+                      "instead of " +
+                      (jobs == 0 ? std::string("one per core") : std::to_string(jobs)) + ")");
     jobs = 1;
   }
   CancelToken cancel;

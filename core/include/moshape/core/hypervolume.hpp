@@ -38,8 +38,8 @@ Vector hypervolume_contributions(ObjectiveView points, const Vector& reference);
 /// Row indices of the min(k, rows) points with the smallest exclusive contributions, ascending
 /// by contribution, ties by index (what an SMS-EMOA-style truncation step removes first).
 /// Throws like hypervolume_contributions.
-std::vector<Eigen::Index> smallest_contributors(ObjectiveView points,
-                                                const Vector& reference, std::size_t k);
+std::vector<Eigen::Index> smallest_contributors(ObjectiveView points, const Vector& reference,
+                                                std::size_t k);
 
 // The same for a matrix or a matrix expression (evaluated first); a matrix is not copied.
 inline double hypervolume(const ObjectiveMatrix& points, const Vector& reference,

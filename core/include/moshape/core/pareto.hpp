@@ -40,8 +40,7 @@ DistinctFront distinct_non_dominated(ObjectiveView points);
 /// Crowding distance (Deb et al. 2002) of the members of one front, in the order of `front`.
 /// Boundary members get +infinity; each objective's contribution is normalised by its range in
 /// the front (a zero range contributes nothing).
-std::vector<double> crowding_distance(ObjectiveView points,
-                                      const std::vector<std::size_t>& front);
+std::vector<double> crowding_distance(ObjectiveView points, const std::vector<std::size_t>& front);
 
 // The same for a matrix or a matrix expression (evaluated first); a matrix is not copied.
 inline std::vector<std::vector<std::size_t>> non_dominated_sort(const ObjectiveMatrix& points) {

@@ -31,8 +31,7 @@ class RowMajorView : public Eigen::Map<const ObjectiveMatrix> {
  public:
   using Base = Eigen::Map<const ObjectiveMatrix>;
   /// `rows` rows of `cols` contiguous values each, starting at `data`.
-  RowMajorView(const double* data, Eigen::Index rows, Eigen::Index cols)
-      : Base(data, rows, cols) {}
+  RowMajorView(const double* data, Eigen::Index rows, Eigen::Index cols) : Base(data, rows, cols) {}
   // NOLINTNEXTLINE(google-explicit-constructor): a matrix is a view of itself.
   RowMajorView(const ObjectiveMatrix& matrix) : Base(matrix.data(), matrix.rows(), matrix.cols()) {}
 };
