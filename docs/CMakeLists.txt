@@ -22,6 +22,8 @@ add_test(NAME downstream_find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
           -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/downstream
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream-work
+          "-DPYTHON=$<$<TARGET_EXISTS:moshape_python>:${Python3_EXECUTABLE}>"
+          "-DPYTHON_DIR=$<$<TARGET_EXISTS:moshape_python>:${MOSHAPE_PYTHON_INSTALL_DIR}>"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run-downstream.cmake)
 set_tests_properties(downstream_find_package PROPERTIES LABELS docs)
 
@@ -117,4 +119,18 @@ if(DOXYGEN_FOUND)
   set_tests_properties(docs_api PROPERTIES LABELS docs)
 else()
   message(STATUS "doxygen not found: no docs-api target or docs_api test")
+endif()
+
+# The Python tutorial's code, run with the package of this build tree.
+if(TARGET moshape_python)
+  add_test(NAME tutorial_python
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/python_tutorial.py
+            ${CMAKE_CURRENT_BINARY_DIR}/python-tutorial-work)
+  set_tests_properties(tutorial_python PROPERTIES LABELS "docs;python"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+    FIXTURES_REQUIRED python_tutorial_clean)
+  add_test(NAME tutorial_python_clean
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/python-tutorial-work)
+  set_tests_properties(tutorial_python_clean PROPERTIES FIXTURES_SETUP python_tutorial_clean
+    LABELS "docs;python")
 endif()

@@ -2,6 +2,8 @@
 // batch), non-dominated sorting, IGD, IGD+, additive epsilon and the benchmark point sets. Each
 // reads C-contiguous float64 input in place and computes with the GIL released.
 
+#include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -129,6 +131,49 @@ py::array_t<double> generate_set(const std::string& kind, Eigen::Index n, Eigen:
   return to_numpy(points);
 }
 
+// The same kernels timed inside C++ (no Python between calls): what benchmarks/
+// python_bindings.py measures the bindings' overhead against. Seconds per call, median of
+// `rounds` rounds of `calls` calls each.
+template <class Kernel>
+double median_seconds_per_call(std::size_t rounds, std::size_t calls, Kernel kernel) {
+  if (rounds == 0 || calls == 0) throw py::value_error("rounds and calls must be >= 1");
+  std::vector<double> seconds;
+  py::gil_scoped_release release;
+  volatile double sink = 0.0;
+  for (std::size_t r = 0; r < rounds; ++r) {
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t c = 0; c < calls; ++c) sink = sink + kernel();
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+    seconds.push_back(elapsed.count() / static_cast<double>(calls));
+  }
+  std::sort(seconds.begin(), seconds.end());
+  return seconds[seconds.size() / 2];
+}
+
+double time_hypervolume(py::handle points, py::handle reference, std::size_t rounds,
+                        std::size_t calls) {
+  const HypervolumeInput input = hypervolume_input(points, reference, py::bool_(false),
+                                                   "_time_hypervolume");
+  const RowMajorView view = rows_of(input.points);
+  return median_seconds_per_call(rounds, calls,
+                                 [&] { return hypervolume(view, input.reference); });
+}
+
+double time_entropy_batch(py::handle samples, int k, std::size_t rounds, std::size_t calls) {
+  const ArrayArgument sets = array_argument(samples, 3, "_time_entropy", "samples", "(S, N, d)");
+  EntropySettings settings;
+  settings.k = k;
+  EntropyWorkspace workspace;
+  const py::ssize_t n = sets.dim(1);
+  const py::ssize_t d = sets.dim(2);
+  return median_seconds_per_call(rounds, calls, [&] {
+    double sum = 0.0;
+    for (py::ssize_t s = 0; s < sets.dim(0); ++s)
+      sum += workspace.estimate(SampleView(sets.data() + s * n * d, n, d), settings);
+    return sum;
+  });
+}
+
 constexpr const char* maximise_doc =
     "maximise: False (every objective minimised), True (every objective maximised), or one "
     "bool per objective. When any objective is maximised the points are copied once with those "
@@ -217,6 +262,12 @@ void bind_indicators(py::module_& m) {
       py::arg("approximation"), py::arg("reference_set"), py::arg("maximise") = false,
       "Additive epsilon indicator: the smallest amount by which the approximation, shifted, "
       "weakly dominates every reference_set point.");
+  m.def("_time_hypervolume", &time_hypervolume, py::arg("points"), py::arg("reference"),
+        py::arg("rounds"), py::arg("calls"),
+        "Benchmarks only: median seconds per hypervolume call timed inside C++.");
+  m.def("_time_entropy", &time_entropy_batch, py::arg("samples"), py::arg("k"),
+        py::arg("rounds"), py::arg("calls"),
+        "Benchmarks only: median seconds per batch of entropy estimates timed inside C++.");
   m.def("generate", &generate_set, py::arg("kind"), py::arg("n"), py::arg("m"), py::arg("seed") = 1,
         "n points of m values, reproducible from `seed`, as `moshape generate` draws them: "
         "'sphere' (mutually non-dominated points on the concave unit-sphere front, the "

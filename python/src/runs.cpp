@@ -293,8 +293,9 @@ void bind_runs(py::module_& m) {
           "`generations` is the same as a pandas DataFrame when pandas is installed.")
       .def_property_readonly("objective_names",
                              [](const RunOutcome& r) { return r.outcome.objective_names; })
-      .def_property_readonly("senses",
-                             [](const RunOutcome& r) { return sense_words(r.outcome.senses); })
+      .def_property_readonly(
+          "senses", [](const RunOutcome& r) { return sense_words(r.outcome.senses); },
+          "'min' or 'max' per objective: the sense `objectives` are given in.")
       .def_property_readonly("evaluations",
                              [](const RunOutcome& r) { return r.outcome.result.evaluations; })
       .def_property_readonly(
@@ -327,7 +328,8 @@ states as run(), for any thread count.)")
       .def(py::init<const py::kwargs&>())
       .def("step", &PythonOptimizer::step,
            "One generation. Raises ValueError when the run is done.")
-      .def_property_readonly("done", &PythonOptimizer::done)
+      .def_property_readonly("done", &PythonOptimizer::done,
+                             "Whether the limits allow no further generation.")
       .def_property_readonly("generation", &PythonOptimizer::generation,
                              "Generations completed after the initial population.")
       .def_property_readonly(

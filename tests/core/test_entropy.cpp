@@ -113,6 +113,17 @@ TEST(Entropy, MatchesPlainReferenceOnRandomSetsWithDuplicates) {
   }
 }
 
+TEST(Entropy, EachSetOfABatchIsReadInPlaceThroughAView) {
+  const SampleMatrix batch = uniform_samples(10 * 25, 4, 9);  // 10 sets of 25, one after another
+  moshape::EntropyWorkspace workspace;
+  for (Eigen::Index s = 0; s < 10; ++s) {
+    const SampleMatrix set = batch.middleRows(s * 25, 25);
+    const moshape::SampleView view(batch.data() + s * 25 * 4, 25, 4);
+    EXPECT_EQ(workspace.estimate(view, {}), moshape::knn_entropy(set));
+    EXPECT_EQ(moshape::knn_entropy(view), moshape::knn_entropy(set));
+  }
+}
+
 TEST(Entropy, ZeroFloorWithDuplicatesGivesMinusInfinity) {
   SampleMatrix samples(3, 2);
   samples << 0, 0, 0, 0, 1, 1;

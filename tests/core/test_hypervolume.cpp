@@ -18,6 +18,19 @@
 namespace moshape {
 namespace {
 
+TEST(Hypervolume, AViewOfPartOfABufferGivesTheValueOfTheSameRowsAsAMatrix) {
+  Engine engine = make_engine(4);
+  for (const Eigen::Index m : {2, 3, 4, 5}) {
+    const ObjectiveMatrix all = sphere_front_sample(60, m, engine);
+    const ObjectiveMatrix middle = all.middleRows(10, 30);
+    const ObjectiveView view(all.data() + 10 * m, 30, m);  // rows 10..39, in place
+    const Vector reference = Vector::Constant(m, 1.1);
+    EXPECT_EQ(hypervolume(view, reference), hypervolume(middle, reference)) << m;
+    EXPECT_EQ(hypervolume_contributions(view, reference),
+              hypervolume_contributions(middle, reference));
+  }
+}
+
 using ::testing::HasSubstr;
 using Algo = HypervolumeAlgorithm;
 

@@ -181,8 +181,8 @@ TEST_F(Registry, APluginInTheCurrentDirectoryLoadsByItsBareName) {
   EXPECT_TRUE(registries.problems.contains("two-spheres"));
 }
 
-TEST_F(Registry, CodeInTheProcessRegistersWithoutASharedLibrary) {
-  Registries registries = builtin_registries();
+// f1 = x, f2 = 1 - x on [0, 1]: a problem that code in the process registers.
+ProblemDomain line_domain() {
   ProblemDomain line;
   line.name = "line";
   line.summary = "f1 = x, f2 = 1 - x";
@@ -200,6 +200,12 @@ TEST_F(Registry, CodeInTheProcessRegistersWithoutASharedLibrary) {
     };
     return Line{};
   };
+  return line;
+}
+
+TEST_F(Registry, CodeInTheProcessRegistersWithoutASharedLibrary) {
+  Registries registries = builtin_registries();
+  const ProblemDomain line = line_domain();
   registries.problems.add(line);
   RunConfig config;
   config.problem = "line";
@@ -213,6 +219,31 @@ TEST_F(Registry, CodeInTheProcessRegistersWithoutASharedLibrary) {
   EXPECT_EQ(run.config.problem, "line");
   EXPECT_EQ(run.config.algorithm, "nsga2:survival=crowding,duplicates=keep");
   EXPECT_EQ(execute_run(run).generations.size(), 4u);
+}
+
+TEST_F(Registry, AStudyAndItsReportResolveNamesInTheCallersRegistries) {
+  Registries registries = builtin_registries();
+  ProblemDomain line = line_domain();
+  line.default_reference_point = [](const Problem&) { return std::vector<double>{2.0, 2.0}; };
+  registries.problems.add(line);
+  const std::string spec = write("line.yaml",
+                                 "problems: [{name: line, problem: line}]\n"
+                                 "shaping: [none]\n"
+                                 "budget: {generations: 3}\n"
+                                 "seeds: 1..2\n"
+                                 "settings: {population: 8}\n");
+  std::ostringstream out;
+  EXPECT_THAT([&] { study(spec, "without"); },
+              testing::ThrowsMessage<InvalidArgument>(HasSubstr("line")));
+  const StudyOutcome outcome = run_study(
+      spec, (root_ / "study").string(), StudyOptions{.jobs = 2, .registries = &registries}, out);
+  EXPECT_EQ(outcome.ran, 2u);
+  EXPECT_EQ(outcome.failed, 0u);
+  EXPECT_ANY_THROW(write_report((root_ / "study").string()));
+  ReportOptions options;
+  options.registries = &registries;
+  const ReportOutcome report = write_report((root_ / "study").string(), options);
+  EXPECT_THAT(slurp(report.report), HasSubstr("line"));
 }
 
 TEST_F(Registry, PluginComponentsRunInAStudyAndAReportNextToBuiltIns) {

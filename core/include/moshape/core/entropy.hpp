@@ -44,7 +44,7 @@ struct EntropySettings {
 /// Entropy estimate of `samples`. Returns 0 when N <= k (too few samples to estimate); samples
 /// with no column and N > k are refused (InvalidArgument naming the shape).
 double knn_entropy(SampleView samples, const EntropySettings& settings = {});
-// The same for a matrix or a matrix expression (evaluated first); a matrix is not copied.
+/// The same for a matrix, or an expression evaluated into one (a matrix is not copied).
 inline double knn_entropy(const SampleMatrix& samples, const EntropySettings& settings = {}) {
   return knn_entropy(SampleView(samples), settings);
 }
@@ -55,6 +55,7 @@ class EntropyWorkspace {
  public:
   /// knn_entropy(samples, settings), reusing this workspace's memory.
   double estimate(SampleView samples, const EntropySettings& settings);
+  /// The same for a matrix, or an expression evaluated into one (a matrix is not copied).
   double estimate(const SampleMatrix& samples, const EntropySettings& settings) {
     return estimate(SampleView(samples), settings);
   }

@@ -41,14 +41,16 @@ Vector hypervolume_contributions(ObjectiveView points, const Vector& reference);
 std::vector<Eigen::Index> smallest_contributors(ObjectiveView points, const Vector& reference,
                                                 std::size_t k);
 
-// The same for a matrix or a matrix expression (evaluated first); a matrix is not copied.
+/// The same for a matrix, or an expression evaluated into one (a matrix is not copied).
 inline double hypervolume(const ObjectiveMatrix& points, const Vector& reference,
                           HypervolumeAlgorithm algorithm = HypervolumeAlgorithm::automatic) {
   return hypervolume(ObjectiveView(points), reference, algorithm);
 }
+/// The same for a matrix, or an expression evaluated into one (a matrix is not copied).
 inline Vector hypervolume_contributions(const ObjectiveMatrix& points, const Vector& reference) {
   return hypervolume_contributions(ObjectiveView(points), reference);
 }
+/// The same for a matrix, or an expression evaluated into one (a matrix is not copied).
 inline std::vector<Eigen::Index> smallest_contributors(const ObjectiveMatrix& points,
                                                        const Vector& reference, std::size_t k) {
   return smallest_contributors(ObjectiveView(points), reference, k);

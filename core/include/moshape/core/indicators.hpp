@@ -17,13 +17,15 @@ double igd_plus(ObjectiveView approximation, ObjectiveView reference_set);
 /// dominated by some approximation point translated by -eps.
 double additive_epsilon(ObjectiveView approximation, ObjectiveView reference_set);
 
-// The same for matrices or matrix expressions (evaluated first); a matrix is not copied.
+/// The same for a matrix, or an expression evaluated into one (a matrix is not copied).
 inline double igd(const ObjectiveMatrix& approximation, const ObjectiveMatrix& reference_set) {
   return igd(ObjectiveView(approximation), ObjectiveView(reference_set));
 }
+/// The same for a matrix, or an expression evaluated into one (a matrix is not copied).
 inline double igd_plus(const ObjectiveMatrix& approximation, const ObjectiveMatrix& reference_set) {
   return igd_plus(ObjectiveView(approximation), ObjectiveView(reference_set));
 }
+/// The same for a matrix, or an expression evaluated into one (a matrix is not copied).
 inline double additive_epsilon(const ObjectiveMatrix& approximation,
                                const ObjectiveMatrix& reference_set) {
   return additive_epsilon(ObjectiveView(approximation), ObjectiveView(reference_set));

@@ -42,19 +42,23 @@ DistinctFront distinct_non_dominated(ObjectiveView points);
 /// the front (a zero range contributes nothing).
 std::vector<double> crowding_distance(ObjectiveView points, const std::vector<std::size_t>& front);
 
-// The same for a matrix or a matrix expression (evaluated first); a matrix is not copied.
+/// The same for a matrix, or an expression evaluated into one (a matrix is not copied).
 inline std::vector<std::vector<std::size_t>> non_dominated_sort(const ObjectiveMatrix& points) {
   return non_dominated_sort(ObjectiveView(points));
 }
+/// The same for a matrix, or an expression evaluated into one (a matrix is not copied).
 inline std::vector<std::size_t> non_domination_ranks(const ObjectiveMatrix& points) {
   return non_domination_ranks(ObjectiveView(points));
 }
+/// The same for a matrix, or an expression evaluated into one (a matrix is not copied).
 inline std::vector<std::size_t> non_dominated_indices(const ObjectiveMatrix& points) {
   return non_dominated_indices(ObjectiveView(points));
 }
+/// The same for a matrix, or an expression evaluated into one (a matrix is not copied).
 inline DistinctFront distinct_non_dominated(const ObjectiveMatrix& points) {
   return distinct_non_dominated(ObjectiveView(points));
 }
+/// The same for a matrix, or an expression evaluated into one (a matrix is not copied).
 inline std::vector<double> crowding_distance(const ObjectiveMatrix& points,
                                              const std::vector<std::size_t>& front) {
   return crowding_distance(ObjectiveView(points), front);

@@ -29,10 +29,11 @@ using SampleMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen
 /// outlive the memory it views.
 class RowMajorView : public Eigen::Map<const ObjectiveMatrix> {
  public:
-  using Base = Eigen::Map<const ObjectiveMatrix>;
+  using Base = Eigen::Map<const ObjectiveMatrix>;  ///< what it is: an Eigen map, read-only
   /// `rows` rows of `cols` contiguous values each, starting at `data`.
   RowMajorView(const double* data, Eigen::Index rows, Eigen::Index cols) : Base(data, rows, cols) {}
-  // NOLINTNEXTLINE(google-explicit-constructor): a matrix is a view of itself.
+  /// The whole of `matrix` (implicit: a matrix is passed wherever a view is taken).
+  // NOLINTNEXTLINE(google-explicit-constructor)
   RowMajorView(const ObjectiveMatrix& matrix) : Base(matrix.data(), matrix.rows(), matrix.cols()) {}
 };
 using ObjectiveView = RowMajorView;  ///< objective values, one row per point
