@@ -39,12 +39,7 @@ endif()
 # study's report with figures, the drawing scripts found inside the package.
 if(PYTHON AND PYTHON_DIR)
   set(package_dir "${WORK_DIR}/prefix/${PYTHON_DIR}")
-  run_step(${CMAKE_COMMAND} -E env "PYTHONPATH=${package_dir}" ${PYTHON} -c
-    "import moshape, sys; assert moshape.__file__.startswith(sys.argv[1]), moshape.__file__; \
-r = moshape.run(problem='zdt1', population=8, generations=3); assert r.objectives.shape == (8, 2); \
-moshape.study({'problems': [{'name': 'zdt1', 'problem': 'zdt1'}], 'shaping': ['none'], \
-'budget': {'generations': 3}, 'settings': {'population': 8}, 'seeds': '1..2'}, sys.argv[2], \
-progress=False); assert moshape.report(sys.argv[2])['figures']"
-    "${package_dir}" "${WORK_DIR}/python-study")
+  run_step(${CMAKE_COMMAND} -E env "PYTHONPATH=${package_dir}" ${PYTHON}
+    "${SOURCE_DIR}/check_python_install.py" "${package_dir}" "${WORK_DIR}/python-study")
 endif()
 message(STATUS "downstream project built and ran against ${WORK_DIR}/prefix")
