@@ -61,6 +61,23 @@ class PythonErrors {
   static void clear();
 };
 
+/// Runs `work` (calls into Python) under the GIL. An exception it raises is kept for the caller
+/// of the C++ call (PythonErrors) and a moshape::Error naming `where` unwinds the C++ code in
+/// between.
+template <class Work>
+auto with_python(const std::string& where, Work work) -> decltype(work()) {
+  py::gil_scoped_acquire gil;
+  try {
+    return work();
+  } catch (py::error_already_set& error) {
+    throw PythonErrors::keep(error, where);
+  } catch (const py::builtin_exception& error) {
+    error.set_error();
+    py::error_already_set raised;
+    throw PythonErrors::keep(raised, where);
+  }
+}
+
 /// Runs `work` on another thread with the GIL released, while the calling thread checks for
 /// signals every 50 ms. A KeyboardInterrupt (SIGINT) requests `cancel`, waits for `work` to
 /// stop and is then raised; an error user code raised is raised again; else work's own result

@@ -211,9 +211,8 @@ class PythonProblem {
   }
 
   std::vector<Evaluation> evaluate_batch(std::span<const Vector> xs) const {
-    py::gil_scoped_acquire gil;
     const std::string owner = "problem '" + name_ + "'";
-    try {
+    return with_python(owner + ": evaluate", [&] {
       const auto n = static_cast<py::ssize_t>(xs.size());
       const auto d = static_cast<py::ssize_t>(bounds_.lower.size());
       py::array_t<double> genomes({n, d});
@@ -250,13 +249,7 @@ class PythonProblem {
       }
       fill_behaviours(results, xs, behaviours, owner);
       return results;
-    } catch (py::error_already_set& error) {
-      throw PythonErrors::keep(error, owner + ": evaluate");
-    } catch (const py::builtin_exception& error) {
-      error.set_error();
-      py::error_already_set raised;
-      throw PythonErrors::keep(raised, owner);
-    }
+    });
   }
 
  private:
@@ -314,17 +307,10 @@ std::string register_problem(const std::string& name, py::object problem,
   const SharedObject given(std::move(problem));
   const std::vector<ParameterSpec> specs = domain.parameters;
   domain.make = [given, specs, name](const ProblemSource& source) {
-    py::gil_scoped_acquire gil;
-    try {
+    return with_python("problem '" + name + "'", [&] {
       py::object instance = instance_of(given.get(), parameter_kwargs(specs, source.parameters));
       return Problem(PythonProblem(std::move(instance), name));
-    } catch (py::error_already_set& error) {
-      throw PythonErrors::keep(error, "problem '" + name + "'");
-    } catch (const py::builtin_exception& error) {
-      error.set_error();
-      py::error_already_set raised;
-      throw PythonErrors::keep(raised, "problem '" + name + "'");
-    }
+    });
   };
   domain.default_reference_point = [name](const Problem& built) {
     const PythonProblem* held = built.extract<PythonProblem>();
@@ -375,9 +361,8 @@ class PythonShaper : public Shaper {
   ShaperScope scope() const override { return scope_; }
 
   ObjectiveMatrix shape(const PopulationView& population) override {
-    py::gil_scoped_acquire gil;
     const std::string owner = "shaping rule '" + spec_ + "'";
-    try {
+    return with_python(owner + ": shape", [&] {
       const py::object shaped = rule_.get().attr("shape")(python_view(population));
       const auto n = population.raw.rows();
       const std::string expected =
@@ -389,24 +374,15 @@ class PythonShaper : public Shaper {
                               shape_text(values.array) + "; expected " + expected +
                               ": one row per individual, at least the raw objectives' columns");
       }
-      return rows_of(values);
-    } catch (py::error_already_set& error) {
-      throw PythonErrors::keep(error, owner + ": shape");
-    } catch (const py::builtin_exception& error) {
-      error.set_error();
-      py::error_already_set raised;
-      throw PythonErrors::keep(raised, owner);
-    }
+      return ObjectiveMatrix(rows_of(values));
+    });
   }
 
   std::unique_ptr<Shaper> clone() const override {
-    py::gil_scoped_acquire gil;
-    try {
+    return with_python("shaping rule '" + spec_ + "': copy.deepcopy", [&] {
       py::object copy = py::module_::import("copy").attr("deepcopy")(rule_.get());
       return std::make_unique<PythonShaper>(SharedObject(std::move(copy)), spec_, scope_);
-    } catch (py::error_already_set& error) {
-      throw PythonErrors::keep(error, "shaping rule '" + spec_ + "': copy.deepcopy");
-    }
+    });
   }
 
  private:
@@ -435,8 +411,7 @@ std::string register_shaping(const std::string& name, py::object rule, const std
   const SharedObject given(std::move(rule));
   const std::vector<ParameterSpec> specs = entry.parameters;
   entry.make = [given, specs, name](const ShaperParameters& values) -> std::unique_ptr<Shaper> {
-    py::gil_scoped_acquire gil;
-    try {
+    return with_python("shaping rule '" + name + "'", [&]() -> std::unique_ptr<Shaper> {
       py::object instance = instance_of(given.get(), parameter_kwargs(specs, values));
       if (!py::hasattr(instance, "shape")) {
         throw py::value_error("shaping rule '" + name + "': the object has no shape(view) method");
@@ -444,13 +419,7 @@ std::string register_shaping(const std::string& name, py::object rule, const std
       const ShaperScope scope = scope_of(instance);
       return std::make_unique<PythonShaper>(SharedObject(std::move(instance)),
                                             values.canonical_spec(), scope);
-    } catch (py::error_already_set& error) {
-      throw PythonErrors::keep(error, "shaping rule '" + name + "'");
-    } catch (const py::builtin_exception& error) {
-      error.set_error();
-      py::error_already_set raised;
-      throw PythonErrors::keep(raised, "shaping rule '" + name + "'");
-    }
+    });
   };
   module_registries().shapers.add(std::move(entry));
   component_names().insert(name);

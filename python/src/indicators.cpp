@@ -142,7 +142,8 @@ double median_seconds_per_call(std::size_t rounds, std::size_t calls, Kernel ker
   volatile double sink = 0.0;
   for (std::size_t r = 0; r < rounds; ++r) {
     const auto start = std::chrono::steady_clock::now();
-    for (std::size_t c = 0; c < calls; ++c) sink = sink + kernel();
+    for (std::size_t c = 0; c < calls; ++c)
+      sink = sink + kernel();
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
     seconds.push_back(elapsed.count() / static_cast<double>(calls));
   }
@@ -152,11 +153,10 @@ double median_seconds_per_call(std::size_t rounds, std::size_t calls, Kernel ker
 
 double time_hypervolume(py::handle points, py::handle reference, std::size_t rounds,
                         std::size_t calls) {
-  const HypervolumeInput input = hypervolume_input(points, reference, py::bool_(false),
-                                                   "_time_hypervolume");
+  const HypervolumeInput input =
+      hypervolume_input(points, reference, py::bool_(false), "_time_hypervolume");
   const RowMajorView view = rows_of(input.points);
-  return median_seconds_per_call(rounds, calls,
-                                 [&] { return hypervolume(view, input.reference); });
+  return median_seconds_per_call(rounds, calls, [&] { return hypervolume(view, input.reference); });
 }
 
 double time_entropy_batch(py::handle samples, int k, std::size_t rounds, std::size_t calls) {
@@ -265,8 +265,8 @@ void bind_indicators(py::module_& m) {
   m.def("_time_hypervolume", &time_hypervolume, py::arg("points"), py::arg("reference"),
         py::arg("rounds"), py::arg("calls"),
         "Benchmarks only: median seconds per hypervolume call timed inside C++.");
-  m.def("_time_entropy", &time_entropy_batch, py::arg("samples"), py::arg("k"),
-        py::arg("rounds"), py::arg("calls"),
+  m.def("_time_entropy", &time_entropy_batch, py::arg("samples"), py::arg("k"), py::arg("rounds"),
+        py::arg("calls"),
         "Benchmarks only: median seconds per batch of entropy estimates timed inside C++.");
   m.def("generate", &generate_set, py::arg("kind"), py::arg("n"), py::arg("m"), py::arg("seed") = 1,
         "n points of m values, reproducible from `seed`, as `moshape generate` draws them: "

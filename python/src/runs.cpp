@@ -172,17 +172,13 @@ RunOutcome run_settings(py::object out, std::size_t log_every, py::object callba
   if (log_every == 0) throw py::value_error("run: log_every = 0; expected >= 1");
   const ResolvedRun run = resolved_of("run", settings);
   const std::string directory = out.is_none() ? "" : std::string(py::str(out));
+  const bool has_callback = !callback.is_none();
   const SharedObject on_generation(std::move(callback));
   CancelToken cancel;
   const Observer observer = [&](const GenerationStats& stats) {
     if (cancel.requested()) throw Interrupted();
-    if (on_generation.get().is_none()) return;
-    py::gil_scoped_acquire gil;
-    try {
-      on_generation.get()(stats_dict(stats));
-    } catch (py::error_already_set& error) {
-      throw PythonErrors::keep(error, "run: the callback");
-    }
+    if (!has_callback) return;
+    with_python("run: the callback", [&] { on_generation.get()(stats_dict(stats)); });
   };
   RunOutcome result;
   result.directory = directory;
