@@ -76,11 +76,14 @@ def run(*, out=None, log_every=1, callback=None, **settings):
     Specs name registered components, a Python problem or rule too.
 
     out: None keeps the run in memory; a path writes the usual run directory there (front.csv,
-    genomes.csv, generations.csv, run.yaml, ...), all at once when the run is complete.
+    genomes.csv, generations.csv, run.yaml, ...), all at once when the run is complete. With
+    `checkpoint_every=N` the run saves itself to OUT.checkpoint every N generations; the same
+    call resumes from it.
     log_every: thins generations.csv (the result keeps every generation either way).
     callback: called with each generation's statistics (a dict) as the run goes.
 
-    KeyboardInterrupt stops the run at the next generation and writes nothing.
+    KeyboardInterrupt stops the run at the next generation. A run in memory is lost; a run into
+    `out` writes OUT.checkpoint and no run directory, and the same call continues from there.
     """
     if out is not None:
         out = os.fspath(out)

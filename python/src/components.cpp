@@ -14,6 +14,7 @@
 #include <moshape/core/parameters.hpp>
 #include <moshape/core/problem.hpp>
 #include <moshape/shaping/shaper.hpp>
+#include <moshape/shaping/state.hpp>
 
 #include "arrays.hpp"
 #include "bindings.hpp"
@@ -352,7 +353,8 @@ py::object python_view(const PopulationView& population) {
       py::arg("ids") = ids, py::arg("ages") = to_numpy(ages));
 }
 
-class PythonShaper : public Shaper {
+// Its memory is the rule object itself, saved in checkpoints with pickle.
+class PythonShaper : public Shaper, public ShaperState {
  public:
   PythonShaper(SharedObject rule, std::string spec, ShaperScope scope)
       : rule_(std::move(rule)), spec_(std::move(spec)), scope_(scope) {}
@@ -375,6 +377,19 @@ class PythonShaper : public Shaper {
                               ": one row per individual, at least the raw objectives' columns");
       }
       return ObjectiveMatrix(rows_of(values));
+    });
+  }
+
+  void save_state(BinaryWriter& out) const override {
+    out.text(with_python("shaping rule '" + spec_ + "': pickle.dumps", [&] {
+      return std::string(py::bytes(py::module_::import("pickle").attr("dumps")(rule_.get())));
+    }));
+  }
+
+  void restore_state(BinaryReader& in) override {
+    const std::string saved = in.text();
+    rule_ = with_python("shaping rule '" + spec_ + "': pickle.loads", [&] {
+      return SharedObject(py::module_::import("pickle").attr("loads")(py::bytes(saved)));
     });
   }
 

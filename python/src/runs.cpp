@@ -175,8 +175,11 @@ RunOutcome run_settings(py::object out, std::size_t log_every, py::object callba
   const bool has_callback = !callback.is_none();
   const SharedObject on_generation(std::move(callback));
   CancelToken cancel;
+  // A run into a directory stops itself at a cancel request, leaving DIR.checkpoint to resume
+  // from (as `moshape run` does); otherwise the observer stops it between generations.
+  const bool stops_itself = !directory.empty() && run.algorithm->steps();
   const Observer observer = [&](const GenerationStats& stats) {
-    if (cancel.requested()) throw Interrupted();
+    if (!stops_itself && cancel.requested()) throw Interrupted();
     if (!has_callback) return;
     with_python("run: the callback", [&] { on_generation.get()(stats_dict(stats)); });
   };
@@ -184,8 +187,10 @@ RunOutcome run_settings(py::object out, std::size_t log_every, py::object callba
   result.directory = directory;
   result.outcome = run_interruptible(
       [&] {
-        return directory.empty() ? execute_run(run, observer, log_every)
-                                 : run_into_directory(run, directory, observer, log_every);
+        if (directory.empty()) return execute_run(run, observer, log_every);
+        const RunCheckpoints checkpoints{checkpoint_path(directory), run.config.checkpoint_every,
+                                         &cancel};
+        return run_into_directory(run, directory, observer, log_every, checkpoints);
       },
       cancel);
   return result;

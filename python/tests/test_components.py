@@ -130,6 +130,48 @@ def test_rule_parameters_reach_the_class_and_change_the_run():
         moshape.run(problem="zdt1", shaping="py-penalty:power=1.5")
 
 
+class Alternating:
+    """A rule with memory: every other call it adds a tenth of the other objective."""
+
+    restored = 0  # copies made by unpickling (copy.deepcopy too takes this path)
+
+    def __init__(self):
+        self.calls = 0
+
+    def __setstate__(self, state):
+        Alternating.restored += 1
+        self.__dict__.update(state)
+
+    def shape(self, view):
+        self.calls += 1
+        return view.raw + (self.calls % 2) * 0.1 * view.raw[:, ::-1]
+
+
+moshape.register_shaping("py-alternating", Alternating)
+
+
+def test_a_python_rule_is_checkpointed_with_its_memory(tmp_path):
+    settings = dict(problem="zdt1", shaping="py-alternating", population=12, generations=20,
+                    seed=6, checkpoint_every=5)
+
+    def fail_at_twelve(stats):
+        if stats["generation"] == 12:
+            raise RuntimeError("stop at 12")
+
+    with pytest.raises(RuntimeError, match="stop at 12"):
+        moshape.run(out=tmp_path / "run", callback=fail_at_twelve, **settings)
+    assert (tmp_path / "run.checkpoint").exists() and not (tmp_path / "run").exists()
+    Alternating.restored = 0
+    resumed = moshape.run(out=tmp_path / "run", **settings)  # from generation 10
+    copies_resuming = Alternating.restored
+    Alternating.restored = 0
+    uninterrupted = moshape.run(out=tmp_path / "fresh", **settings)
+    assert copies_resuming == Alternating.restored + 1  # the checkpoint's rule, unpickled
+    np.testing.assert_array_equal(resumed.objectives, uninterrupted.objectives)
+    flat = dict(settings, shaping="none")
+    assert not np.array_equal(moshape.run(**flat).objectives, uninterrupted.objectives)
+
+
 def test_the_optimizer_takes_python_components():
     optimizer = moshape.Optimizer(problem="py-schaffer", shaping="py-penalty:weight=0.1",
                                   population=8, generations=3)

@@ -98,15 +98,28 @@ def interrupt_after(seconds):
     return timer
 
 
-def test_keyboard_interrupt_stops_a_run_at_the_next_generation(tmp_path):
+def test_keyboard_interrupt_stops_a_run_and_the_same_call_resumes_it(tmp_path):
+    settings = dict(problem="zdt1", population=100, generations=3000, seed=4)
+    uninterrupted = moshape.run(**settings)
     started = time.monotonic()
     timer = interrupt_after(0.5)
     try:
         with pytest.raises(KeyboardInterrupt):
-            moshape.run(problem="zdt1", population=100, generations=1_000_000,
-                        out=tmp_path / "run")
+            moshape.run(out=tmp_path / "run", **settings)
     finally:
         timer.cancel()
-    assert time.monotonic() - started < 5
+    assert time.monotonic() - started < 2.5  # stopped well before the end
     assert not (tmp_path / "run").exists()  # nothing half-written
-    assert os.listdir(tmp_path) == []
+    assert sorted(os.listdir(tmp_path)) == ["run.checkpoint"]
+    resumed = moshape.run(out=tmp_path / "run", **settings)
+    np.testing.assert_array_equal(resumed.objectives, uninterrupted.objectives)
+    assert sorted(os.listdir(tmp_path)) == ["run"]
+
+
+def test_keyboard_interrupt_stops_a_run_in_memory():
+    timer = interrupt_after(0.3)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            moshape.run(problem="zdt1", population=100, generations=1_000_000)
+    finally:
+        timer.cancel()
