@@ -10,13 +10,13 @@ settings of `moshape run`; problems and shaping rules written in Python (`regist
 
 import json
 import os
+import re
 import sys
 import tempfile
 from pathlib import Path
 
 from ._moshape import (  # noqa: F401  (the package's public names)
     Error,
-    Optimizer,
     RunResult,
     __version__,
     additive_epsilon,
@@ -66,6 +66,43 @@ RunResult.generations = property(
         "pandas is installed, else a dict of arrays (also as `generations_table`).")
 
 
+# Problem and rule objects given to run() or Optimizer instead of a spec, by id(), with the
+# name each was registered under (the object is kept, so its id is not reused).
+_GIVEN = {}
+
+
+def _spec_of(value, register):
+    """A spec string as it is; an object (or class) registered once under a generated name."""
+    if isinstance(value, str):
+        return value
+    found = _GIVEN.get(id(value))
+    if found is None:
+        base = getattr(value, "__name__", None) or type(value).__name__
+        name = "py-" + (re.sub(r"[^a-z0-9]+", "-", base.lower()).strip("-") or "object")
+        name = f"{name}-{len(_GIVEN) + 1}"
+        register(name, value)
+        found = _GIVEN[id(value)] = (value, name)
+    return found[1]
+
+
+def _settings(settings):
+    """`problem` and `shaping` given as objects become the names they are registered under."""
+    settings = dict(settings)
+    if "problem" in settings:
+        settings["problem"] = _spec_of(settings["problem"], register_problem)
+    if "shaping" in settings:
+        settings["shaping"] = _spec_of(settings["shaping"], register_shaping)
+    return settings
+
+
+class Optimizer(_moshape.Optimizer):
+    __doc__ = _moshape.Optimizer.__doc__ + """
+`problem` and `shaping` may also be objects, as for run()."""
+
+    def __init__(self, **settings):
+        super().__init__(**_settings(settings))
+
+
 def run(*, out=None, log_every=1, callback=None, **settings):
     """One run, as `moshape run` does it; returns a RunResult.
 
@@ -73,7 +110,9 @@ def run(*, out=None, log_every=1, callback=None, **settings):
     Table 1 settings when `scenario` names a rover scenario file), e.g.
     problem="zdt1", algorithm="nsga2:survival=pruning-crowding", shaping="none", seed=1,
     generations=250, population=100, evaluations=0, reference_point=[1.1, 1.1], threads=1.
-    Specs name registered components, a Python problem or rule too.
+    Specs name registered components, a Python problem or rule too; `problem` and `shaping`
+    may also be the objects themselves (or their classes), which are then registered once
+    under a generated name such as "py-myproblem-1" (run.yaml records that name).
 
     out: None keeps the run in memory; a path writes the usual run directory there (front.csv,
     genomes.csv, generations.csv, run.yaml, ...), all at once when the run is complete. With
@@ -87,7 +126,7 @@ def run(*, out=None, log_every=1, callback=None, **settings):
     """
     if out is not None:
         out = os.fspath(out)
-    return _moshape._run(out=out, log_every=log_every, callback=callback, **settings)
+    return _moshape._run(out=out, log_every=log_every, callback=callback, **_settings(settings))
 
 
 def _spec_file(spec):

@@ -172,6 +172,20 @@ def test_a_python_rule_is_checkpointed_with_its_memory(tmp_path):
     assert not np.array_equal(moshape.run(**flat).objectives, uninterrupted.objectives)
 
 
+def test_objects_may_be_given_instead_of_names():
+    problem = Schaffer(d=3)
+    result = moshape.run(problem=problem, shaping=Penalty(weight=0.0), population=8,
+                         generations=2)
+    assert "problem: py-schaffer-" in result.config and "shaping: py-penalty-" in result.config
+    np.testing.assert_array_equal(result.objectives, Schaffer(3).evaluate(result.genomes))
+    again = moshape.run(problem=problem, population=8, generations=2)
+    assert again.config.split("problem: ")[1].split()[0] == \
+        result.config.split("problem: ")[1].split()[0]  # registered once
+    optimizer = moshape.Optimizer(problem=Walk, population=8, generations=1)
+    optimizer.step()
+    assert optimizer.done and "problem: py-walk-" in optimizer.config
+
+
 def test_the_optimizer_takes_python_components():
     optimizer = moshape.Optimizer(problem="py-schaffer", shaping="py-penalty:weight=0.1",
                                   population=8, generations=3)
