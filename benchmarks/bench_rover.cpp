@@ -11,10 +11,13 @@
 #include <string>
 #include <vector>
 
+#include <moshape/algorithms/mome.hpp>
 #include <moshape/algorithms/nsga2.hpp>
 #include <moshape/algorithms/variation.hpp>
 #include <moshape/core/entropy.hpp>
 #include <moshape/core/problem.hpp>
+#include <moshape/problems/registry.hpp>
+#include <moshape/problems/rover/registration.hpp>
 #include <moshape/problems/rover/rover.hpp>
 #include <moshape/runs/output_files.hpp>
 #include <moshape/shaping/registry.hpp>
@@ -203,6 +206,77 @@ void BM_RoverGeneration(benchmark::State& state) {
   run_trial(state, 100);
 }
 BENCHMARK(BM_RoverGeneration)->Unit(benchmark::kMillisecond);
+
+// MOME's bookkeeping in one generation of a Table 1-sized rover run (batch 75, QDax's 64 cells
+// and fronts of 50, the team's final positions as descriptor), without the rollouts: /0 all of
+// it, /1 drawing the 76 parents (a filled cell, then a member), /2 inserting 75 evaluated
+// children (cell lookup and the cell's dominance checks), /3 the statistics MOME adds (MOQD
+// score, coverage). The archive was filled by 2 000 random policies' evaluations; each iteration
+// inserts the next 75 of 3 000 more (as children, they are moved in). Compare with
+// BM_RoverGeneration's seconds_per_generation: the bound is 10 %.
+void BM_MomeBookkeeping(benchmark::State& state) {
+  moshape::ProblemRegistry problems;
+  moshape::rover::register_rover_problem(problems);
+  const moshape::Problem problem = exp1();
+  const moshape::BehaviourDescriptor descriptor =
+      problems.domain("rover").descriptors(problem).front();
+  moshape::Engine cvt = moshape::make_engine(1);
+  const moshape::ObjectiveMatrix centroids =
+      moshape::cvt_centroids(64, descriptor.lower, descriptor.upper, 20000, cvt);
+  const auto evaluated = [&](std::size_t count, std::uint64_t seed) {
+    moshape::Engine engine = moshape::make_engine(seed);
+    std::vector<moshape::MomeMember> members;
+    for (std::size_t i = 0; i < count; ++i) {
+      moshape::MomeMember member;
+      member.genome = problem.sample_initial(engine);
+      const moshape::Evaluation evaluation = problem.evaluate(member.genome);
+      member.objectives = -evaluation.objectives;  // rewards, maximised
+      member.descriptor = descriptor.describe(member.genome, evaluation);
+      member.behaviour = evaluation.behaviour;
+      members.push_back(std::move(member));
+    }
+    return members;
+  };
+  moshape::MomeArchive archive(centroids, descriptor.lower, descriptor.upper, 50);
+  for (moshape::MomeMember& member : evaluated(2000, 3))
+    archive.insert(std::move(member));
+  const std::size_t filled = archive.size();
+  // 40 generations' children, inserted in turn: the archive evolves as a run's does.
+  const std::vector<moshape::MomeMember> pool = evaluated(40 * 75, 4);
+  const moshape::Vector reference = moshape::Vector::Constant(2, 1.0);
+  benchmark::DoNotOptimize(archive.moqd_score(reference));  // a run's archive knows its volumes
+  moshape::Engine engine = moshape::make_engine(5);
+  const int part = static_cast<int>(state.range(0));  // 0 all, 1 parents, 2 insertion, 3 metrics
+  std::vector<moshape::MomeMember> batch;
+  std::size_t next = 0;
+  for (auto _ : state) {
+    // Copies of the next 75 children, outside the timing (a run moves its children in).
+    state.PauseTiming();
+    batch.assign(pool.begin() + static_cast<std::ptrdiff_t>(next),
+                 pool.begin() + static_cast<std::ptrdiff_t>(next + 75));
+    next = (next + 75) % pool.size();
+    state.ResumeTiming();
+    if (part == 0 || part == 1) {
+      std::vector<std::size_t> cells;
+      for (std::size_t c = 0; c < archive.cell_count(); ++c) {
+        if (!archive.cell(c).empty()) cells.push_back(c);
+      }
+      for (int i = 0; i < 76; ++i) {
+        const auto& members = archive.cell(cells[moshape::uniform_index(engine, cells.size())]);
+        benchmark::DoNotOptimize(&members[moshape::uniform_index(engine, members.size())].genome);
+      }
+    }
+    if (part == 0 || part == 2) {
+      for (moshape::MomeMember& child : batch)
+        archive.insert(std::move(child));
+    }
+    if (part == 0 || part == 3) {
+      benchmark::DoNotOptimize(archive.moqd_score(reference) + archive.coverage());
+    }
+  }
+  state.counters["archive_members"] = static_cast<double>(filled);
+}
+BENCHMARK(BM_MomeBookkeeping)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
 
 // One checkpoint of a Table 1 run (entropy-bonus shaping) at generation 20, as
 // run_into_directory writes it: the optimizer's whole state serialised, then replaced atomically

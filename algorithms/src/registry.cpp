@@ -3,6 +3,7 @@
 #include <sstream>
 #include <utility>
 
+#include <moshape/algorithms/mome.hpp>
 #include <moshape/algorithms/nsga2.hpp>
 #include <moshape/algorithms/spea2.hpp>
 #include <moshape/core/errors.hpp>
@@ -38,6 +39,25 @@ std::unique_ptr<Algorithm> make_spea2(const ParameterValues& values,
   settings.variation = context.variation;
   settings.refinement = context.refinement;
   return std::make_unique<Spea2>(settings);
+}
+
+std::unique_ptr<Algorithm> make_mome(const ParameterValues& values,
+                                     const AlgorithmContext& context) {
+  if (!context.descriptor) {
+    throw InvalidArgument(
+        "algorithm 'mome' keys its cells on a behaviour descriptor; expected a "
+        "run whose problem offers one (the run's `descriptor`)");
+  }
+  MomeSettings settings;
+  settings.population = context.population;
+  settings.cells = static_cast<std::size_t>(values.integer("cells"));
+  settings.front = static_cast<std::size_t>(values.integer("front"));
+  settings.batch = static_cast<std::size_t>(values.integer("batch"));
+  settings.cvt_samples = static_cast<std::size_t>(values.integer("cvt_samples"));
+  settings.threads = context.threads;
+  settings.variation = context.variation;
+  settings.descriptor = *context.descriptor;
+  return std::make_unique<Mome>(settings);
 }
 
 // SPEA2's archive = 0 means the population size: written out, as run records always were.
@@ -134,6 +154,23 @@ void register_builtin_algorithms(AlgorithmRegistry& registry) {
                 make_spea2,
                 true,
                 resolve_spea2});
+  AlgorithmType mome;
+  mome.name = "mome";
+  mome.summary =
+      "MOME (Pierrot et al. 2022), QDax's MOMERepertoire: a CVT archive over the run's behaviour "
+      "descriptor (a fixed seed; k-means++ and Lloyd on cvt_samples uniform points), each cell a "
+      "non-dominated set of at most `front` raw members; parents uniform over filled cells, then "
+      "within the cell; a child no member dominates enters and removes those it dominates, "
+      "unless its cell is full (then it is dropped); takes no shaping; defaults as QDax's "
+      "example";
+  mome.parameters = {integer_parameter("cells", "64", "CVT cells", 1, 1000000),
+                     integer_parameter("front", "50", "members per cell at most", 1, 1000000),
+                     integer_parameter("batch", "100", "offspring per generation", 1, 1e9),
+                     integer_parameter("cvt_samples", "20000",
+                                       "uniform samples k-means runs on (>= cells)", 1, 1e8)};
+  mome.make = make_mome;
+  mome.uses_descriptor = true;
+  registry.add(std::move(mome));
 }
 
 AlgorithmRegistry builtin_algorithm_registry() {

@@ -519,21 +519,21 @@ void RunContext::restore(BinaryReader& in) {
   state->restore_state(in);
 }
 
-std::vector<Vector> make_offspring(const std::vector<Vector>& parents, std::size_t count,
-                                   const std::function<std::size_t()>& pick_parent,
+std::vector<Vector> make_offspring(std::size_t count,
+                                   const std::function<const Vector&()>& next_parent,
                                    const VariationSettings& variation, const Bounds& bounds,
                                    Engine& engine) {
   std::vector<Vector> children;
   children.reserve(count + 1);
   while (children.size() < count) {
     // Both parents are drawn before any variation draw, so the order of draws is fixed.
-    const std::size_t a = pick_parent();
-    const std::size_t b = pick_parent();
+    const Vector& a = next_parent();
+    const Vector& b = next_parent();
     Vector first;
     Vector second;
     if (variation.crossover) {
-      first = parents[a];
-      second = parents[b];
+      first = a;
+      second = b;
       variation.crossover->cross(first, second, bounds, engine);
       if (variation.mutation) {
         variation.mutation->mutate(first, bounds, engine);
@@ -541,17 +541,25 @@ std::vector<Vector> make_offspring(const std::vector<Vector>& parents, std::size
       }
     } else if (variation.mutation) {
       // Mutated straight from the parents: no copy first.
-      variation.mutation->mutate_copy(parents[a], first, bounds, engine);
-      variation.mutation->mutate_copy(parents[b], second, bounds, engine);
+      variation.mutation->mutate_copy(a, first, bounds, engine);
+      variation.mutation->mutate_copy(b, second, bounds, engine);
     } else {
-      first = parents[a];
-      second = parents[b];
+      first = a;
+      second = b;
     }
     children.push_back(std::move(first));
     children.push_back(std::move(second));
   }
   children.resize(count);
   return children;
+}
+
+std::vector<Vector> make_offspring(const std::vector<Vector>& parents, std::size_t count,
+                                   const std::function<std::size_t()>& pick_parent,
+                                   const VariationSettings& variation, const Bounds& bounds,
+                                   Engine& engine) {
+  return make_offspring(
+      count, [&]() -> const Vector& { return parents[pick_parent()]; }, variation, bounds, engine);
 }
 
 }  // namespace moshape::detail

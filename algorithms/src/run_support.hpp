@@ -145,5 +145,11 @@ std::vector<Vector> make_offspring(const std::vector<Vector>& parents, std::size
                                    const std::function<std::size_t()>& pick_parent,
                                    const VariationSettings& variation, const Bounds& bounds,
                                    Engine& engine);
+// The same with each parent drawn by `next_parent` (a reference valid until the children are
+// made), for parents that are not one vector of genomes (MOME's cells).
+std::vector<Vector> make_offspring(std::size_t count,
+                                   const std::function<const Vector&()>& next_parent,
+                                   const VariationSettings& variation, const Bounds& bounds,
+                                   Engine& engine);
 
 }  // namespace moshape::detail

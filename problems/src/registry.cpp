@@ -35,17 +35,29 @@ std::vector<std::string> hook_names(const ProblemDomain& domain) {
   return hooks;
 }
 
-// The decision vector, in the problem's bounds: the descriptor every synthetic problem offers.
-std::vector<BehaviourDescriptor> decision_descriptor(const Problem& problem) {
+// The first `count` decision variables, in the problem's bounds.
+BehaviourDescriptor leading_variables(const Problem& problem, Eigen::Index count, std::string name,
+                                      std::string summary) {
   BehaviourDescriptor descriptor;
-  descriptor.name = "variables";
-  descriptor.summary = "the decision vector";
-  for (Eigen::Index i = 0; i < problem.dimension(); ++i)
+  descriptor.name = std::move(name);
+  descriptor.summary = std::move(summary);
+  for (Eigen::Index i = 0; i < count; ++i)
     descriptor.components.push_back("x" + std::to_string(i + 1));
-  descriptor.lower = problem.bounds().lower;
-  descriptor.upper = problem.bounds().upper;
-  descriptor.describe = [](const Vector& genome, const Evaluation&) { return genome; };
-  return {descriptor};
+  descriptor.lower = problem.bounds().lower.head(count);
+  descriptor.upper = problem.bounds().upper.head(count);
+  descriptor.describe = [count](const Vector& genome, const Evaluation&) {
+    return Vector(genome.head(count));
+  };
+  return descriptor;
+}
+
+// What every synthetic problem offers: its first two decision variables (the default, a plane
+// an archive can tile) and the whole decision vector.
+std::vector<BehaviourDescriptor> decision_descriptor(const Problem& problem) {
+  const Eigen::Index d = problem.dimension();
+  return {leading_variables(problem, std::min<Eigen::Index>(2, d), "first-two-variables",
+                            "the first two decision variables"),
+          leading_variables(problem, d, "variables", "the decision vector")};
 }
 
 ProblemDomain synthetic_domain(const std::string& name) {

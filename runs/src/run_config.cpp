@@ -213,6 +213,10 @@ std::vector<RunField> make_fields() {
       "cobyla or any NLopt LN_*/LD_* name; parameters every, members, budget, rho, step, "
       "objectives=raw|shaped; refinement evaluations count in the budget",
       &RunConfig::refine));
+  fields.push_back(text_field("descriptor",
+                              "behaviour descriptor an archive algorithm (mome) keys its cells on, "
+                              "one the problem offers (`moshape problems`); empty = the first",
+                              &RunConfig::descriptor));
   {
     RunField f;
     f.key = "plugins";
@@ -268,8 +272,16 @@ std::vector<RunField> make_fields() {
 // Settings added after runs were recorded: at their defaults they are left out of
 // run_identity(), so the runs and studies made before them keep their identities, and a
 // run.yaml that moshape wrote before them is complete without them.
+// Settings added after identities were first recorded, each with the value that stood for it
+// before it existed: at that value it stays out of identities, and files from before may lack it.
+const std::map<std::string, std::string>& added_later_defaults() {
+  static const std::map<std::string, std::string> defaults = {
+      {"duplicates", "keep"}, {"checkpoint_every", "0"}, {"descriptor", ""}};
+  return defaults;
+}
+
 bool added_later(const std::string& key) {
-  return key == "duplicates" || key == "checkpoint_every";
+  return added_later_defaults().count(key) > 0;
 }
 
 // The values the legacy settings had when they were settings of every run: an algorithm that
@@ -579,7 +591,7 @@ std::string run_identity(const RunConfig& config, const std::string& scenario_di
     if (field.key == "algorithm") items = {algorithm.spec};
     if (field.legacy) items = {algorithm.legacy.at(field.key)};
     if (added_later(field.key) &&
-        items == std::vector<std::string>{legacy_defaults().at(field.key)})
+        items == std::vector<std::string>{added_later_defaults().at(field.key)})
       continue;
     // The scenario counts by its content, not by where it lies.
     if (field.key == "scenario" && !config.scenario.empty()) items = {scenario_digest};
@@ -736,6 +748,35 @@ AlgorithmContext algorithm_context(const RunConfig& config, const Problem& probl
   return context;
 }
 
+void attach_descriptor(RunConfig& config, AlgorithmContext& context,
+                       const AlgorithmRegistry& algorithms, const Problem& problem,
+                       const ProblemDomain& domain) {
+  const AlgorithmType& type = algorithms.type(parse_spec(config.algorithm, "algorithm spec").name);
+  if (!type.uses_descriptor) {
+    config.descriptor.clear();
+    return;
+  }
+  const std::vector<BehaviourDescriptor> offered =
+      domain.descriptors ? domain.descriptors(problem) : std::vector<BehaviourDescriptor>{};
+  if (offered.empty()) {
+    throw InvalidArgument("algorithm '" + type.name + "' keys on a behaviour descriptor, but " +
+                          "problem '" + domain.name + "' offers none; expected a problem with " +
+                          "descriptors (`moshape problems` lists them)");
+  }
+  std::vector<std::string> names;
+  for (const BehaviourDescriptor& d : offered) {
+    names.push_back(d.name);
+    if (config.descriptor.empty() || d.name == config.descriptor) {
+      d.validate();
+      context.descriptor = d;
+      config.descriptor = d.name;
+      return;
+    }
+  }
+  throw InvalidArgument(invalid_text("", "descriptor", config.descriptor,
+                                     "one problem '" + domain.name + "' offers: " + join(names)));
+}
+
 std::string fold_algorithm_spec(RunConfig& config, const AlgorithmRegistry& algorithms,
                                 const AlgorithmContext& context) {
   const ParsedSpec parsed = parse_spec(config.algorithm, "algorithm spec");
@@ -789,6 +830,7 @@ std::unique_ptr<Algorithm> make_run_algorithm(const RunConfig& given, const Prob
   const ProblemDomain& domain = run_problem_domain(config, registries.problems);
   AlgorithmContext context = detail::algorithm_context(config, problem, domain);
   detail::fold_algorithm_spec(config, registries.algorithms, context);
+  detail::attach_descriptor(config, context, registries.algorithms, problem, domain);
   context.population = config.population;
   return registries.algorithms.make(config.algorithm, context);
 }

@@ -25,4 +25,13 @@ AlgorithmContext algorithm_context(const RunConfig& config, const Problem& probl
 std::string fold_algorithm_spec(RunConfig& config, const AlgorithmRegistry& algorithms,
                                 const AlgorithmContext& context);
 
+// For an algorithm that uses a behaviour descriptor (AlgorithmType::uses_descriptor): puts the
+// problem's descriptor named by config.descriptor (empty = its first) into `context` and writes
+// its name into config.descriptor; refuses a name the problem does not offer, or a problem with
+// none. For any other algorithm, clears config.descriptor (it changes nothing there, so it stays
+// out of the run's identity).
+void attach_descriptor(RunConfig& config, AlgorithmContext& context,
+                       const AlgorithmRegistry& algorithms, const Problem& problem,
+                       const ProblemDomain& domain);
+
 }  // namespace moshape::detail

@@ -357,6 +357,7 @@ ResolvedRun resolve_run(const RunConfig& config, const Registries& registries) {
   canonicalise_sizes(run.config, problem, domain);
   AlgorithmContext context = detail::algorithm_context(run.config, problem, domain);
   detail::fold_algorithm_spec(run.config, registries.algorithms, context);
+  detail::attach_descriptor(run.config, context, registries.algorithms, problem, domain);
   context.population = run.config.population;
   run.algorithm = registries.algorithms.make(run.config.algorithm, context);
 

@@ -125,7 +125,8 @@ TEST_F(CliRun, BadInputLeavesNothingBehind) {
   const auto problem = run({"run", "--problem", "zdt5", "--out", out});
   EXPECT_THAT(problem.err, HasSubstr("problem = 'zdt5' is unknown; expected one of: dtlz1"));
   const auto algorithm = run({"run", "--algorithm", "moead", "--out", out});
-  EXPECT_THAT(algorithm.err, HasSubstr("algorithm = 'moead' is unknown; expected one of: nsga2, "));
+  EXPECT_THAT(algorithm.err,
+              HasSubstr("algorithm = 'moead' is unknown; expected one of: mome, nsga2, "));
   EXPECT_THAT(algorithm.err, HasSubstr("spea2\n"));
   const auto reference = run({"run", "--reference", "1 1 1", "--generations", "1", "--out", out});
   EXPECT_THAT(reference.err, HasSubstr("reference_point has 3 values"));

@@ -40,7 +40,7 @@ TEST(RunConfig, ValidationNamesFieldValueAndRule) {
   EXPECT_EQ(config.validation_error(), "");
   EXPECT_THAT([&] { resolve_run(config, builtin_shaper_registry()); },
               testing::ThrowsMessage<Error>(
-                  HasSubstr("algorithm = 'moead' is unknown; expected one of: nsga2, ")));
+                  HasSubstr("algorithm = 'moead' is unknown; expected one of: mome, nsga2, ")));
   config.algorithm = "nsga2:survival";
   EXPECT_THAT(
       config.validation_error(),

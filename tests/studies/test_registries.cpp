@@ -51,7 +51,7 @@ class Registry : public ::testing::Test {
 
 TEST_F(Registry, AlgorithmSpecsAreCheckedAndCanonical) {
   const AlgorithmRegistry registry = builtin_algorithm_registry();
-  EXPECT_EQ(registry.names(), (std::vector<std::string>{"nsga2", "spea2"}));
+  EXPECT_EQ(registry.names(), (std::vector<std::string>{"mome", "nsga2", "spea2"}));
   EXPECT_EQ(registry.parse("nsga2:survival=pruning-crowding").canonical_spec(),
             "nsga2:survival=pruning-crowding,duplicates=keep");
   AlgorithmContext context;
@@ -60,7 +60,7 @@ TEST_F(Registry, AlgorithmSpecsAreCheckedAndCanonical) {
   EXPECT_EQ(registry.canonical_spec("spea2:archive=7", context), "spea2:archive=7");
   EXPECT_THAT([&] { registry.parse("moead"); },
               testing::ThrowsMessage<InvalidArgument>(
-                  "algorithm = 'moead' is unknown; expected one of: nsga2, spea2"));
+                  "algorithm = 'moead' is unknown; expected one of: mome, nsga2, spea2"));
   EXPECT_THAT([&] { registry.parse("nsga2:archive=3"); },
               testing::ThrowsMessage<InvalidArgument>(
                   "algorithm 'nsga2' has no parameter 'archive'; its parameters: survival, "
@@ -235,8 +235,8 @@ TEST_F(Registry, AStudyAndItsReportResolveNamesInTheCallersRegistries) {
   std::ostringstream out;
   EXPECT_THAT([&] { study(spec, "without"); },
               testing::ThrowsMessage<InvalidArgument>(HasSubstr("line")));
-  const StudyOutcome outcome = run_study(
-      spec, (root_ / "study").string(), StudyOptions{.jobs = 2, .registries = &registries}, out);
+  const StudyOutcome outcome = run_study(spec, (root_ / "study").string(),
+                                         StudyOptions{.jobs = 2, .registries = &registries}, out);
   EXPECT_EQ(outcome.ran, 2u);
   EXPECT_EQ(outcome.failed, 0u);
   EXPECT_ANY_THROW(write_report((root_ / "study").string()));

@@ -17,6 +17,7 @@
 #include <moshape/algorithms/algorithm.hpp>
 #include <moshape/algorithms/refinement.hpp>
 #include <moshape/algorithms/variation.hpp>
+#include <moshape/core/descriptor.hpp>
 #include <moshape/core/parameters.hpp>
 
 namespace moshape {
@@ -29,6 +30,9 @@ struct AlgorithmContext {
   VariationSettings variation;   ///< the run's crossover and mutation for this problem
   /// NLopt refinement inside the run (every >= 1); set only for types with refines_inside.
   std::optional<RefinementSettings> refinement;
+  /// The behaviour descriptor the run chose (RunConfig::descriptor) from its problem's; set
+  /// only for types with uses_descriptor.
+  std::optional<BehaviourDescriptor> descriptor;
 };
 
 /// A named algorithm: its parameters and how to build one from checked values.
@@ -44,6 +48,10 @@ struct AlgorithmType {
   /// Optional: the values with those that depend on the run written out (spea2's archive = 0
   /// becomes the population size), so equal runs have equal records and identities.
   std::function<ParameterValues(const ParameterValues&, const AlgorithmContext&)> resolve;
+  /// Whether it keys on a behaviour descriptor (an archive of behaviour niches, MOME): a run
+  /// gives it the problem's descriptor named by RunConfig::descriptor, or the first one, and
+  /// refuses a problem that offers none.
+  bool uses_descriptor = false;
 };
 
 /// Algorithms by name: builds them from spec strings, checking every parameter.
@@ -78,7 +86,8 @@ class AlgorithmRegistry {
   std::map<std::string, AlgorithmType> types_;
 };
 
-/// Adds `nsga2` (population, survival, duplicates) and `spea2` (archive).
+/// Adds `nsga2` (population, survival, duplicates), `spea2` (archive) and `mome` (cells, front,
+/// batch, cvt_samples).
 void register_builtin_algorithms(AlgorithmRegistry& registry);
 /// A registry holding the built-in algorithms.
 AlgorithmRegistry builtin_algorithm_registry();

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include <moshape/core/descriptor.hpp>
 #include <moshape/core/metrics.hpp>
 #include <moshape/core/parameters.hpp>
 #include <moshape/core/problem.hpp>
@@ -35,19 +36,6 @@ struct ProblemSource {
 struct RunFile {
   std::string name;     ///< file name, no directory
   std::string content;  ///< written as is
-};
-
-/// A fixed-length description of one individual's behaviour with finite bounds, e.g. the final
-/// positions of a rover team: what an archive method keys its cells on.
-struct BehaviourDescriptor {
-  std::string name;                     ///< as specs name it, e.g. "final-positions"
-  std::string summary;                  ///< one line for `moshape problems`
-  std::vector<std::string> components;  ///< one name per value, e.g. "rover0.x"
-  Vector lower;                         ///< finite, one per component
-  Vector upper;                         ///< finite, >= lower
-  /// The descriptor of one evaluated individual (its genome and evaluation); values outside
-  /// [lower, upper] are clamped by whoever bins them.
-  std::function<Vector(const Vector& genome, const Evaluation& evaluation)> describe;
 };
 
 /// One trial judged by a yes/no criterion on its final front (TrialOutcome::judge).

@@ -64,6 +64,10 @@ struct RunConfig {
   /// NLopt refinement spec (see parse_refinement_spec); empty = none. every=0 refines the final
   /// front after the run, every=K >= 1 inside the run.
   std::string refine;
+  /// Behaviour descriptor an archive algorithm (MOME) keys its cells on: one the problem offers
+  /// (`moshape problems` lists them, e.g. the rover's final-positions); empty = the problem's
+  /// first. Other algorithms ignore it, and resolve_run() clears it for them.
+  std::string descriptor;
 
   std::uint64_t seed = 1;   ///< the run's only source of randomness
   std::size_t threads = 1;  ///< evaluation threads, 0 = all; results do not depend on it
