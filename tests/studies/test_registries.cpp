@@ -221,6 +221,40 @@ TEST_F(Registry, CodeInTheProcessRegistersWithoutASharedLibrary) {
   EXPECT_EQ(execute_run(run).generations.size(), 4u);
 }
 
+TEST_F(Registry, ARunsDescriptorReachesMomeAndStaysOutOfOtherIdentities) {
+  const Registries registries = builtin_registries();
+  RunConfig config;
+  config.problem = "zdt1";
+  config.algorithm = "mome:cells=8,cvt_samples=200";
+  config.population = 10;
+  config.generations = 3;
+  const ResolvedRun mome = resolve_run(config, registries);
+  EXPECT_EQ(mome.config.descriptor, "first-two-variables");  // the problem's first, written out
+  config.descriptor = "variables";
+  EXPECT_NE(resolve_run(config, registries).identity, mome.identity);
+  config.descriptor = "nope";
+  EXPECT_THAT([&] { resolve_run(config, registries); },
+              testing::ThrowsMessage<InvalidArgument>(
+                  HasSubstr("descriptor = 'nope' is invalid; expected one problem 'zdt1' offers: "
+                            "first-two-variables, variables")));
+  RunConfig nsga2 = config;
+  nsga2.algorithm = "nsga2";
+  const ResolvedRun with = resolve_run(nsga2, registries);
+  nsga2.descriptor.clear();
+  EXPECT_EQ(with.config.descriptor, "");
+  EXPECT_EQ(with.identity, resolve_run(nsga2, registries).identity);
+  RunConfig line;
+  line.problem = "zdt1";
+  line.algorithm = "mome";
+  line.scenario = "";
+  const std::vector<std::string> outputs = {"moqd_score", "coverage"};
+  std::vector<std::string> declared;
+  for (const MetricSpec& metric : resolve_run(line, registries).metrics)
+    declared.push_back(metric.name);
+  for (const std::string& name : outputs)
+    EXPECT_NE(std::find(declared.begin(), declared.end(), name), declared.end()) << name;
+}
+
 TEST_F(Registry, AStudyAndItsReportResolveNamesInTheCallersRegistries) {
   Registries registries = builtin_registries();
   ProblemDomain line = line_domain();
