@@ -259,8 +259,7 @@ std::vector<std::string> variant_labels(const Study& study) {
 
 std::vector<ReportProblem> load_problems(const fs::path& directory, const Study& study,
                                          const std::vector<TrialSummary>& summary,
-                                         const std::string& baseline,
-                                         const Registries* given) {
+                                         const std::string& baseline, const Registries* given) {
   // A plug-in's problems are built by its code: the study's plug-ins are loaded when a problem
   // is not built in (a study of shaping plug-ins alone needs none of them here).
   Registries registries = given != nullptr ? *given : builtin_registries();
@@ -637,42 +636,75 @@ std::string outcome_section(const ReportProblem& problem, const TrialOutcome& ou
   std::ostringstream md;
   std::vector<std::string> counts;
   std::size_t any = 0;
+  const bool kept = static_cast<bool>(outcome.judge_kept);
   md << "### " << outcome.title << "\n\n"
-     << outcome.explanation << " Interval: Wilson score, 95 %.\n\n"
+     << outcome.explanation << (kept ? " " + outcome.kept_explanation : std::string())
+     << " Interval: Wilson score, 95 %.\n\n"
      << "| variant | trials | " << outcome.achieved_column << " | " << outcome.rate_column
-     << " | 95 % interval | " << outcome.members_column << " |\n|---|---|---|---|---|---|\n";
-  for (const ReportVariant& variant : problem.variants) {
-    const std::string& label = variant.configuration->variant;
+     << " | 95 % interval | " << outcome.members_column << " |";
+  if (kept) {
+    md << " kept: " << outcome.achieved_column << " | kept: " << outcome.rate_column
+       << " | 95 % interval | " << outcome.kept_members_column << " |";
+  }
+  md << "\n|---|---|---|---|---|---|" << (kept ? "---|---|---|---|" : "") << "\n";
+  // One judge over a variant's trials: the count, the members, or why it could not be made.
+  struct Tally {
     std::size_t achieved = 0, members = 0, meeting = 0;
     std::string failure;
+  };
+  const auto tally = [](const ReportVariant& variant, const auto& judge) {
+    Tally t;
     for (const ReportTrial& trial : variant.trials) {
       try {
-        const FrontVerdict verdict = outcome.judge(trial.directory.string());
-        achieved += verdict.achieved ? 1 : 0;
-        members += verdict.members;
-        meeting += verdict.members_meeting;
+        const FrontVerdict verdict = judge(trial.directory.string());
+        t.achieved += verdict.achieved ? 1 : 0;
+        t.members += verdict.members;
+        t.meeting += verdict.members_meeting;
       } catch (const Error& error) {
-        failure = error.what();
+        t.failure = error.what();
         break;
       }
     }
-    if (!failure.empty()) {
-      md << "| " << cell(label) << " | " << variant.trials.size()
-         << " | not computed: " << cell(failure) << " | | | |\n";
-      continue;
-    }
-    const Proportion rate = wilson_interval(achieved, variant.trials.size());
-    counts.push_back(label + " " + std::to_string(achieved) + " of " + std::to_string(rate.trials));
-    any += achieved;
-    md << "| " << cell(label) << " | " << rate.trials << " | " << achieved << " | "
-       << shown(rate.rate, 3) << " | [" << shown(rate.low, 3) << ", " << shown(rate.high, 3)
-       << "] | " << meeting << " of " << members << " |\n";
-    const std::string& key = outcome.name;
+    return t;
+  };
+  const auto record = [&](const std::string& label, const std::string& key, const Tally& t,
+                          std::size_t trials) {
+    const Proportion rate = wilson_interval(t.achieved, trials);
     stats.add(problem.name, label, "", key + "_trials", static_cast<double>(rate.trials));
-    stats.add(problem.name, label, "", key + "_count", static_cast<double>(achieved));
+    stats.add(problem.name, label, "", key + "_count", static_cast<double>(t.achieved));
     stats.add(problem.name, label, "", key + "_rate", rate.rate);
     stats.add(problem.name, label, "", key + "_wilson_low", rate.low, "Wilson score, 95 %");
     stats.add(problem.name, label, "", key + "_wilson_high", rate.high, "Wilson score, 95 %");
+    return " | " + std::to_string(t.achieved) + " | " + shown(rate.rate, 3) + " | [" +
+           shown(rate.low, 3) + ", " + shown(rate.high, 3) + "] | " + std::to_string(t.meeting) +
+           " of " + std::to_string(t.members) + " |";
+  };
+  for (const ReportVariant& variant : problem.variants) {
+    const std::string& label = variant.configuration->variant;
+    const std::size_t trials = variant.trials.size();
+    const Tally front = tally(variant, outcome.judge);
+    md << "| " << cell(label) << " | " << trials;
+    if (!front.failure.empty()) {
+      md << " | not computed: " << cell(front.failure) << " | | | |";
+    } else {
+      md << record(label, outcome.name, front, trials);
+      counts.push_back(label + " " + std::to_string(front.achieved) + " of " +
+                       std::to_string(trials));
+      any += front.achieved;
+    }
+    if (kept) {
+      const Tally all = tally(variant, outcome.judge_kept);
+      if (!all.failure.empty()) {
+        md << " not computed: " << cell(all.failure) << " | | | |";
+      } else {
+        md << " " << record(label, outcome.name + "_kept", all, trials).substr(3);
+        any += all.achieved;
+        if (front.failure.empty()) {
+          counts.back() += " (" + std::to_string(all.achieved) + " counting all it kept)";
+        }
+      }
+    }
+    md << "\n";
   }
   md << "\n";
   summary = outcome.title + ": " +
@@ -1036,7 +1068,8 @@ ReportOutcome write_report(const std::string& directory, const ReportOptions& op
     throw InvalidArgument(
         invalid_text("", "baseline", baseline, "a variant of the study: " + join(labels)));
   }
-  std::vector<ReportProblem> problems = load_problems(dir, study, summary, baseline, options.registries);
+  std::vector<ReportProblem> problems =
+      load_problems(dir, study, summary, baseline, options.registries);
   apply_references(problems, options.references);
   for (ReportProblem& problem : problems)
     problem.hypervolume_post_hoc = detail::post_hoc_of(problem, problem.measures().front());

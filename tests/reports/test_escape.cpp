@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,8 @@
 #include <moshape/core/errors.hpp>
 #include <moshape/problems/rover/rover.hpp>
 #include <moshape/reports/report.hpp>
+#include <moshape/runs/registries.hpp>
+#include <moshape/runs/single_run.hpp>
 #include <moshape/studies/study.hpp>
 
 #include "studies/study_test_support.hpp"
@@ -149,6 +152,60 @@ TEST(Escape, ATrialEscapesWhenOneFrontMemberIsPaidByAFarPoi) {
   fs::remove_all(escaped);
 }
 
+TEST(Escape, EverythingATrialKeptIsJudgedFromFarPoisCsv) {
+  const rover::RoverScenario scenario = exp1();
+  const rover::RoverWorld world(scenario);
+  const SampleMatrix near = rover::simulate(world, team(Route{{{3, 12.5}}})).positions;
+  const SampleMatrix far =
+      rover::simulate(world, team(Route{{{9.5, 0.8}, {10.5, 0.8}, {15, 7.5}}})).positions;
+  const std::string csv = kept_far_pois_csv(scenario, {near, far, near}, {true, false, true});
+  EXPECT_EQ(csv, "member,in_front,far_paid\n0,1,0\n1,0,1\n2,1,0\n");
+  const fs::path dir = trial_directory("kept");
+  std::ofstream(dir / "far-pois.csv") << csv;
+  const TrialEscape kept = kept_escape(dir.string());
+  EXPECT_EQ(kept.members, 3u);
+  EXPECT_EQ(kept.escaped_members, 1u);  // kept, though not on the front
+  std::ofstream(dir / "far-pois.csv") << "member,in_front,far_paid\n0,1,2\n";
+  EXPECT_THAT([&] { kept_escape(dir.string()); },
+              ::testing::ThrowsMessage<ParseError>(::testing::HasSubstr(
+                  "far-pois.csv:2: expected member,in_front,far_paid with 0 or 1 flags")));
+  fs::remove(dir / "far-pois.csv");
+  EXPECT_THAT([&] { kept_escape(dir.string()); },
+              ::testing::ThrowsMessage<InvalidArgument>(::testing::HasSubstr("cannot open")));
+  fs::remove_all(dir);
+}
+
+TEST(Escape, RoverRunsRecordEveryKeptMemberAgainstTheFarPois) {
+  for (const std::string& algorithm :
+       {std::string("nsga2"), std::string("mome:cells=8,cvt_samples=400")}) {
+    RunConfig config = RunConfig::rover_defaults(scenario_path("exp1-wall-short.yaml"));
+    config.algorithm = algorithm;
+    config.population = 8;
+    config.generations = 4;
+    const fs::path dir = trial_directory("run-" + algorithm.substr(0, 4));
+    fs::remove_all(dir);
+    const SingleRunOutcome outcome =
+        run_into_directory(resolve_run(config, builtin_registries()), dir.string());
+    const std::string csv = testing_support::slurp(dir / "far-pois.csv");
+    const auto rows = static_cast<Eigen::Index>(std::count(csv.begin(), csv.end(), '\n')) - 1;
+    EXPECT_EQ(rows, outcome.result.objectives.rows()) << algorithm;  // all it kept
+    const TrialEscape front = trial_escape(
+        dir.string(), rover::load_rover_scenario(scenario_path("exp1-wall-short.yaml")));
+    std::size_t in_front = 0, front_far = 0;
+    std::istringstream lines(csv);
+    std::string line;
+    std::getline(lines, line);
+    while (std::getline(lines, line)) {
+      in_front += line[line.size() - 3] == '1' ? 1 : 0;
+      front_far += line[line.size() - 3] == '1' && line.back() == '1' ? 1 : 0;
+    }
+    EXPECT_EQ(in_front, front.members) << algorithm;
+    EXPECT_EQ(front_far, front.escaped_members) << algorithm;
+    EXPECT_LE(front.escaped_members, kept_escape(dir.string()).escaped_members);
+    fs::remove_all(dir);
+  }
+}
+
 TEST(Escape, MalformedTrajectoriesNameTheFileAndLine) {
   const fs::path dir = trial_directory("malformed");
   const std::string path = (dir / "trajectories.csv").string();
@@ -204,9 +261,13 @@ TEST(Escape, TheReportHasAnEscapeTableForScenariosWithFarPoisOnly) {
   // After 3 generations from a random start nobody is behind the wall: 0 of 3, [0, 0.561].
   EXPECT_THAT(md, ::testing::HasSubstr("| keep none | 3 | 0 | 0 | [0, 0.561] | 0 of "));
   EXPECT_THAT(md, ::testing::HasSubstr("| last none | 3 | 0 | 0 | [0, 0.561] | 0 of "));
+  // ...and by everything each trial kept: its 8 members, 24 over the 3 trials.
+  EXPECT_THAT(md, ::testing::HasSubstr("| 0 | 0 | [0, 0.561] | 0 of 24 |\n"));
+  EXPECT_THAT(md, ::testing::HasSubstr("kept: escaped | kept: escape rate"));
   const std::string stats = slurp(outcome.stats);
   EXPECT_THAT(stats, ::testing::HasSubstr("\nwall,keep none,,escape_trials,3,\n"));
   EXPECT_THAT(stats, ::testing::HasSubstr("\nwall,last none,,escape_rate,0,\n"));
+  EXPECT_THAT(stats, ::testing::HasSubstr("\nwall,last none,,escape_kept_trials,3,\n"));
   EXPECT_THAT(stats, ::testing::HasSubstr(
                          "\nwall,keep none,,escape_wilson_low,0,\"Wilson score, 95 %\"\n"));
   EXPECT_EQ(stats.find("temporal,keep none,,escape"), std::string::npos);

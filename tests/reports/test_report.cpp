@@ -148,7 +148,8 @@ TEST_F(Report, SmokeStudyHasItsTablesAndEveryFigureItLinks) {
   EXPECT_THAT(md, HasSubstr("- Too few trials for any test against the baseline `none` to reach "
                             "p < 0.05.\n"));
   EXPECT_THAT(md, HasSubstr("- Escape from the local optimum: no trial of any variant (none 0 of "
-                            "3, entropy-bonus:beta=0.05,k=5 0 of 3).\n"));
+                            "3 (0 counting all it kept), entropy-bonus:beta=0.05,k=5 0 of 3 (0 "
+                            "counting all it kept)).\n"));
   // Every effect says which way it points, and that the test cannot reach significance.
   EXPECT_THAT(md, ::testing::ContainsRegex(" better, (negligible|small|medium|large); too few "
                                            "trials for p < 0.05 \\(3 and 3: the smallest p any "

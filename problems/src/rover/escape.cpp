@@ -169,5 +169,48 @@ TrialEscape trial_escape(const std::string& trial_directory, const rover::RoverS
   return escape;
 }
 
+std::string kept_far_pois_csv(const rover::RoverScenario& scenario,
+                              const std::vector<SampleMatrix>& kept_positions,
+                              const std::vector<bool>& in_front) {
+  const PoiPayments payments(scenario);
+  const std::vector<std::size_t> far = far_pois(scenario);
+  std::ostringstream out;
+  out << "member,in_front,far_paid\n";
+  for (std::size_t member = 0; member < kept_positions.size(); ++member) {
+    const std::vector<double> paid = payments.of(kept_positions[member]);
+    const bool far_paid =
+        std::any_of(far.begin(), far.end(), [&](std::size_t p) { return paid[p] > 0; });
+    out << member << ',' << (in_front[member] ? 1 : 0) << ',' << (far_paid ? 1 : 0) << '\n';
+  }
+  return out.str();
+}
+
+TrialEscape kept_escape(const std::string& trial_directory) {
+  const std::string path = (std::filesystem::path(trial_directory) / "far-pois.csv").string();
+  std::ifstream in(path);
+  if (!in) {
+    throw InvalidArgument(path +
+                          ": cannot open file for reading (trials run before moshape "
+                          "recorded what they kept have none)");
+  }
+  std::string line;
+  if (!std::getline(in, line) || line != "member,in_front,far_paid") {
+    throw ParseError(path, 1, "expected the header 'member,in_front,far_paid'");
+  }
+  TrialEscape escape;
+  for (std::size_t number = 2; std::getline(in, line); ++number) {
+    std::istringstream fields(line);
+    std::string member, in_front, far_paid, extra;
+    if (!std::getline(fields, member, ',') || !std::getline(fields, in_front, ',') ||
+        !std::getline(fields, far_paid, ',') || std::getline(fields, extra, ',') ||
+        (in_front != "0" && in_front != "1") || (far_paid != "0" && far_paid != "1")) {
+      throw ParseError(path, number,
+                       "expected member,in_front,far_paid with 0 or 1 flags, got '" + line + "'");
+    }
+    ++escape.members;
+    escape.escaped_members += far_paid == "1" ? 1 : 0;
+  }
+  return escape;
+}
 
 }  // namespace moshape

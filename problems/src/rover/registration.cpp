@@ -32,7 +32,20 @@ std::vector<RunFile> trajectories(const Problem& problem, std::span<const Vector
       }
     }
   }
-  return {{"trajectories.csv", out.str()}};
+  std::vector<RunFile> files = {{"trajectories.csv", out.str()}};
+  // Where a scenario has far POIs, whether each member the run keeps is paid by one: an
+  // archive may keep such a member outside the global front.
+  const RoverScenario& scenario = rover_of(problem).scenario();
+  if (!far_pois(scenario).empty()) {
+    std::vector<SampleMatrix> kept;
+    for (const Vector& genome : genomes)
+      kept.push_back(rover_of(problem).trajectory(genome).positions);
+    std::vector<bool> in_front(genomes.size(), false);
+    for (const std::size_t member : front)
+      in_front[member] = true;
+    files.push_back({"far-pois.csv", kept_far_pois_csv(scenario, kept, in_front)});
+  }
+  return files;
 }
 
 // A descriptor over the team's positions (2 values per rover) in the world's box.
@@ -90,6 +103,15 @@ std::vector<TrialOutcome> escape_outcomes(const Problem& problem) {
   escape.members_column = "front members paid by a far POI";
   escape.judge = [scenario](const std::string& directory) {
     const TrialEscape trial = trial_escape(directory, scenario);
+    return FrontVerdict{trial.escaped(), trial.members, trial.escaped_members};
+  };
+  escape.kept_explanation =
+      "Kept: the same criterion on every member the algorithm keeps at the end (NSGA-II's final "
+      "population, MOME's whole archive), from far-pois.csv, so an archive that keeps a far-POI "
+      "member outside the global front is seen.";
+  escape.kept_members_column = "kept members paid by a far POI";
+  escape.judge_kept = [](const std::string& directory) {
+    const TrialEscape trial = kept_escape(directory);
     return FrontVerdict{trial.escaped(), trial.members, trial.escaped_members};
   };
   return {escape};

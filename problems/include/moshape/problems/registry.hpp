@@ -60,6 +60,12 @@ struct TrialOutcome {
   /// Judges one finished trial from the files of its directory (extra_outputs' included);
   /// throws Error when they cannot be read.
   std::function<FrontVerdict(const std::string& trial_directory)> judge;
+  /// Optional: the same criterion on everything the algorithm keeps at the end (its final
+  /// population or archive), not only its front; the report then gives both, with stats.csv rows
+  /// NAME_kept_count, NAME_kept_rate, NAME_kept_wilson_low and NAME_kept_wilson_high.
+  std::function<FrontVerdict(const std::string& trial_directory)> judge_kept;
+  std::string kept_explanation;     ///< the sentence saying what judge_kept counts
+  std::string kept_members_column;  ///< e.g. "kept members paid by a far POI"
 };
 
 /// A kind of problem: its parameters, its factory and its hooks.

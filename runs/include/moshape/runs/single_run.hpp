@@ -24,6 +24,8 @@
 ///   metrics.csv      when the run declares metrics: name,better,description of each, so a
 ///                    report knows which way each column is better
 ///   trajectories.csv rover runs: every front member's path, member,step,rover,x,y
+///   far-pois.csv     rover runs of scenarios with far POIs: member,in_front,far_paid for every
+///                    member the run keeps (its final population or archive), 0/1 flags
 ///   scenario.yaml    rover runs: a copy of the scenario file, which run.yaml refers to, so the
 ///                    directory repeats from anywhere
 ///   run.yaml         the resolved configuration (enough to rerun the run), the moshape version,

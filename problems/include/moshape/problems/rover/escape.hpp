@@ -53,4 +53,17 @@ struct TrialEscape {
 /// Reads DIRECTORY/trajectories.csv.
 TrialEscape trial_escape(const std::string& trial_directory, const rover::RoverScenario& scenario);
 
+/// far-pois.csv of a run: for every member the run keeps at the end (NSGA-II's final
+/// population, SPEA2's archive, MOME's whole archive), `member,in_front,far_paid` (0/1 each;
+/// member: the index in the run's final population). An archive that keeps a far-POI member
+/// outside the global front shows here, not in trajectories.csv.
+std::string kept_far_pois_csv(const rover::RoverScenario& scenario,
+                              const std::vector<SampleMatrix>& kept_positions,
+                              const std::vector<bool>& in_front);
+
+/// Everything a trial kept against the far POIs: DIRECTORY/far-pois.csv (members: rows;
+/// escaped_members: rows with far_paid = 1). Throws InvalidArgument naming the file when it is
+/// absent (a trial run before moshape wrote it) and ParseError naming the line when malformed.
+TrialEscape kept_escape(const std::string& trial_directory);
+
 }  // namespace moshape
