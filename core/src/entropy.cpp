@@ -138,8 +138,7 @@ inline void squared_distances_after(const double* columns, Eigen::Index n, Eigen
 // Writes the squared k-th nearest-other distance of every sample to `kth`. Each pair's distance
 // is computed once (upper triangle) and offered to both rows' k-best lists.
 template <int D>
-void brute_force_kth_squared(SampleView samples, int k, BruteForceScratch scratch,
-                             double* kth) {
+void brute_force_kth_squared(SampleView samples, int k, BruteForceScratch scratch, double* kth) {
   const Eigen::Index n = samples.rows();
   const Eigen::Index d = samples.cols();
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -162,8 +161,7 @@ void brute_force_kth_squared(SampleView samples, int k, BruteForceScratch scratc
 }
 
 // Compile-time dimensions let the compiler unroll the coordinate loop for the common small d.
-void brute_force_dispatch(SampleView samples, int k, BruteForceScratch scratch,
-                          double* kth) {
+void brute_force_dispatch(SampleView samples, int k, BruteForceScratch scratch, double* kth) {
   switch (samples.cols()) {
     case 1:
       return brute_force_kth_squared<1>(samples, k, scratch, kth);

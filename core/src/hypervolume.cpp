@@ -112,8 +112,7 @@ HypervolumeAlgorithm automatic_choice(std::size_t dim) {
 
 }  // namespace
 
-double hypervolume(ObjectiveView points, const Vector& reference,
-                   HypervolumeAlgorithm algorithm) {
+double hypervolume(ObjectiveView points, const Vector& reference, HypervolumeAlgorithm algorithm) {
   hv_detail::validate_input(points, reference, "hypervolume");
   const hv_detail::PointsView view = hv_detail::view_of(points);
   const std::size_t dim = view.stride;
@@ -162,8 +161,8 @@ Vector hypervolume_contributions(ObjectiveView points, const Vector& reference) 
   }
 }
 
-std::vector<Eigen::Index> smallest_contributors(ObjectiveView points,
-                                                const Vector& reference, std::size_t k) {
+std::vector<Eigen::Index> smallest_contributors(ObjectiveView points, const Vector& reference,
+                                                std::size_t k) {
   const Vector contributions = hypervolume_contributions(points, reference);
   std::vector<Eigen::Index> order(static_cast<std::size_t>(contributions.size()));
   for (std::size_t i = 0; i < order.size(); ++i)

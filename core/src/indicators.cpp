@@ -27,8 +27,7 @@ void check_set(ObjectiveView set, const char* function, const char* argument) {
   }
 }
 
-void check_sets(ObjectiveView approximation, ObjectiveView reference_set,
-                const char* function) {
+void check_sets(ObjectiveView approximation, ObjectiveView reference_set, const char* function) {
   check_set(approximation, function, "approximation");
   check_set(reference_set, function, "reference_set");
   if (approximation.cols() != reference_set.cols()) {
@@ -65,8 +64,8 @@ double squared_plus_distance(const double* z, const double* a, Eigen::Index m) {
 
 // Mean over reference points z of sqrt(min_a distance2(z, a)).
 template <class SquaredDistance>
-double mean_nearest_distance(ObjectiveView approximation,
-                             ObjectiveView reference_set, SquaredDistance distance2) {
+double mean_nearest_distance(ObjectiveView approximation, ObjectiveView reference_set,
+                             SquaredDistance distance2) {
   const Eigen::Index m = reference_set.cols();
   double total = 0.0;
   for (Eigen::Index r = 0; r < reference_set.rows(); ++r) {
@@ -92,8 +91,7 @@ double igd_plus(ObjectiveView approximation, ObjectiveView reference_set) {
   return mean_nearest_distance(approximation, reference_set, squared_plus_distance);
 }
 
-double additive_epsilon(ObjectiveView approximation,
-                        ObjectiveView reference_set) {
+double additive_epsilon(ObjectiveView approximation, ObjectiveView reference_set) {
   check_sets(approximation, reference_set, "additive_epsilon");
   const Eigen::Index m = reference_set.cols();
   double epsilon = -std::numeric_limits<double>::infinity();

@@ -101,8 +101,7 @@ std::vector<std::vector<std::size_t>> sort_two_objectives(ObjectiveView points) 
 
 // Does any member of `front` dominate point p? Scans the most recently added members first:
 // they are the lexicographically closest to p, hence the likeliest dominators.
-bool front_dominates(ObjectiveView points, const std::vector<std::size_t>& front,
-                     std::size_t p) {
+bool front_dominates(ObjectiveView points, const std::vector<std::size_t>& front, std::size_t p) {
   const double* target = points.row(static_cast<Eigen::Index>(p)).data();
   const Eigen::Index m = points.cols();
   for (auto it = front.rbegin(); it != front.rend(); ++it) {
@@ -211,8 +210,7 @@ DistinctFront distinct_non_dominated(ObjectiveView points) {
   return distinct;
 }
 
-std::vector<double> crowding_distance(ObjectiveView points,
-                                      const std::vector<std::size_t>& front) {
+std::vector<double> crowding_distance(ObjectiveView points, const std::vector<std::size_t>& front) {
   check_front_indices(points, front);
   check_no_nan(points, "crowding_distance");
   const std::size_t size = front.size();

@@ -71,8 +71,7 @@ ObjectiveMatrix true_front_sample(const Problem& problem) {
 std::vector<ObjectiveMetric> true_front_metrics(const Problem& problem) {
   // One sample per run, shared by the three metrics' functions (and their copies).
   const auto front = std::make_shared<const ObjectiveMatrix>(true_front_sample(problem));
-  const auto of_front = [front](
-                            double (*indicator)(ObjectiveView, ObjectiveView)) {
+  const auto of_front = [front](double (*indicator)(ObjectiveView, ObjectiveView)) {
     return [front, indicator](const ObjectiveMatrix& raw) {
       const std::vector<std::size_t> members = distinct_non_dominated(raw).members;
       ObjectiveMatrix points(static_cast<Eigen::Index>(members.size()), raw.cols());
