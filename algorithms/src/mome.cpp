@@ -377,7 +377,9 @@ class MomeOptimizer final : public Optimizer {
     return stats;
   }
   RunResult result() const override {
-    return detail::to_result(members(true), context_.evaluations(), generation_);
+    RunResult result = detail::to_result(members(true), context_.evaluations(), generation_);
+    result.archive = layout();
+    return result;
   }
 
   void save(std::ostream& out) const override {
@@ -440,6 +442,24 @@ class MomeOptimizer final : public Optimizer {
       }
     }
     return all;
+  }
+
+  // Each member's cell and descriptor, in members()' order.
+  ArchiveCells layout() const {
+    ArchiveCells cells;
+    cells.descriptor = settings_.descriptor.name;
+    cells.components = settings_.descriptor.components;
+    cells.centroids = archive_.centroids();
+    cells.descriptors =
+        ObjectiveMatrix(static_cast<Eigen::Index>(archive_.size()), archive_.centroids().cols());
+    Eigen::Index row = 0;
+    for (std::size_t c = 0; c < archive_.cell_count(); ++c) {
+      for (const MomeMember& member : archive_.cell(c)) {
+        cells.cells.push_back(c);
+        cells.descriptors.row(row++) = member.descriptor.transpose();
+      }
+    }
+    return cells;
   }
 
   MomeSettings settings_;

@@ -388,6 +388,7 @@ RunResult refine_result(const Problem& problem, RunResult result,
   result.refinement.members += round.report.members;
   result.refinement.improved += round.report.improved;
   result.refinement.nonfinite += round.report.nonfinite;
+  result.archive.reset();  // a refined member's descriptor is no longer known
   return result;
 }
 

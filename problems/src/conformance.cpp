@@ -97,10 +97,12 @@ void check_hooks(const ProblemDomain& domain, const Problem& problem,
   }
   if (domain.extra_outputs) {
     const std::vector<std::size_t> front = {0};
-    for (const RunFile& file : domain.extra_outputs(problem, genomes, front)) {
-      if (file.name.empty() || file.name.find('/') != std::string::npos) {
-        failures.push_back("extra_outputs: file name '" + file.name +
-                           "' is empty or holds a directory");
+    for (const bool archive : {false, true}) {
+      for (const RunFile& file : domain.extra_outputs(problem, {genomes, front, archive})) {
+        if (file.name.empty() || file.name.find('/') != std::string::npos) {
+          failures.push_back("extra_outputs: file name '" + file.name +
+                             "' is empty or holds a directory");
+        }
       }
     }
   }

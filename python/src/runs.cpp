@@ -286,6 +286,22 @@ void bind_runs(py::module_& m) {
           [](const RunOutcome& r) { return behaviour_list(r.outcome.result.behaviours); },
           "The final population's behaviours, one (samples, features) array each.")
       .def_property_readonly(
+          "archive",
+          [](const RunOutcome& r) -> py::object {
+            const std::optional<ArchiveCells>& archive = r.outcome.result.archive;
+            if (!archive) return py::none();
+            py::dict cells;
+            cells["descriptor"] = archive->descriptor;
+            cells["components"] = archive->components;
+            cells["centroids"] = to_numpy(archive->centroids);
+            cells["cells"] = to_numpy(archive->cells);
+            cells["descriptors"] = to_numpy(archive->descriptors);
+            return cells;
+          },
+          "For an archive over behaviour cells (MOME), archive.csv and centroids.csv as a dict: "
+          "descriptor (its name), components, centroids (C, d), cells (each member's, N) and "
+          "descriptors (N, d), row for row with `genomes`; None for other algorithms.")
+      .def_property_readonly(
           "generations_table",
           [](const RunOutcome& r) {
             return generations_table(r.outcome.generations, r.outcome.metrics);

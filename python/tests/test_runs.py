@@ -51,6 +51,28 @@ def test_the_result_holds_the_population_and_the_log():
     assert "problem: zdt1" in result.config and "seed: 5" in result.config
 
 
+def test_an_archive_run_gives_every_members_cell_as_archive_csv_has_it(tmp_path):
+    mome = dict(SETTINGS, algorithm="mome:cells=6,front=4,batch=12,cvt_samples=300",
+                population=12)
+    result = moshape.run(out=tmp_path / "mome", **mome)
+    archive = result.archive
+    assert archive["descriptor"] == "first-two-variables"
+    assert archive["components"] == ["x1", "x2"]
+    assert archive["centroids"].shape == (6, 2)
+    np.testing.assert_array_equal(archive["descriptors"], result.genomes[:, :2])
+    nearest = np.argmin(((archive["descriptors"][:, None, :] -
+                          archive["centroids"][None, :, :]) ** 2).sum(axis=2), axis=1)
+    np.testing.assert_array_equal(archive["cells"], nearest)
+    with open(tmp_path / "mome" / "archive.csv", newline="") as file:
+        rows = list(csv.reader(file))
+    assert rows[0] == ["member", "cell", "x1", "x2", "f1", "f2"]
+    np.testing.assert_array_equal(np.array([[float(v) for v in row] for row in rows[1:]]),
+                                  np.column_stack([np.arange(len(result.genomes)),
+                                                   archive["cells"], archive["descriptors"],
+                                                   result.objectives]))
+    assert moshape.run(**SETTINGS).archive is None
+
+
 def test_maximised_objectives_are_reported_in_their_own_sense(source):
     result = moshape.run(scenario=str(source / "problems/rover/scenarios/exp1-wall.yaml"),
                          generations=3, population=8, seed=2)

@@ -91,6 +91,45 @@ std::string genomes_csv(const SingleRunOutcome& outcome, const std::vector<std::
   return out;
 }
 
+// archive.csv: every member of an archive over cells, its cell, descriptor and objectives.
+std::string archive_csv(const SingleRunOutcome& outcome, const ArchiveCells& archive) {
+  std::string out = "member,cell";
+  for (const std::string& name : archive.components)
+    out += ',' + csv_field(name);
+  for (const std::string& name : outcome.objective_names)
+    out += ',' + csv_field(name);
+  out += '\n';
+  const ObjectiveMatrix& objectives = outcome.result.objectives;
+  for (Eigen::Index member = 0; member < objectives.rows(); ++member) {
+    out += std::to_string(member) + ',' +
+           std::to_string(archive.cells[static_cast<std::size_t>(member)]);
+    for (Eigen::Index j = 0; j < archive.descriptors.cols(); ++j)
+      out += ',' + shortest_text(archive.descriptors(member, j));
+    for (Eigen::Index j = 0; j < objectives.cols(); ++j) {
+      const double internal = objectives(member, j);
+      const bool maximised = outcome.senses[static_cast<std::size_t>(j)] == Sense::maximise;
+      out += ',' + shortest_text(maximised ? -internal : internal);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+// centroids.csv: the cells' centres, so the archive's binning is known without recomputing it.
+std::string centroids_csv(const ArchiveCells& archive) {
+  std::string out = "cell";
+  for (const std::string& name : archive.components)
+    out += ',' + csv_field(name);
+  out += '\n';
+  for (Eigen::Index cell = 0; cell < archive.centroids.rows(); ++cell) {
+    out += std::to_string(cell);
+    for (Eigen::Index j = 0; j < archive.centroids.cols(); ++j)
+      out += ',' + shortest_text(archive.centroids(cell, j));
+    out += '\n';
+  }
+  return out;
+}
+
 constexpr const char* generations_header =
     "generation,evaluations,hypervolume,front_size,seconds,refinement_evaluations,"
     "refinement_nonfinite,entropy";
@@ -203,6 +242,10 @@ void write_result_files(const fs::path& dir, const SingleRunOutcome& outcome) {
   const std::vector<std::size_t>& front = distinct.members;
   write_whole_file(dir / "front.csv", front_csv(outcome, distinct));
   write_whole_file(dir / "genomes.csv", genomes_csv(outcome, front));
+  if (const std::optional<ArchiveCells>& archive = outcome.result.archive) {
+    write_whole_file(dir / "archive.csv", archive_csv(outcome, *archive));
+    write_whole_file(dir / "centroids.csv", centroids_csv(*archive));
+  }
   for (const RunFile& file : outcome.extra_files)
     write_whole_file(dir / file.name, file.content);
   if (!outcome.resolved.scenario.empty()) {
@@ -437,7 +480,9 @@ void finish_outcome(const ResolvedRun& run, SingleRunOutcome& outcome, const Obs
   if (run.domain && run.domain->extra_outputs) {
     const std::vector<std::size_t> front =
         distinct_non_dominated(outcome.result.objectives).members;
-    outcome.extra_files = run.domain->extra_outputs(*run.problem, outcome.result.genomes, front);
+    outcome.extra_files = run.domain->extra_outputs(
+        *run.problem,
+        FinalMembers{outcome.result.genomes, front, outcome.result.archive.has_value()});
   }
 }
 

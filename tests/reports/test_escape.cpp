@@ -202,6 +202,26 @@ TEST(Escape, RoverRunsRecordEveryKeptMemberAgainstTheFarPois) {
     EXPECT_EQ(in_front, front.members) << algorithm;
     EXPECT_EQ(front_far, front.escaped_members) << algorithm;
     EXPECT_LE(front.escaped_members, kept_escape(dir.string()).escaped_members);
+    // An archive's every member has its path recorded, and far-pois.csv agrees with them.
+    const bool archive = outcome.result.archive.has_value();
+    EXPECT_EQ(fs::exists(dir / "archive-trajectories.csv"), archive) << algorithm;
+    if (archive) {
+      const rover::RoverScenario scenario =
+          rover::load_rover_scenario(scenario_path("exp1-wall-short.yaml"));
+      const std::vector<MemberPath> paths =
+          read_trajectories((dir / "archive-trajectories.csv").string(), 2);
+      ASSERT_EQ(static_cast<Eigen::Index>(paths.size()), outcome.result.objectives.rows());
+      std::size_t far_paid = 0;
+      for (std::size_t i = 0; i < paths.size(); ++i) {
+        EXPECT_EQ(paths[i].member, i);
+        const std::vector<double> paid = poi_payouts(scenario, paths[i].positions);
+        bool any = false;
+        for (const std::size_t p : far_pois(scenario))
+          any = any || paid[p] > 0.0;
+        far_paid += any ? 1 : 0;
+      }
+      EXPECT_EQ(far_paid, kept_escape(dir.string()).escaped_members);
+    }
     fs::remove_all(dir);
   }
 }

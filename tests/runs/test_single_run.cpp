@@ -6,8 +6,10 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <moshape/core/errors.hpp>
@@ -277,6 +279,74 @@ TEST(SingleRun, ARoverRunDirectoryRepeatsFromAnywhere) {
   std::ofstream(root / "moved/scenario.yaml", std::ios::app) << "\n# edited\n";
   EXPECT_THAT([&] { read_run_config((root / "moved/run.yaml").string()); },
               testing::ThrowsMessage<InvalidArgument>(HasSubstr("has changed since the run")));
+  fs::remove_all(root);
+}
+
+// The rows of a CSV file of numbers, its header first as text.
+std::vector<std::vector<double>> numeric_rows(const fs::path& path, std::string& header) {
+  std::ifstream in(path);
+  std::getline(in, header);
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<double> row;
+    std::istringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');)
+      row.push_back(std::stod(field));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(SingleRun, AnArchiveRunRecordsEveryMembersCellDescriptorAndTheCentroids) {
+  RunConfig config = small_run("zdt1", "none");
+  config.algorithm = "mome:cells=6,front=4,batch=12,cvt_samples=300";
+  config.population = 12;
+  const fs::path root = fs::temp_directory_path() / "moshape_single_run_archive";
+  fs::remove_all(root);
+  const SingleRunOutcome outcome =
+      run_into_directory(resolve_run(config, builtin_shaper_registry()), (root / "run").string());
+  ASSERT_TRUE(outcome.result.archive.has_value());
+  std::string header;
+  const std::vector<std::vector<double>> centroids =
+      numeric_rows(root / "run/centroids.csv", header);
+  EXPECT_EQ(header, "cell,x1,x2");
+  ASSERT_EQ(centroids.size(), 6u);
+  const std::vector<std::vector<double>> archive = numeric_rows(root / "run/archive.csv", header);
+  EXPECT_EQ(header, "member,cell,x1,x2,f1,f2");
+  const RunResult& result = outcome.result;
+  ASSERT_EQ(archive.size(), result.genomes.size());
+  std::vector<std::size_t> per_cell(centroids.size(), 0);
+  for (std::size_t i = 0; i < archive.size(); ++i) {
+    const std::vector<double>& row = archive[i];
+    EXPECT_EQ(row[0], static_cast<double>(i));
+    // The descriptor is the genome's first two values, and its cell the nearest centroid.
+    EXPECT_EQ(row[2], result.genomes[i][0]);
+    EXPECT_EQ(row[3], result.genomes[i][1]);
+    std::size_t nearest = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t c = 0; c < centroids.size(); ++c) {
+      const double d =
+          std::pow(centroids[c][1] - row[2], 2) + std::pow(centroids[c][2] - row[3], 2);
+      if (d < best) best = d, nearest = c;
+    }
+    EXPECT_EQ(row[1], static_cast<double>(nearest)) << "member " << i;
+    ++per_cell[nearest];
+    EXPECT_EQ(row[4], result.objectives(static_cast<Eigen::Index>(i), 0));
+    EXPECT_EQ(row[5], result.objectives(static_cast<Eigen::Index>(i), 1));
+  }
+  for (const std::size_t members : per_cell)
+    EXPECT_LE(members, 4u);
+  // A population algorithm has no cells; a refined archive's cells are no longer known.
+  config.algorithm = "nsga2";
+  run_into_directory(resolve_run(config, builtin_shaper_registry()), (root / "nsga2").string());
+  EXPECT_FALSE(fs::exists(root / "nsga2/archive.csv"));
+  EXPECT_FALSE(fs::exists(root / "nsga2/centroids.csv"));
+  config.algorithm = "mome:cells=6,front=4,batch=12,cvt_samples=300";
+  config.refine = "bobyqa:members=2,budget=10";
+  const SingleRunOutcome refined = run_into_directory(
+      resolve_run(config, builtin_shaper_registry()), (root / "refined").string());
+  EXPECT_FALSE(refined.result.archive.has_value());
+  EXPECT_FALSE(fs::exists(root / "refined/archive.csv"));
   fs::remove_all(root);
 }
 

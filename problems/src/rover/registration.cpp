@@ -1,6 +1,7 @@
 #include <moshape/problems/rover/registration.hpp>
 
 #include <iomanip>
+#include <numeric>
 #include <sstream>
 
 #include <moshape/core/text.hpp>
@@ -18,33 +19,46 @@ const RoverProblem& rover_of(const Problem& problem) {
   return *rover;
 }
 
-// trajectories.csv: every front member's path, member,step,rover,x,y.
-std::vector<RunFile> trajectories(const Problem& problem, std::span<const Vector> genomes,
-                                  std::span<const std::size_t> front) {
+// The paths of `members` in trajectories.csv's layout, member,step,rover,x,y.
+std::string paths_csv(std::span<const std::size_t> members,
+                      const std::vector<SampleMatrix>& positions) {
   std::ostringstream out;
   out << std::setprecision(17) << "member,step,rover,x,y\n";
-  for (std::size_t member : front) {
-    const SampleMatrix positions = rover_of(problem).trajectory(genomes[member]).positions;
-    for (Eigen::Index step = 0; step < positions.rows(); ++step) {
-      for (Eigen::Index rover = 0; rover < positions.cols() / 2; ++rover) {
-        out << member << ',' << step << ',' << rover << ',' << positions(step, 2 * rover) << ','
-            << positions(step, 2 * rover + 1) << '\n';
+  for (std::size_t member : members) {
+    const SampleMatrix& path = positions[member];
+    for (Eigen::Index step = 0; step < path.rows(); ++step) {
+      for (Eigen::Index rover = 0; rover < path.cols() / 2; ++rover) {
+        out << member << ',' << step << ',' << rover << ',' << path(step, 2 * rover) << ','
+            << path(step, 2 * rover + 1) << '\n';
       }
     }
   }
-  std::vector<RunFile> files = {{"trajectories.csv", out.str()}};
-  // Where a scenario has far POIs, whether each member the run keeps is paid by one: an
-  // archive may keep such a member outside the global front.
+  return out.str();
+}
+
+// trajectories.csv: every front member's path; archive-trajectories.csv: every archive
+// member's; far-pois.csv where the scenario has far POIs.
+std::vector<RunFile> trajectories(const Problem& problem, const FinalMembers& kept) {
   const RoverScenario& scenario = rover_of(problem).scenario();
-  if (!far_pois(scenario).empty()) {
-    std::vector<SampleMatrix> kept;
-    for (const Vector& genome : genomes)
-      kept.push_back(rover_of(problem).trajectory(genome).positions);
-    std::vector<bool> in_front(genomes.size(), false);
-    for (const std::size_t member : front)
-      in_front[member] = true;
-    files.push_back({"far-pois.csv", kept_far_pois_csv(scenario, kept, in_front)});
+  const bool far = !far_pois(scenario).empty();
+  // Simulated once per member the files need: the front's, or everyone's.
+  std::vector<bool> in_front(kept.genomes.size(), false);
+  for (const std::size_t member : kept.front)
+    in_front[member] = true;
+  std::vector<SampleMatrix> positions(kept.genomes.size());
+  for (std::size_t member = 0; member < kept.genomes.size(); ++member) {
+    if (in_front[member] || far || kept.archive)
+      positions[member] = rover_of(problem).trajectory(kept.genomes[member]).positions;
   }
+  std::vector<RunFile> files = {{"trajectories.csv", paths_csv(kept.front, positions)}};
+  if (kept.archive) {
+    std::vector<std::size_t> everyone(kept.genomes.size());
+    std::iota(everyone.begin(), everyone.end(), std::size_t{0});
+    files.push_back({"archive-trajectories.csv", paths_csv(everyone, positions)});
+  }
+  // Whether each member the run keeps is paid by a far POI: an archive may keep such a member
+  // outside the global front.
+  if (far) files.push_back({"far-pois.csv", kept_far_pois_csv(scenario, positions, in_front)});
   return files;
 }
 

@@ -12,6 +12,7 @@
 #include <iosfwd>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,16 @@ struct GenerationStats {
 /// Called once per generation, generation 0 included, from the thread that called run().
 using Observer = std::function<void(const GenerationStats&)>;
 
+/// Where the members of an archive over behaviour cells lie (MOME): what a run directory's
+/// archive.csv and centroids.csv record.
+struct ArchiveCells {
+  std::string descriptor;               ///< the descriptor's name, e.g. "final-positions"
+  std::vector<std::string> components;  ///< one name per descriptor value
+  ObjectiveMatrix centroids{};          ///< one row per cell, in the descriptor's space
+  std::vector<std::size_t> cells{};     ///< each result member's cell (a row of centroids)
+  ObjectiveMatrix descriptors{};        ///< each result member's descriptor, one row each
+};
+
 /// What a run returns: its final population (or archive) and what it spent.
 struct RunResult {
   std::vector<Vector> genomes{};           ///< final population (NSGA-II) or archive (SPEA2)
@@ -84,6 +95,9 @@ struct RunResult {
   std::size_t evaluations = 0;             ///< used by the run
   std::size_t generations = 0;             ///< completed after generation 0
   RefinementReport refinement{};           ///< included in `evaluations`
+  /// Set by algorithms whose result is an archive over behaviour cells, row for row with
+  /// `genomes`; dropped by refine_result (refined members may have left their cells).
+  std::optional<ArchiveCells> archive{};
 };
 
 /// An evaluated population as an optimizer holds it (NSGA-II's population, SPEA2's archive).

@@ -138,7 +138,8 @@ RefinementRound refine_members(const RefinementSettings& settings,
 /// With a budget, at most `max_evaluations` are used. `shaper` is needed for shaped objectives;
 /// it is only cloned, never changed (pass the run's prototype). Shaped objectives of `result`
 /// that are not finite are refused (InvalidArgument naming the shaper, generation, individual
-/// and objective).
+/// and objective). An archive layout (RunResult::archive) is dropped: refined members may have
+/// left their cells.
 RunResult refine_result(const Problem& problem, RunResult result,
                         const RefinementSettings& settings, std::uint64_t seed,
                         const Shaper* shaper = nullptr,

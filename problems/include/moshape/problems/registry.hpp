@@ -38,6 +38,15 @@ struct RunFile {
   std::string content;  ///< written as is
 };
 
+/// What a run kept at the end, for a domain's extra files (ProblemDomain::extra_outputs).
+struct FinalMembers {
+  std::span<const Vector> genomes;     ///< the final population, or the whole archive
+  std::span<const std::size_t> front;  ///< its distinct non-dominated members (indexes genomes)
+  /// The algorithm keeps an archive over behaviour cells (MOME): the run writes archive.csv,
+  /// and files about every member are wanted, not only about the front's.
+  bool archive = false;
+};
+
 /// One trial judged by a yes/no criterion on its final front (TrialOutcome::judge).
 struct FrontVerdict {
   bool achieved = false;            ///< some front member meets the criterion
@@ -81,10 +90,8 @@ struct ProblemDomain {
   std::function<std::vector<double>(const Problem&)> default_reference_point;
   /// Genome index blocks of the agents (crossover sbx-per-agent); absent = not multi-agent.
   std::function<std::vector<IndexRange>(const Problem&)> agent_blocks;
-  /// Files about the final population's non-dominated members (`front` indexes `genomes`).
-  std::function<std::vector<RunFile>(const Problem&, std::span<const Vector> genomes,
-                                     std::span<const std::size_t> front)>
-      extra_outputs;
+  /// Files about what the run kept (the front's members; every member when it is an archive).
+  std::function<std::vector<RunFile>(const Problem&, const FinalMembers&)> extra_outputs;
   /// The behaviour descriptors a problem offers, the first being its default.
   std::function<std::vector<BehaviourDescriptor>(const Problem&)> descriptors;
   /// The criteria its trials are judged by in a report (may be none for a given problem).

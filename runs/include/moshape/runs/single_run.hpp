@@ -23,7 +23,14 @@
 ///                    read_generations() reads it back, and logs of any earlier layout
 ///   metrics.csv      when the run declares metrics: name,better,description of each, so a
 ///                    report knows which way each column is better
+///   archive.csv      runs whose result is an archive over behaviour cells (MOME): every member,
+///                    member,cell, the descriptor's components, the objectives in the problem's
+///                    sense (member: the index far-pois.csv and archive-trajectories.csv use;
+///                    absent after an after-run refinement, which may move members out of cells)
+///   centroids.csv    with archive.csv: the cells' centres, cell and the descriptor's components
 ///   trajectories.csv rover runs: every front member's path, member,step,rover,x,y
+///   archive-trajectories.csv  rover runs with archive.csv: every archive member's path, the
+///                    same layout
 ///   far-pois.csv     rover runs of scenarios with far POIs: member,in_front,far_paid for every
 ///                    member the run keeps (its final population or archive), 0/1 flags
 ///   scenario.yaml    rover runs: a copy of the scenario file, which run.yaml refers to, so the
