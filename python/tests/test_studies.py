@@ -44,7 +44,8 @@ def test_rerunning_resumes_and_reports(tmp_path):
     assert again["ran"] == 0 and again["finished_before"] == 12
     report = moshape.report(tmp_path / "study", latex=True)
     text = open(report["report"]).read()
-    assert "entropy-bonus:beta=0.05,k=5" in text and "Wilcoxon" in text
+    # The variant is labelled by its rule (the one spec of it), its spec shown beside it.
+    assert "| entropy-bonus |" in text and "entropy-bonus:beta=0.05" in text and "Wilcoxon" in text
     assert report["figures"] and all(os.path.isfile(f) for f in report["figures"])
     assert os.path.isfile(report["html"]) and os.path.isfile(report["latex"])
     with pytest.raises(ValueError, match=r"baseline = 'nothing' is invalid"):

@@ -248,15 +248,6 @@ ObjectiveMatrix read_front(const fs::path& path, std::size_t objectives) {
   return front;
 }
 
-std::vector<std::string> variant_labels(const Study& study) {
-  std::vector<std::string> labels;
-  for (const StudyConfiguration& c : study.configurations) {
-    if (std::find(labels.begin(), labels.end(), c.variant) == labels.end())
-      labels.push_back(c.variant);
-  }
-  return labels;
-}
-
 std::vector<ReportProblem> load_problems(const fs::path& directory, const Study& study,
                                          const std::vector<TrialSummary>& summary,
                                          const std::string& baseline, const Registries* given) {
@@ -711,6 +702,8 @@ std::string outcome_section(const ReportProblem& problem, const TrialOutcome& ou
             (any == 0 && !counts.empty() ? "no trial of any variant (" + join(counts) + ")"
                                          : join(counts)) +
             ".";
+  if (any == 0 && !counts.empty() && !outcome.none_achieved.empty())
+    summary += " " + outcome.none_achieved;
   return md.str();
 }
 
@@ -1062,12 +1055,13 @@ ReportOutcome write_report(const std::string& directory, const ReportOptions& op
   }
   const Study study = read_study(directory);
   const std::vector<TrialSummary> summary = read_trial_summaries(directory, study);
-  const std::vector<std::string> labels = variant_labels(study);
-  const std::string baseline = options.baseline.empty() ? study.baseline : options.baseline;
-  if (std::find(labels.begin(), labels.end(), baseline) == labels.end()) {
-    throw InvalidArgument(
-        invalid_text("", "baseline", baseline, "a variant of the study: " + join(labels)));
-  }
+  // --baseline names a label, or the shaping spec of one variant.
+  const std::string baseline =
+      options.baseline.empty() ? study.baseline
+                               : variant_label_of(study, options.baseline,
+                                                  options.registries ? options.registries->shapers
+                                                                     : builtin_shaper_registry(),
+                                                  "baseline");
   std::vector<ReportProblem> problems =
       load_problems(dir, study, summary, baseline, options.registries);
   apply_references(problems, options.references);

@@ -416,6 +416,44 @@ const StudyConfiguration& Study::configuration(const std::string& id) const {
 
 namespace {
 
+// A configuration's label as the grid gives it: the algorithm's prefix, the shaping variant's
+// given name (empty: a default one), the refinement's suffix, and the spec as written.
+struct PendingLabel {
+  std::string prefix, name, suffix, spec;
+};
+
+// Completes every configuration's label, the shaping variants without `name:` named by
+// short_shaping_names(); refuses two configurations of one problem with one label.
+void name_variants(std::vector<StudyConfiguration>& configurations,
+                   const std::vector<PendingLabel>& labels, const ShapingNames& names,
+                   const std::string& path) {
+  std::vector<std::string> unnamed, taken;
+  for (const auto& [spec, name] : names)
+    taken.push_back(name);
+  for (std::size_t i = 0; i < configurations.size(); ++i) {
+    const std::string& spec = configurations[i].shaping;
+    if (labels[i].name.empty() && std::find(unnamed.begin(), unnamed.end(), spec) == unnamed.end())
+      unnamed.push_back(spec);
+  }
+  const std::vector<std::string> short_names = short_shaping_names(unnamed, taken);
+  for (std::size_t i = 0; i < configurations.size(); ++i) {
+    StudyConfiguration& c = configurations[i];
+    std::string shaping = labels[i].name;
+    if (shaping.empty()) {
+      shaping = short_names[static_cast<std::size_t>(
+          std::find(unnamed.begin(), unnamed.end(), c.shaping) - unnamed.begin())];
+    }
+    c.variant = labels[i].prefix + shaping + labels[i].suffix;
+    for (std::size_t j = 0; j < i; ++j) {
+      if (configurations[j].problem == c.problem && configurations[j].variant == c.variant) {
+        throw InvalidArgument(path + ": configuration " + c.problem + " / " + c.variant +
+                              ": two different configurations have this variant name; "
+                              "expected one name per variant");
+      }
+    }
+  }
+}
+
 Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registries& registries,
                        std::vector<ResolvedRun>& resolved_runs) {
   check_keys(root, spec_keys, path, "study spec");
@@ -503,6 +541,7 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registri
   const YAML::Node checkpoint_every = root["checkpoint_every"];
 
   std::set<std::string> ids;
+  std::vector<PendingLabel> labels;  // one per configuration
   for (const Entry& problem : problems) {
     for (const Entry& algorithm : algorithms) {
       for (const std::string& shaping_spec :
@@ -561,22 +600,17 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registri
           c.shaping = c.settings.shaping;
           c.refine = c.settings.refine;
           const auto named = names.find(shaping_spec);
-          c.variant =
-              (algorithms.size() > 1 ? c.algorithm + " " : "") +
-              (named == names.end() ? shaping_spec : named->second) +
-              (refine.size() > 1 ? " + " + (refine_spec.empty() ? "no refine" : refine_spec) : "");
+          // The label is completed below, once every variant's spec is known.
+          labels.push_back(
+              {algorithms.size() > 1 ? c.algorithm + " " : "",
+               named == names.end() ? std::string() : named->second,
+               refine.size() > 1 ? " + " + (refine_spec.empty() ? "no refine" : refine_spec) : "",
+               shaping_spec});
           c.id = detail::config_identity(c.settings, resolved.scenario_digest);
           if (!ids.insert(c.id).second) {
-            throw InvalidArgument(path + ": configuration " + c.problem + " / " + c.variant +
-                                  " is the same as an earlier one (id " + c.id +
-                                  "); expected distinct variants");
-          }
-          for (const StudyConfiguration& other : study.configurations) {
-            if (other.problem == c.problem && other.variant == c.variant) {
-              throw InvalidArgument(path + ": configuration " + c.problem + " / " + c.variant +
-                                    ": two different configurations have this variant name; "
-                                    "expected one name per variant");
-            }
+            throw InvalidArgument(path + ": configuration " + c.problem + " / " + c.algorithm +
+                                  " / " + shaping_spec + " is the same as an earlier one (id " +
+                                  c.id + "); expected distinct variants");
           }
           study.configurations.push_back(std::move(c));
           resolved_runs.push_back(std::move(resolved));
@@ -584,17 +618,18 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registri
       }
     }
   }
+  name_variants(study.configurations, labels, names, path);
   std::vector<std::string> variants;
   for (const StudyConfiguration& c : study.configurations) {
     if (std::find(variants.begin(), variants.end(), c.variant) == variants.end())
       variants.push_back(c.variant);
   }
   if (root["baseline"]) {
-    study.baseline = trim(scalar(root["baseline"], path, "baseline"));
-    if (std::find(variants.begin(), variants.end(), study.baseline) == variants.end()) {
-      throw ParseError(
-          path, line_of(root["baseline"]),
-          invalid_text("", "baseline", study.baseline, "one of the variants: " + join(variants)));
+    const std::string wanted = trim(scalar(root["baseline"], path, "baseline"));
+    try {
+      study.baseline = variant_label_of(study, wanted, registries.shapers, "baseline");
+    } catch (const InvalidArgument& error) {
+      throw ParseError(path, line_of(root["baseline"]), error.what());
     }
   } else {
     study.baseline = variants.front();
@@ -702,6 +737,86 @@ Study read_study_spec(const std::string& path, Registries& registry,
 }
 
 }  // namespace detail
+
+std::vector<std::string> short_shaping_names(const std::vector<std::string>& canonical_specs,
+                                             const std::vector<std::string>& taken) {
+  std::vector<ParsedSpec> specs;
+  std::vector<std::string> rules;
+  for (const std::string& spec : canonical_specs) {
+    specs.push_back(parse_spec(spec, "shaping spec"));
+    if (std::find(rules.begin(), rules.end(), specs.back().name) == rules.end())
+      rules.push_back(specs.back().name);
+  }
+  const auto value_of = [](const ParsedSpec& spec, const std::string& key) {
+    for (const auto& [k, v] : spec.parameters)
+      if (k == key) return v;
+    return std::string("\x1f");  // absent: unlike any written value
+  };
+  static const std::map<std::string, std::string> greek = {
+      {"alpha", "α"}, {"beta", "β"},  {"gamma", "γ"}, {"lambda", "λ"},
+      {"rho", "ρ"},   {"sigma", "σ"}, {"tau", "τ"},   {"epsilon", "ε"}};
+  std::vector<std::string> labels;
+  for (const ParsedSpec& spec : specs) {
+    std::vector<std::string> varying;
+    std::size_t siblings = 0;
+    for (const ParsedSpec& other : specs) {
+      if (other.name != spec.name) continue;
+      ++siblings;
+      for (const auto& [key, value] : spec.parameters) {
+        if (value_of(other, key) != value &&
+            std::find(varying.begin(), varying.end(), key) == varying.end())
+          varying.push_back(key);
+      }
+    }
+    std::string label = rules.size() > 1 || siblings == 1 ? spec.name : std::string();
+    std::string parameters;
+    for (const auto& [key, value] : spec.parameters) {
+      if (std::find(varying.begin(), varying.end(), key) == varying.end()) continue;
+      const auto letter = greek.find(key);
+      parameters += (parameters.empty() ? "" : ", ") +
+                    (letter == greek.end() ? key : letter->second) + " = " + value;
+    }
+    if (!parameters.empty()) label += (label.empty() ? "" : " ") + parameters;
+    labels.push_back(label);
+  }
+  // Equal labels (specs differing only in what they leave out) fall back to the specs.
+  std::vector<std::string> names = labels;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const bool clash = labels[i].empty() ||
+                       std::count(labels.begin(), labels.end(), labels[i]) > 1 ||
+                       std::find(taken.begin(), taken.end(), labels[i]) != taken.end();
+    if (clash) names[i] = canonical_specs[i];
+  }
+  return names;
+}
+
+std::string variant_label_of(const Study& study, const std::string& wanted,
+                             const ShaperRegistry& shapers, const std::string& key) {
+  std::vector<std::string> labels;
+  for (const StudyConfiguration& c : study.configurations) {
+    if (std::find(labels.begin(), labels.end(), c.variant) == labels.end())
+      labels.push_back(c.variant);
+  }
+  if (std::find(labels.begin(), labels.end(), wanted) != labels.end()) return wanted;
+  std::string canonical = wanted;
+  try {
+    canonical = shapers.parse(wanted).canonical_spec();
+  } catch (const Error&) {
+    // Not a spec of a known rule: it can only have been meant as a label.
+  }
+  std::vector<std::string> running;
+  for (const StudyConfiguration& c : study.configurations) {
+    if ((c.shaping == canonical || c.shaping == wanted) &&
+        std::find(running.begin(), running.end(), c.variant) == running.end())
+      running.push_back(c.variant);
+  }
+  if (running.size() == 1) return running.front();
+  if (running.size() > 1) {
+    throw InvalidArgument(invalid_text(
+        "", key, wanted, "one variant's label; that shaping spec runs in " + join(running)));
+  }
+  throw InvalidArgument(invalid_text("", key, wanted, "one of the variants: " + join(labels)));
+}
 
 Study read_study_spec(const std::string& path, Registries& registries) {
   std::vector<ResolvedRun> resolved;

@@ -95,13 +95,13 @@ TEST_F(CliReport, BaselineOutAndNoFigures) {
   std::ifstream in(out);
   std::stringstream md;
   md << in.rdbuf();
-  EXPECT_THAT(md.str(), HasSubstr("### Against the baseline `novelty-bonus:k=3`"));
-  EXPECT_THAT(md.str(), HasSubstr("- baseline: `novelty-bonus:k=3`\n"));
+  EXPECT_THAT(md.str(), HasSubstr("### Against the baseline `novelty-bonus`"));
+  EXPECT_THAT(md.str(), HasSubstr("- baseline: `novelty-bonus`\n"));
   const auto unknown = run({"report", study, "--baseline", "nsga2"});
   EXPECT_EQ(unknown.status, 1);
   EXPECT_EQ(unknown.err,
-            "moshape report: baseline = 'nsga2' is invalid; expected a variant of the study: none, "
-            "novelty-bonus:k=3\n");
+            "moshape report: baseline = 'nsga2' is invalid; expected one of the variants: none, "
+            "novelty-bonus\n");
 }
 
 // A wrong reference point costs no rerun: the final values are recomputed from the fronts.
@@ -167,7 +167,7 @@ TEST_F(CliReport, LatexTablesInBooktabsForm) {
   // A declared metric's name is escaped for LaTeX; the test table names the baseline.
   EXPECT_THAT(tex, HasSubstr("final igd\\_plus (lower is better)"));
   EXPECT_THAT(tex, HasSubstr("against the baseline \\texttt{none}."));
-  EXPECT_THAT(tex, HasSubstr("\\texttt{novelty-bonus:k=3} & $"));
+  EXPECT_THAT(tex, HasSubstr("\\texttt{novelty-bonus} & $"));
   // One bold best mean per table of final values, and every environment closed.
   const auto count = [&](const std::string& word) {
     std::size_t n = 0;

@@ -298,6 +298,17 @@ TEST(Escape, TheReportHasAnEscapeTableForScenariosWithFarPoisOnly) {
                 ::testing::HasSubstr(c.algorithm == "last" ? "duplicates=last" : "duplicates=keep"))
         << c.variant;
   }
+  // With no escape anywhere, the summary says what the hypervolume differences are then...
+  const std::string before_wall = "Every front stays with the near POIs, before the wall";
+  EXPECT_THAT(md, ::testing::HasSubstr("counting all it kept)). " + before_wall));
+  // ...and not once one kept member of one trial is paid by a far POI.
+  const fs::path trial = dir / "study" / "trials" / study.configurations[0].id / "seed-1";
+  std::string kept = slurp(trial / "far-pois.csv");
+  kept[kept.size() - 2] = '1';
+  std::ofstream(trial / "far-pois.csv") << kept;
+  const std::string again = slurp(write_report((dir / "study").string()).report);
+  EXPECT_THAT(again, ::testing::HasSubstr("keep none 0 of 3 (1 counting all it kept)"));
+  EXPECT_THAT(again, ::testing::Not(::testing::HasSubstr(before_wall)));
   fs::remove_all(dir);
 }
 

@@ -148,15 +148,18 @@ TEST_F(Report, SmokeStudyHasItsTablesAndEveryFigureItLinks) {
   EXPECT_THAT(md, HasSubstr("- Too few trials for any test against the baseline `none` to reach "
                             "p < 0.05.\n"));
   EXPECT_THAT(md, HasSubstr("- Escape from the local optimum: no trial of any variant (none 0 of "
-                            "3 (0 counting all it kept), entropy-bonus:beta=0.05,k=5 0 of 3 (0 "
-                            "counting all it kept)).\n"));
+                            "3 (0 counting all it kept), entropy-bonus 0 of 3 (0 "
+                            "counting all it kept)). Every front stays with the near POIs, "
+                            "before the wall: a difference in hypervolume between these "
+                            "variants is a denser or wider near trade-off, not a way past the "
+                            "wall.\n"));
   // Every effect says which way it points, and that the test cannot reach significance.
   EXPECT_THAT(md, ::testing::ContainsRegex(" better, (negligible|small|medium|large); too few "
                                            "trials for p < 0.05 \\(3 and 3: the smallest p any "
                                            "data give is 0.1\\) \\|"));
   EXPECT_THAT(md, HasSubstr("| none (baseline) | 3 | "));
   EXPECT_THAT(md, HasSubstr("### Against the baseline `none`"));
-  EXPECT_THAT(md, HasSubstr("| entropy-bonus:beta=0.05,k=5 | 3 | "));
+  EXPECT_THAT(md, HasSubstr("| entropy-bonus | 3 | "));
   EXPECT_THAT(md, HasSubstr("Mann-Whitney U, two-sided"));
   EXPECT_THAT(md, HasSubstr("Wilcoxon signed-rank, two-sided"));
   EXPECT_THAT(md, HasSubstr("report by moshape "));
@@ -165,11 +168,10 @@ TEST_F(Report, SmokeStudyHasItsTablesAndEveryFigureItLinks) {
   const std::vector<std::string> files = linked_files(md);
   for (const std::string& file : files)
     EXPECT_TRUE(fs::exists(study / "report" / file)) << file;
-  EXPECT_THAT(files,
-              ::testing::IsSupersetOf({"exp1-wall-hypervolume.png", "exp1-wall-final.png",
-                                       "exp1-wall-attainment.png", "exp1-wall-eafdiff.png",
-                                       "exp1-wall-none-trajectories.png",
-                                       "exp1-wall-entropy-bonus-beta-0.05-k-5-trajectories.png"}));
+  EXPECT_THAT(files, ::testing::IsSupersetOf({"exp1-wall-hypervolume.png", "exp1-wall-final.png",
+                                              "exp1-wall-attainment.png", "exp1-wall-eafdiff.png",
+                                              "exp1-wall-none-trajectories.png",
+                                              "exp1-wall-entropy-bonus-trajectories.png"}));
   EXPECT_EQ(outcome.figures.size(), files.size());
 }
 
@@ -181,10 +183,8 @@ TEST_F(Report, StatsCsvHoldsTheTableNumbers) {
   EXPECT_THAT(csv, ::testing::StartsWith("problem,variant,baseline,quantity,value,note\n"));
   // The n row's note is what the variant ran: its label may be a display name.
   EXPECT_THAT(csv, HasSubstr("\nexp1-wall,none,,n,3,shaping none\n"));
-  EXPECT_THAT(
-      csv,
-      HasSubstr("\nexp1-wall,\"entropy-bonus:beta=0.05,k=5\",,n,3,\"shaping entropy-bonus:beta="
-                "0.05,schedule=constant,k=5,estimator=proxy,floor=1e-12\"\n"));
+  EXPECT_THAT(csv, HasSubstr("\nexp1-wall,entropy-bonus,,n,3,\"shaping entropy-bonus:beta="
+                             "0.05,schedule=constant,k=5,estimator=proxy,floor=1e-12\"\n"));
   // The mean of the baseline's final hypervolumes, from summary.csv's rows.
   const Study read = read_study(study.string());
   std::vector<double> values;
@@ -195,9 +195,9 @@ TEST_F(Report, StatsCsvHoldsTheTableNumbers) {
   mean << "\nexp1-wall,none,,mean," << shortest_text(describe(values).mean) << ",\n";
   EXPECT_THAT(csv, HasSubstr(mean.str()));
   // Labels holding commas are quoted (RFC 4180), and a p-value's note is its method.
-  EXPECT_THAT(csv, HasSubstr("exp1-wall,\"entropy-bonus:beta=0.05,k=5\",none,mann_whitney_p,"));
-  EXPECT_THAT(csv, HasSubstr("exp1-wall,\"entropy-bonus:beta=0.05,k=5\",none,wilcoxon_p_holm,"));
-  EXPECT_THAT(csv, HasSubstr("exp1-wall,\"entropy-bonus:beta=0.05,k=5\",none,a12,"));
+  EXPECT_THAT(csv, HasSubstr("exp1-wall,entropy-bonus,none,mann_whitney_p,"));
+  EXPECT_THAT(csv, HasSubstr("exp1-wall,entropy-bonus,none,wilcoxon_p_holm,"));
+  EXPECT_THAT(csv, HasSubstr("exp1-wall,entropy-bonus,none,a12,"));
   // Without scripts the report says why it has no figures, and links none.
   const std::string md = slurp(outcome.report);
   EXPECT_THAT(md, HasSubstr("**Figures:** no figures were drawn (no drawing script was given)"));
@@ -213,7 +213,7 @@ TEST_F(Report, PartialStudySaysSoAtTheTop) {
   const std::string md = slurp(outcome.report);
   EXPECT_THAT(md, ::testing::StartsWith("# Study report: smoke\n\n**5 of 6 trials finished.** "
                                         "The study is partial"));
-  EXPECT_THAT(md, HasSubstr("| entropy-bonus:beta=0.05,k=5 | 2 | "));
+  EXPECT_THAT(md, HasSubstr("| entropy-bonus | 2 | "));
   // The report reads the trials; it does not rewrite the study's summary.csv.
   EXPECT_EQ(slurp(study / "summary.csv"), slurp(*smoke_ / "summary.csv"));
 }
@@ -226,8 +226,8 @@ TEST_F(Report, BaselineFromTheOptionsAndOutElsewhere) {
   const ReportOutcome outcome = write_report(study.string(), options);
   EXPECT_EQ(outcome.stats, (dir_ / "elsewhere" / "stats.csv").string());
   const std::string md = slurp(dir_ / "elsewhere" / "paper.md");
-  EXPECT_THAT(md, HasSubstr("### Against the baseline `entropy-bonus:beta=0.05,k=5`"));
-  EXPECT_THAT(md, HasSubstr("| entropy-bonus:beta=0.05,k=5 (baseline) | 3 | "));
+  EXPECT_THAT(md, HasSubstr("### Against the baseline `entropy-bonus`"));
+  EXPECT_THAT(md, HasSubstr("| entropy-bonus (baseline) | 3 | "));
   EXPECT_FALSE(fs::exists(study / "report"));
 }
 
@@ -240,8 +240,8 @@ TEST_F(Report, RefusesAnUnknownBaselineAndADirectoryWithoutAStudy) {
     FAIL();
   } catch (const InvalidArgument& error) {
     EXPECT_STREQ(error.what(),
-                 "baseline = 'beta=1' is invalid; expected a variant of the study: none, "
-                 "entropy-bonus:beta=0.05,k=5");
+                 "baseline = 'beta=1' is invalid; expected one of the variants: none, "
+                 "entropy-bonus");
   }
   try {
     write_report(dir_.string());

@@ -97,7 +97,7 @@ TEST_F(ReportHtml, IsOnePageThatNeedsNoNetwork) {
   EXPECT_THAT(html, HasSubstr("<td>plain (baseline)</td>"));
   EXPECT_THAT(html, HasSubstr("<h3>Which variants differ</h3>"));
   EXPECT_THAT(html, HasSubstr("<strong>In short</strong>"));
-  EXPECT_THAT(html, HasSubstr("<code>entropy-bonus:beta=0.05,k=3</code>"));
+  EXPECT_THAT(html, HasSubstr("<code>entropy-bonus</code>"));
 }
 
 TEST_F(ReportHtml, PassesItsSelfTestInAHeadlessBrowser) {

@@ -81,8 +81,9 @@ TEST_F(StudyRunner, ASpecExpandsToAGridOfConfigurations) {
   EXPECT_EQ(study.name, "small");
   ASSERT_EQ(study.configurations.size(), 3u);
   EXPECT_EQ(study.configurations[0].variant, "none");
-  EXPECT_EQ(study.configurations[1].variant, "novelty-bonus:k=3");
-  EXPECT_EQ(study.configurations[2].variant, "novelty-bonus:k=5");
+  // Default labels: the rule (the study has two) and the parameter that varies.
+  EXPECT_EQ(study.configurations[1].variant, "novelty-bonus k = 3");
+  EXPECT_EQ(study.configurations[2].variant, "novelty-bonus k = 5");
   EXPECT_EQ(study.configurations[1].settings.population, 8u);
   EXPECT_EQ(study.configurations[1].settings.variables, 6u);
   EXPECT_EQ(study.configurations[1].settings.generations, 12u);
@@ -118,9 +119,10 @@ TEST_F(StudyRunner, EntriesNameTheirOwnShapingVariants) {
   std::vector<std::string> listed;
   for (const StudyConfiguration& c : study.configurations)
     listed.push_back(c.problem + " / " + c.variant);
-  EXPECT_EQ(listed, (std::vector<std::string>{"zdt1 / nsga2 none", "zdt1 / nsga2 novelty-bonus:k=3",
-                                              "zdt1 / nsga2 novelty-bonus:k=5", "zdt1 / spea2 none",
-                                              "zdt2 / nsga2 none", "zdt2 / spea2 none"}));
+  EXPECT_EQ(listed,
+            (std::vector<std::string>{"zdt1 / nsga2 none", "zdt1 / nsga2 novelty-bonus k = 3",
+                                      "zdt1 / nsga2 novelty-bonus k = 5", "zdt1 / spea2 none",
+                                      "zdt2 / nsga2 none", "zdt2 / spea2 none"}));
   const std::string misspelt = spec(
       "misspelt.yaml", "problems: [{problem: zdt1, shaping: 'novelty:k=3'}]\nshaping: [none]\n");
   EXPECT_THAT([&] { read_study_spec(misspelt, registry); },
@@ -152,7 +154,7 @@ TEST_F(StudyRunner, ShapingVariantsTakeNamesThatAreNotTheirIdentity) {
   ASSERT_EQ(named.configurations.size(), 3u);
   EXPECT_EQ(named.configurations[0].variant, "no bonus");
   EXPECT_EQ(named.configurations[1].variant, "β = 0.05");
-  EXPECT_EQ(named.configurations[2].variant, "novelty-bonus:k=3");
+  EXPECT_EQ(named.configurations[2].variant, "novelty-bonus");  // the one spec of its rule
   EXPECT_EQ(named.baseline, "no bonus");
   EXPECT_TRUE(named.baseline_given);
   EXPECT_THAT(named.configurations[1].shaping, HasSubstr("entropy-bonus:beta=0.05"));
@@ -185,6 +187,50 @@ TEST_F(StudyRunner, ShapingVariantsTakeNamesThatAreNotTheirIdentity) {
           "configuration zdt1 / a: two different configurations have this variant name");
   refused("no-name.yaml", "  - {shaping: none}\n", "key 'name'");
   refused("extra.yaml", "  - {name: a, shaping: none, beta: 1}\n", "beta");
+}
+
+TEST(ShortShapingNames, NameTheParametersThatVaryAndTheRuleWhereThereAreSeveral) {
+  const std::string bonus = "entropy-bonus:beta=0,schedule=constant,k=5,estimator=proxy";
+  const std::string more = "entropy-bonus:beta=0.05,schedule=constant,k=5,estimator=proxy";
+  const std::string kl = "entropy-bonus:beta=0.05,schedule=constant,k=5,estimator=kl";
+  EXPECT_EQ(short_shaping_names({bonus, more}), (std::vector<std::string>{"β = 0", "β = 0.05"}));
+  EXPECT_EQ(short_shaping_names({bonus, kl}),
+            (std::vector<std::string>{"β = 0, estimator = proxy", "β = 0.05, estimator = kl"}));
+  EXPECT_EQ(short_shaping_names({"none", more, "novelty-bonus:k=15,weight=0.1"}),
+            (std::vector<std::string>{"none", "entropy-bonus", "novelty-bonus"}));
+  EXPECT_EQ(short_shaping_names({"none", bonus, more}),
+            (std::vector<std::string>{"none", "entropy-bonus β = 0", "entropy-bonus β = 0.05"}));
+  EXPECT_EQ(short_shaping_names({more}), (std::vector<std::string>{"entropy-bonus"}));
+  // A label equal to a given name, or to another label, is the spec itself.
+  EXPECT_EQ(short_shaping_names({bonus, more}, {"β = 0"}),
+            (std::vector<std::string>{bonus, "β = 0.05"}));
+  EXPECT_EQ(short_shaping_names({"x:a=1", "x:a=1,b=2"}),
+            (std::vector<std::string>{"x:a=1", "b = 2"}));
+}
+
+TEST_F(StudyRunner, ABaselineMayBeTheShapingSpecOfOneVariant) {
+  ShaperRegistry registry = builtin_shaper_registry();
+  const std::string body =
+      "problems: [{problem: zdt1}]\n"
+      "shaping: ['entropy-bonus:beta=[0,0.05],k=5']\n"
+      "settings: {population: 8}\nbudget: {generations: 2}\n";
+  const Study study = read_study_spec(
+      spec("by-spec.yaml", body + "baseline: entropy-bonus:beta=0.05,k=5\n"), registry);
+  EXPECT_EQ(study.baseline, "β = 0.05");
+  EXPECT_EQ(variant_label_of(study, "β = 0", registry, "baseline"), "β = 0");
+  EXPECT_EQ(variant_label_of(study, "entropy-bonus:beta=0", registry, "baseline"), "β = 0");
+  EXPECT_THAT([&] { variant_label_of(study, "none", registry, "--baseline"); },
+              testing::ThrowsMessage<InvalidArgument>(
+                  HasSubstr("--baseline = 'none' is invalid; expected one of the variants: β = 0, "
+                            "β = 0.05")));
+  const std::string two = spec("two.yaml",
+                               "problems: [{problem: zdt1}]\nalgorithms: [nsga2, spea2]\n"
+                               "shaping: [none]\nsettings: {population: 8}\n"
+                               "budget: {generations: 2}\nbaseline: none\n");
+  EXPECT_THAT([&] { read_study_spec(two, registry); },
+              testing::ThrowsMessage<ParseError>(HasSubstr(
+                  two + ":6: baseline = 'none' is invalid; expected one variant's label; that "
+                        "shaping spec runs in nsga2 none, spea2 none")));
 }
 
 TEST_F(StudyRunner, SpecErrorsNameFileLineAndWhatWasExpected) {
@@ -618,8 +664,7 @@ TEST_F(StudyRunner, WarnsOnceForAConfigurationWhoseRuleChangesNothing) {
                  "problems: [{problem: zdt1}]\nshaping: ['entropy-bonus:beta=0.05']\n"
                  "settings: {population: 8}\nbudget: {generations: 2}\nseeds: 1..2\n"),
             (root_ / "dir").string(), StudyOptions{.jobs = 1, .progress = &progress}, out);
-  EXPECT_THAT(progress.str(),
-              HasSubstr("moshape study: warning: zdt1 / entropy-bonus:beta=0.05: shaping '"));
+  EXPECT_THAT(progress.str(), HasSubstr("moshape study: warning: zdt1 / entropy-bonus: shaping '"));
   const std::string text = progress.str();
   EXPECT_EQ(text.find("moshape study: warning:"), text.rfind("moshape study: warning:"));
 }

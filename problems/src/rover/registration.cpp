@@ -124,6 +124,9 @@ std::vector<TrialOutcome> escape_outcomes(const Problem& problem) {
       "population, MOME's whole archive), from far-pois.csv, so an archive that keeps a far-POI "
       "member outside the global front is seen.";
   escape.kept_members_column = "kept members paid by a far POI";
+  escape.none_achieved =
+      "Every front stays with the near POIs, before the wall: a difference in hypervolume between "
+      "these variants is a denser or wider near trade-off, not a way past the wall.";
   escape.judge_kept = [](const std::string& directory) {
     const TrialEscape trial = kept_escape(directory);
     return FrontVerdict{trial.escaped(), trial.members, trial.escaped_members};

@@ -75,6 +75,9 @@ struct TrialOutcome {
   std::function<FrontVerdict(const std::string& trial_directory)> judge_kept;
   std::string kept_explanation;     ///< the sentence saying what judge_kept counts
   std::string kept_members_column;  ///< e.g. "kept members paid by a far POI"
+  /// Optional: what it means for the report's other numbers when no trial of any variant
+  /// achieved it (front or kept), added to the problem's "In short" sentence then.
+  std::string none_achieved;
 };
 
 /// A kind of problem: its parameters, its factory and its hooks.

@@ -23,11 +23,13 @@
 ///   shaping:                            # shaping specs; `beta=[0,0.05]` expands to one variant
 ///     - entropy-bonus:beta=[0,0.05],k=5 #   per value
 ///     - {name: "no bonus", shaping: none}  # a display name (one spec, no grid): the variant's
-///                                       #   label, not part of its identity
+///                                       #   label, not part of its identity; without one the
+///                                       #   label is short_shaping_names()' ("β = 0.05")
 ///   refine: ["", "bobyqa:members=5"]    # optional; "" = no refinement
 ///   budget: {generations: 2000}         # or {evaluations: N}
 ///   seeds: 1..10                        # or a list [1, 2, 5]
-///   baseline: entropy-bonus:beta=0,k=5  # a variant label or name (default: the first variant)
+///   baseline: entropy-bonus:beta=0,k=5  # a variant label, or the shaping spec of one variant
+///                                       #   (default: the first variant)
 ///   plugins: [librules.so]              # plug-ins (rules, algorithms, problems), relative to
 ///                                       #   the spec
 ///   log_every: 10                       # generations.csv every 10th generation (and the last)
@@ -98,6 +100,22 @@ struct Study {
 
   const StudyConfiguration& configuration(const std::string& id) const;  ///< throws when unknown
 };
+
+/// Default labels of shaping variants that were given no `name:`, one per canonical spec (as
+/// study.yaml records them), in their order. The specs of one rule are told apart by the
+/// parameters whose values differ between them, written `key = value` (beta, alpha, gamma,
+/// lambda, rho, sigma, tau, epsilon as Greek letters) and joined by ", ": "β = 0.05". Where the
+/// specs hold several rules, each label starts with its rule ("entropy-bonus β = 0.05"), and a
+/// rule with one spec is its name alone ("none", "novelty-bonus"). Labels that would be equal,
+/// or equal to one of `taken` (the names given), are the specs themselves.
+std::vector<std::string> short_shaping_names(const std::vector<std::string>& canonical_specs,
+                                             const std::vector<std::string>& taken = {});
+
+/// The variant label `wanted` means in `study`: a label itself, else the shaping spec of the
+/// variants of exactly one label, compared as `shapers` canonicalises it (and as written).
+/// Throws InvalidArgument naming `key` (e.g. "baseline"), the value and the labels otherwise.
+std::string variant_label_of(const Study& study, const std::string& wanted,
+                             const ShaperRegistry& shapers, const std::string& key);
 
 /// The identity of a configuration: run_identity() with the seed left out.
 std::string config_identity(const RunConfig& settings);
