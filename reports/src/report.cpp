@@ -14,6 +14,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include <moshape/core/errors.hpp>
 #include <moshape/core/hypervolume.hpp>
@@ -82,8 +83,25 @@ const ReportTrial* ReportVariant::median_trial() const {
 }
 
 std::string file_slug(const std::string& label) {
+  // The Greek letters of default variant names are spelt out: "β = 0.05" -> "beta-0.05".
+  static const std::pair<std::string_view, std::string_view> greek[] = {
+      {"α", "alpha"}, {"β", "beta"},  {"γ", "gamma"}, {"λ", "lambda"},
+      {"ρ", "rho"},   {"σ", "sigma"}, {"τ", "tau"},   {"ε", "epsilon"}};
+  std::string text;
+  for (std::size_t i = 0; i < label.size(); ++i) {
+    bool spelt = false;
+    for (const auto& [letter, name] : greek) {
+      if (label.compare(i, letter.size(), letter) == 0) {
+        text += name;
+        i += letter.size() - 1;
+        spelt = true;
+        break;
+      }
+    }
+    if (!spelt) text += label[i];
+  }
   std::string slug;
-  for (char c : label) {
+  for (char c : text) {
     const bool plain = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_';
     if (plain) {
       slug += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

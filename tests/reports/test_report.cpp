@@ -124,6 +124,28 @@ TEST_F(Report, FailingFigureScriptsAreToldByNameAndTheReportIsStillWritten) {
                         "or directory"));
 }
 
+// Default variant names reach the figures' file names, their Greek letters spelt out.
+TEST_F(Report, FigureFilesAreNamedAfterTheVariantsNames) {
+  const fs::path spec = dir_ / "names.yaml";
+  std::ofstream(spec) << "name: names\n"
+                         "problems:\n"
+                         "  - name: wall\n"
+                         "    scenario: "
+                      << (fs::path(MOSHAPE_ROVER_SCENARIOS) / "exp1-wall-short.yaml").string()
+                      << "\n"
+                         "shaping: ['entropy-bonus:beta=[0,0.05],k=5']\n"
+                         "budget: {generations: 2}\nseeds: [1]\nsettings: {population: 8}\n";
+  std::ostringstream ignored;
+  run_study(spec.string(), (dir_ / "study").string(), StudyOptions{.jobs = 1}, ignored);
+  const ReportOutcome outcome = write_report((dir_ / "study").string(), with_figures());
+  ASSERT_EQ(outcome.figure_problems, "");
+  const std::string md = slurp(outcome.report);
+  EXPECT_THAT(md, HasSubstr("| β = 0 (baseline) | 1 | "));
+  EXPECT_THAT(md, HasSubstr("(wall-beta-0-trajectories.png)"));
+  EXPECT_THAT(md, HasSubstr("(wall-beta-0.05-trajectories.png)"));
+  EXPECT_TRUE(fs::exists(dir_ / "study" / "report" / "wall-beta-0.05-trajectories.png"));
+}
+
 TEST_F(Report, SmokeStudyHasItsTablesAndEveryFigureItLinks) {
   const fs::path study = smoke_copy();
   const ReportOutcome outcome = write_report(study.string(), with_figures());
