@@ -26,7 +26,10 @@ po::options_description run_options() {
   options.add_options()("config", po::value<std::string>(),
                         "start from this run.yaml (e.g. a previous run's); flags given here "
                         "override it")("out", po::value<std::string>(),
-                                       "output directory (required; must not hold a run)");
+                                       "output directory (required; must not hold a run)")(
+      "log-every", po::value<std::string>(),
+      "keep every N-th generation in generations.csv (and the last); the entropy and the "
+      "declared metrics are then computed only for those (default: 1, every generation)");
   const RunConfig defaults;
   for (const RunField& field : run_fields()) {
     std::string help = field.help;
@@ -150,6 +153,8 @@ int run_run(const std::vector<std::string>& args, Streams streams) {
     throw Error(worded);
   }
 
+  const auto log_every = static_cast<std::size_t>(
+      values.count("log-every") ? integer_value(values, "log-every", 1) : 1);
   Registries registries = builtin_registries();
   load_run_plugins(config, registries);
   const ResolvedRun run = resolve_run(config, registries);
@@ -163,8 +168,9 @@ int run_run(const std::vector<std::string>& args, Streams streams) {
     streams.err << "moshape run: resuming from " << checkpoints.path << '\n';
   SingleRunOutcome outcome;
   try {
-    outcome = run_into_directory(
-        run, out, streams.interactive ? Observer(std::ref(progress)) : Observer{}, 1, checkpoints);
+    outcome = run_into_directory(run, out,
+                                 streams.interactive ? Observer(std::ref(progress)) : Observer{},
+                                 log_every, checkpoints);
   } catch (const RunCancelled& cancelled) {
     if (streams.interactive) progress.finish();
     streams.err << "moshape run: " << cancelled.what() << '\n';

@@ -184,6 +184,31 @@ TEST_F(CliRun, NegativeOrMalformedCountsAreRefusedByName) {
             0);
 }
 
+TEST_F(CliRun, LogEveryThinsTheLogAndChangesNoResult) {
+  const std::vector<std::string> args = {"run", "--problem",     "zdt1", "--population",
+                                         "12",  "--generations", "10",   "--seed",
+                                         "3",   "--out"};
+  std::vector<std::string> every = args, thinned = args;
+  every.push_back((dir_ / "every").string());
+  thinned.push_back((dir_ / "thinned").string());
+  thinned.insert(thinned.end(), {"--log-every", "4"});
+  ASSERT_EQ(run(every).status, 0);
+  ASSERT_EQ(run(thinned).status, 0);
+  EXPECT_EQ(slurp(dir_ / "thinned/front.csv"), slurp(dir_ / "every/front.csv"));
+  std::vector<std::string> generations;
+  std::istringstream lines(slurp(dir_ / "thinned/generations.csv"));
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line))
+    generations.push_back(line.substr(0, line.find(',')));
+  EXPECT_EQ(generations, (std::vector<std::string>{"0", "4", "8", "10"}));  // and the last
+  const auto zero =
+      run({"run", "--problem", "zdt1", "--log-every", "0", "--out", (dir_ / "zero").string()});
+  EXPECT_EQ(zero.status, 1);
+  EXPECT_THAT(zero.err, HasSubstr("--log-every = '0' is invalid; expected an integer >= 1\n"));
+  EXPECT_FALSE(fs::exists(dir_ / "zero"));
+}
+
 TEST_F(CliRun, BadConfigFileNamesFileLineAndKey) {
   std::ofstream(dir_ / "bad.yaml") << "problem: zdt1\npopulation: many\n";
   const auto result =
