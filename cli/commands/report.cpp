@@ -25,9 +25,9 @@ namespace fs = std::filesystem;
 int run_report(const std::vector<std::string>& args, Streams streams) {
   po::options_description options("options");
   options.add_options()("baseline", po::value<std::string>(),
-                        "the variant every other one is compared with (default: the study's "
-                        "baseline)")("out", po::value<std::string>(),
-                                     "report.md to write (default: DIR/report/report.md)")(
+                        "the variant every other one is compared with: its label, or its "
+                        "shaping spec (default: the study's baseline)")(
+      "out", po::value<std::string>(), "report.md to write (default: DIR/report/report.md)")(
       "no-figures", "write the tables only")(
       "latex",
       "also write tables.tex beside report.md: the final values and the tests in "

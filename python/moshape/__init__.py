@@ -164,8 +164,9 @@ def study(spec, out, jobs=2, progress=True, extend=False, dry_run=False):
 def report(directory, baseline="", figures=True, latex=False, references=None):
     """Writes the report of a study directory, as `moshape report DIR` does.
 
-    baseline: the variant the others are compared with (default: the study's). figures: draw
-    the figures (matplotlib, run by this interpreter). latex: also write tables.tex.
+    baseline: the variant the others are compared with, by label or shaping spec (default: the
+    study's). figures: draw the figures (matplotlib, run by this interpreter). latex: also write
+    tables.tex.
     references: {problem: reference point} recomputes that problem's final hypervolumes from the
     saved fronts. Returns a dict with the paths written (report, stats, html, latex, figures).
     """

@@ -57,8 +57,10 @@ struct Registries;  // runs/registries.hpp
 
 /// What write_report() compares against and how it draws figures.
 struct ReportOptions {
-  std::string baseline;  ///< a variant label; empty = the study's baseline
-  std::string out;       ///< path of report.md; empty = DIR/report/report.md
+  /// A variant label, or one variant's shaping spec (variant_label_of); empty = the study's
+  /// baseline.
+  std::string baseline;
+  std::string out;  ///< path of report.md; empty = DIR/report/report.md
   /// Problem name -> a reference point in the problem's own sense: that problem's final
   /// hypervolumes are recomputed from each trial's front.csv with it, without rerunning (the
   /// report says so; curves over generations keep the trials' own reference point, and
