@@ -15,6 +15,7 @@
 
 #include <moshape/core/errors.hpp>
 #include <moshape/problems/rover/rover.hpp>
+#include <moshape/reports/process.hpp>
 #include <moshape/reports/report.hpp>
 #include <moshape/runs/registries.hpp>
 #include <moshape/runs/single_run.hpp>
@@ -221,6 +222,16 @@ TEST(Escape, RoverRunsRecordEveryKeptMemberAgainstTheFarPois) {
         far_paid += any ? 1 : 0;
       }
       EXPECT_EQ(far_paid, kept_escape(dir.string()).escaped_members);
+      // scripts/archive-cells.py reads the same counts from archive.csv and far-pois.csv.
+      const fs::path script =
+          fs::path(MOSHAPE_ROVER_SCENARIOS) / ".." / ".." / ".." / "scripts" / "archive-cells.py";
+      const ProcessResult cells =
+          run_process({"/usr/bin/python3", script.string(), dir.string()}, dir / "cells.out");
+      ASSERT_TRUE(cells.succeeded()) << cells.errors;
+      EXPECT_THAT(testing_support::slurp(dir / "cells.out"),
+                  ::testing::HasSubstr(dir.string() + "," + std::to_string(paths.size()) + ","));
+      EXPECT_THAT(testing_support::slurp(dir / "cells.out"),
+                  ::testing::HasSubstr(",8," + std::to_string(far_paid) + ","));
     }
     fs::remove_all(dir);
   }
