@@ -103,7 +103,8 @@ def legend_handles(geometry, members, colour_of, front, names):
         if len(members) > MAX_MEMBER_ENTRIES:
             half = MAX_MEMBER_ENTRIES // 2
             shown = members[:half] + [None] + members[-half:]
-        heading = "front member" + (" (" + ", ".join(names) + ")" if front else "")
+        # Paths without a front.csv beside them (e.g. an archive's) are not called front members.
+        heading = "front member (" + ", ".join(names) + ")" if front else "member"
         entry(heading, linestyle="none", marker="none")
         for member in shown:
             if member is None:
