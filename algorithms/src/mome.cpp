@@ -1,6 +1,7 @@
 #include <moshape/algorithms/mome.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -23,6 +24,20 @@ double squared_distance(const double* a, const double* b, Eigen::Index d) {
     sum += difference * difference;
   }
   return sum;
+}
+
+// The row of `centroids` nearest to the point at `point` (centroids.cols() values).
+std::size_t nearest_row(const ObjectiveMatrix& centroids, const double* point) {
+  std::size_t best = 0;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (Eigen::Index c = 0; c < centroids.rows(); ++c) {
+    const double distance = squared_distance(centroids.row(c).data(), point, centroids.cols());
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = static_cast<std::size_t>(c);
+    }
+  }
+  return best;
 }
 
 // The seed every tessellation is drawn from: fixed, so runs with other seeds bin alike.
@@ -89,7 +104,7 @@ ObjectiveMatrix cvt_centroids(std::size_t cells, const Vector& lower, const Vect
   for (std::size_t round = 0; round < iterations; ++round) {
     bool changed = false;
     for (Eigen::Index i = 0; i < points.rows(); ++i) {
-      const std::size_t nearest = nearest_centroid(centres, points.row(i).transpose());
+      const std::size_t nearest = nearest_row(centres, points.row(i).data());
       changed = changed || nearest != cell[static_cast<std::size_t>(i)];
       cell[static_cast<std::size_t>(i)] = nearest;
     }
@@ -112,16 +127,11 @@ ObjectiveMatrix cvt_centroids(std::size_t cells, const Vector& lower, const Vect
 }
 
 std::size_t nearest_centroid(const ObjectiveMatrix& centroids, const Vector& point) {
-  std::size_t best = 0;
-  double best_distance = std::numeric_limits<double>::infinity();
-  for (Eigen::Index c = 0; c < centroids.rows(); ++c) {
-    const double distance = squared_distance(centroids.row(c).data(), point.data(), point.size());
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = static_cast<std::size_t>(c);
-    }
+  if (point.size() != centroids.cols()) {
+    throw InvalidArgument("nearest_centroid: a point of " + std::to_string(point.size()) +
+                          " values; expected " + std::to_string(centroids.cols()));
   }
-  return best;
+  return nearest_row(centroids, point.data());
 }
 
 MomeArchive::MomeArchive(ObjectiveMatrix centroids, Vector lower, Vector upper, std::size_t front)
@@ -129,7 +139,8 @@ MomeArchive::MomeArchive(ObjectiveMatrix centroids, Vector lower, Vector upper, 
       lower_(std::move(lower)),
       upper_(std::move(upper)),
       front_(front),
-      cells_(static_cast<std::size_t>(centroids_.rows())) {
+      cells_(static_cast<std::size_t>(centroids_.rows())),
+      points_(cells_.size()) {
   if (centroids_.rows() == 0 || front_ == 0 || lower_.size() != centroids_.cols() ||
       upper_.size() != centroids_.cols()) {
     throw InvalidArgument("MomeArchive: " + std::to_string(centroids_.rows()) + " cells of " +
@@ -146,35 +157,32 @@ std::size_t MomeArchive::cell_of(const Vector& descriptor) const {
     throw InvalidArgument("MomeArchive: a descriptor of " + std::to_string(descriptor.size()) +
                           " values; expected " + std::to_string(d));
   }
-  // nearest_centroid of the clamped descriptor, without a temporary.
-  std::size_t best = 0;
-  double best_distance = std::numeric_limits<double>::infinity();
-  for (Eigen::Index c = 0; c < centroids_.rows(); ++c) {
-    const double* centre = centroids_.row(c).data();
-    double distance = 0.0;
-    for (Eigen::Index k = 0; k < d; ++k) {
-      const double difference = std::clamp(descriptor[k], lower_[k], upper_[k]) - centre[k];
-      distance += difference * difference;
-    }
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = static_cast<std::size_t>(c);
-    }
-  }
-  return best;
+  // The nearest centroid of the clamped descriptor, clamped once into a buffer on the stack
+  // for the descriptors of this domain (a rover team's positions), on the heap past that.
+  constexpr Eigen::Index on_stack = 16;
+  std::array<double, on_stack> local;
+  std::vector<double> large(d > on_stack ? static_cast<std::size_t>(d) : 0);
+  double* clamped = d > on_stack ? large.data() : local.data();
+  for (Eigen::Index k = 0; k < d; ++k)
+    clamped[k] = std::clamp(descriptor[k], lower_[k], upper_[k]);
+  return nearest_row(centroids_, clamped);
 }
 
 bool MomeArchive::insert(MomeMember member) {
-  std::vector<MomeMember>& members = cells_[cell_of(member.descriptor)];
+  const std::size_t cell = cell_of(member.descriptor);
+  check_objectives(member.objectives.size());
+  std::vector<MomeMember>& members = cells_[cell];
+  std::vector<double>& points = points_[cell];
   const double* mine = member.objectives.data();
-  const Eigen::Index m = member.objectives.size();
-  // One pass: is the newcomer dominated (then it stays out), and how many does it dominate?
+  const auto m = static_cast<std::size_t>(member.objectives.size());
+  // One pass over the cell's objectives, side by side in memory: is the newcomer dominated
+  // (then it stays out), and how many does it dominate?
   std::size_t removed = 0;
-  for (const MomeMember& other : members) {
-    const double* theirs = other.objectives.data();
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    const double* theirs = points.data() + i * m;
     bool better = false;
     bool worse = false;
-    for (Eigen::Index k = 0; k < m; ++k) {
+    for (std::size_t k = 0; k < m; ++k) {
       better = better || mine[k] < theirs[k];
       worse = worse || mine[k] > theirs[k];
     }
@@ -182,19 +190,36 @@ bool MomeArchive::insert(MomeMember member) {
     removed += better && !worse ? 1 : 0;
   }
   if (members.size() - removed + 1 > front_) return false;  // full: the newcomer is dropped
-  const auto dominated = [&](const MomeMember& other) {
-    return dominates(mine, other.objectives.data(), m);
-  };
-  members.erase(std::remove_if(members.begin(), members.end(), dominated), members.end());
+  // The members it dominates leave; the others keep their order.
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    if (dominates(mine, points.data() + i * m, static_cast<Eigen::Index>(m))) continue;
+    if (kept != i) {
+      members[kept] = std::move(members[i]);
+      std::copy_n(points.data() + i * m, m, points.data() + kept * m);
+    }
+    ++kept;
+  }
+  members.erase(members.begin() + static_cast<std::ptrdiff_t>(kept), members.end());
+  points.resize(kept * m);
+  points.insert(points.end(), mine, mine + m);
   members.push_back(std::move(member));
   // moqd_score() recomputes the changed cells; past one change per cell, all of them.
   if (changed_.size() < cells_.size()) {
-    changed_.push_back(static_cast<std::size_t>(&members - cells_.data()));
+    changed_.push_back(cell);
   } else {
     cell_volumes_.clear();
     changed_.clear();
   }
   return true;
+}
+
+void MomeArchive::check_objectives(Eigen::Index count) {
+  if (objectives_ == 0 && count > 0) objectives_ = count;
+  if (count != objectives_) {
+    throw InvalidArgument("MomeArchive: a member with " + std::to_string(count) +
+                          " objectives; expected " + std::to_string(objectives_));
+  }
 }
 
 void MomeArchive::place(std::size_t cell, MomeMember member) {
@@ -203,6 +228,9 @@ void MomeArchive::place(std::size_t cell, MomeMember member) {
                           " of " + std::to_string(cells_.size()) + " (front " +
                           std::to_string(front_) + ")");
   }
+  check_objectives(member.objectives.size());
+  points_[cell].insert(points_[cell].end(), member.objectives.data(),
+                       member.objectives.data() + member.objectives.size());
   cells_[cell].push_back(std::move(member));
   cell_volumes_.clear();
 }
@@ -224,12 +252,11 @@ double MomeArchive::coverage() const {
 }
 
 double MomeArchive::cell_volume(std::size_t cell, const Vector& reference) const {
-  const std::vector<MomeMember>& members = cells_[cell];
-  if (members.empty()) return 0.0;
-  ObjectiveMatrix points(static_cast<Eigen::Index>(members.size()), reference.size());
-  for (std::size_t i = 0; i < members.size(); ++i)
-    points.row(static_cast<Eigen::Index>(i)) = members[i].objectives.transpose();
-  return hypervolume(points, reference);
+  const std::size_t members = cells_[cell].size();
+  if (members == 0) return 0.0;
+  return hypervolume(
+      ObjectiveView(points_[cell].data(), static_cast<Eigen::Index>(members), objectives_),
+      reference);
 }
 
 double MomeArchive::moqd_score(const Vector& reference) const {

@@ -107,6 +107,17 @@ TEST(Mome, TheArchiveKeepsItsInvariantsAfterEveryInsertion) {
     EXPECT_EQ(in, !dominated && before.size() - beaten + 1 <= 4) << id;
     if (!in) {
       EXPECT_EQ(archive.cell(cell).size(), before.size());
+    } else {
+      // The beaten leave, the others keep their order, the newcomer comes last.
+      std::vector<std::uint64_t> expected;
+      for (const MomeMember& m : before) {
+        if (!dominates(member.objectives.data(), m.objectives.data(), 2)) expected.push_back(m.id);
+      }
+      expected.push_back(member.id);
+      std::vector<std::uint64_t> now;
+      for (const MomeMember& m : archive.cell(cell))
+        now.push_back(m.id);
+      EXPECT_EQ(now, expected) << id;
     }
     for (std::size_t c = 0; c < archive.cell_count(); ++c) {
       const std::vector<MomeMember>& members = archive.cell(c);
@@ -121,6 +132,15 @@ TEST(Mome, TheArchiveKeepsItsInvariantsAfterEveryInsertion) {
   EXPECT_GT(entered, 20u);
   EXPECT_EQ(archive.filled_cells(), 9u);
   EXPECT_DOUBLE_EQ(archive.coverage(), 1.0);
+  // Members of another objective count, and points of another size, are refused.
+  MomeMember three = random_member(engine, 3000);
+  three.objectives = Vector::Zero(3);
+  EXPECT_THAT([&] { archive.insert(three); },
+              testing::ThrowsMessage<InvalidArgument>(
+                  HasSubstr("MomeArchive: a member with 3 objectives; expected 2")));
+  EXPECT_THAT([&] { nearest_centroid(archive.centroids(), Vector::Zero(3)); },
+              testing::ThrowsMessage<InvalidArgument>(
+                  HasSubstr("nearest_centroid: a point of 3 values; expected 2")));
 }
 
 TEST(Mome, TheMoqdScoreIsTheSumOfTheCellsHypervolumes) {

@@ -38,7 +38,8 @@ namespace moshape {
 ObjectiveMatrix cvt_centroids(std::size_t cells, const Vector& lower, const Vector& upper,
                               std::size_t samples, Engine& engine, std::size_t iterations = 100);
 
-/// The row of `centroids` nearest to `point` (Euclidean; ties to the lower row).
+/// The row of `centroids` nearest to `point` (Euclidean; ties to the lower row). Throws
+/// InvalidArgument when the point's size is not the centroids'.
 std::size_t nearest_centroid(const ObjectiveMatrix& centroids, const Vector& point);
 
 /// One member of a MOME archive.
@@ -81,12 +82,18 @@ class MomeArchive {
 
  private:
   double cell_volume(std::size_t cell, const Vector& reference) const;
+  // Refuses a member whose objective count differs from the archive's first member's.
+  void check_objectives(Eigen::Index count);
 
   ObjectiveMatrix centroids_;
   Vector lower_;
   Vector upper_;
   std::size_t front_;
   std::vector<std::vector<MomeMember>> cells_;
+  // Per cell, its members' objectives side by side (objectives_ values each, in member order):
+  // insertion's dominance checks read them without chasing each member's own allocation.
+  std::vector<std::vector<double>> points_;
+  Eigen::Index objectives_ = 0;               // per member, fixed by the first one
   mutable std::vector<double> cell_volumes_;  // at volumes_reference_; empty: none known
   mutable Vector volumes_reference_;
   mutable std::vector<std::size_t> changed_;  // cells changed since the volumes were computed
