@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include <moshape/core/entropy.hpp>
 #include <moshape/core/errors.hpp>
 #include <moshape/core/hypervolume.hpp>
 #include <moshape/core/pareto.hpp>
@@ -39,6 +40,9 @@ std::size_t nearest_row(const ObjectiveMatrix& centroids, const double* point) {
   }
   return best;
 }
+
+// A member whose behaviour entropy is not computed yet (MomeArchive::mean_entropy).
+constexpr double unknown_entropy = std::numeric_limits<double>::quiet_NaN();
 
 // The seed every tessellation is drawn from: fixed, so runs with other seeds bin alike.
 constexpr std::uint64_t tessellation_seed = 0x4d4f4d45;  // "MOME"
@@ -140,7 +144,8 @@ MomeArchive::MomeArchive(ObjectiveMatrix centroids, Vector lower, Vector upper, 
       upper_(std::move(upper)),
       front_(front),
       cells_(static_cast<std::size_t>(centroids_.rows())),
-      points_(cells_.size()) {
+      points_(cells_.size()),
+      entropies_(cells_.size()) {
   if (centroids_.rows() == 0 || front_ == 0 || lower_.size() != centroids_.cols() ||
       upper_.size() != centroids_.cols()) {
     throw InvalidArgument("MomeArchive: " + std::to_string(centroids_.rows()) + " cells of " +
@@ -173,6 +178,7 @@ bool MomeArchive::insert(MomeMember member) {
   check_objectives(member.objectives.size());
   std::vector<MomeMember>& members = cells_[cell];
   std::vector<double>& points = points_[cell];
+  std::vector<double>& entropies = entropies_[cell];
   const double* mine = member.objectives.data();
   const auto m = static_cast<std::size_t>(member.objectives.size());
   // One pass over the cell's objectives, side by side in memory: is the newcomer dominated
@@ -197,12 +203,15 @@ bool MomeArchive::insert(MomeMember member) {
     if (kept != i) {
       members[kept] = std::move(members[i]);
       std::copy_n(points.data() + i * m, m, points.data() + kept * m);
+      entropies[kept] = entropies[i];
     }
     ++kept;
   }
   members.erase(members.begin() + static_cast<std::ptrdiff_t>(kept), members.end());
   points.resize(kept * m);
+  entropies.resize(kept);
   points.insert(points.end(), mine, mine + m);
+  entropies.push_back(unknown_entropy);
   members.push_back(std::move(member));
   // moqd_score() recomputes the changed cells; past one change per cell, all of them.
   if (changed_.size() < cells_.size()) {
@@ -231,6 +240,7 @@ void MomeArchive::place(std::size_t cell, MomeMember member) {
   check_objectives(member.objectives.size());
   points_[cell].insert(points_[cell].end(), member.objectives.data(),
                        member.objectives.data() + member.objectives.size());
+  entropies_[cell].push_back(unknown_entropy);
   cells_[cell].push_back(std::move(member));
   cell_volumes_.clear();
 }
@@ -249,6 +259,20 @@ std::size_t MomeArchive::filled_cells() const {
 
 double MomeArchive::coverage() const {
   return static_cast<double>(filled_cells()) / static_cast<double>(cells_.size());
+}
+
+double MomeArchive::mean_entropy() const {
+  const std::size_t members = size();
+  if (members == 0) return std::numeric_limits<double>::quiet_NaN();
+  double sum = 0.0;
+  for (std::size_t c = 0; c < cells_.size(); ++c) {
+    for (std::size_t i = 0; i < cells_[c].size(); ++i) {
+      double& entropy = entropies_[c][i];
+      if (std::isnan(entropy)) entropy = knn_entropy(cells_[c][i].behaviour);
+      sum += entropy;
+    }
+  }
+  return sum / static_cast<double>(members);
 }
 
 double MomeArchive::cell_volume(std::size_t cell, const Vector& reference) const {
@@ -396,7 +420,9 @@ class MomeOptimizer final : public Optimizer {
     const RunLimits& limits = context_.limits();
     const bool entropy_due =
         limits.behaviour_entropy != 0 && generation_ % limits.behaviour_entropy == 0;
-    GenerationStats stats = context_.stats(generation_, members(entropy_due));
+    // The archive's objectives only: its mean entropy comes from the members' kept values.
+    GenerationStats stats = context_.stats(generation_, members(false));
+    if (entropy_due) stats.entropy = archive_.mean_entropy();
     stats.metrics["coverage"] = archive_.coverage();
     stats.metrics["moqd_score"] = limits.reference_point.size() == 0
                                       ? std::numeric_limits<double>::quiet_NaN()

@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <moshape/algorithms/conformance.hpp>
 #include <moshape/algorithms/registry.hpp>
+#include <moshape/core/entropy.hpp>
 #include <moshape/core/errors.hpp>
 #include <moshape/core/pareto.hpp>
 #include <moshape/core/random.hpp>
@@ -141,6 +143,30 @@ TEST(Mome, TheArchiveKeepsItsInvariantsAfterEveryInsertion) {
   EXPECT_THAT([&] { nearest_centroid(archive.centroids(), Vector::Zero(3)); },
               testing::ThrowsMessage<InvalidArgument>(
                   HasSubstr("nearest_centroid: a point of 3 values; expected 2")));
+}
+
+// The logged entropy of an archive is its members' mean, each member's value kept between
+// calls: the same to the bit as computing every one again, as the archive changes.
+TEST(Mome, TheArchivesMeanEntropyIsTheMembersMeanToTheBit) {
+  Engine engine = make_engine(8);
+  Engine cvt = make_engine(1);
+  MomeArchive archive(cvt_centroids(9, Vector::Zero(2), Vector::Ones(2), 2000, cvt),
+                      Vector::Zero(2), Vector::Ones(2), 4);
+  EXPECT_TRUE(std::isnan(archive.mean_entropy()));
+  for (std::uint64_t id = 0; id < 600; ++id) {
+    MomeMember member = random_member(engine, id);
+    member.behaviour = SampleMatrix(8, 2);
+    for (Eigen::Index i = 0; i < member.behaviour.size(); ++i)
+      member.behaviour.data()[i] = uniform01(engine);
+    archive.insert(std::move(member));
+    if (id % 50 != 49) continue;
+    std::vector<SampleMatrix> behaviours;
+    for (std::size_t c = 0; c < archive.cell_count(); ++c) {
+      for (const MomeMember& kept : archive.cell(c))
+        behaviours.push_back(kept.behaviour);
+    }
+    EXPECT_EQ(archive.mean_entropy(), mean_knn_entropy(behaviours)) << id;
+  }
 }
 
 TEST(Mome, TheMoqdScoreIsTheSumOfTheCellsHypervolumes) {

@@ -75,6 +75,11 @@ class MomeArchive {
   std::size_t size() const;                                        ///< members in all cells
   std::size_t filled_cells() const;  ///< cells with at least one member
   double coverage() const;           ///< filled_cells() / cell_count()
+  /// The mean over the members, in cell order, of each behaviour's kNN entropy (knn_entropy with
+  /// the default settings: the paper's proxy, k = 5), the same to the bit as mean_knn_entropy()
+  /// of the members' behaviours; NaN for an empty archive. Each member's value is computed once
+  /// and kept, so calls on one archive must not overlap.
+  double mean_entropy() const;
   /// Sum over the cells of each cell's hypervolume w.r.t. `reference` (minimised sense). It
   /// keeps the cells' volumes between calls and recomputes those insertions changed, so calls
   /// on one archive must not overlap.
@@ -93,8 +98,9 @@ class MomeArchive {
   // Per cell, its members' objectives side by side (objectives_ values each, in member order):
   // insertion's dominance checks read them without chasing each member's own allocation.
   std::vector<std::vector<double>> points_;
-  Eigen::Index objectives_ = 0;               // per member, fixed by the first one
-  mutable std::vector<double> cell_volumes_;  // at volumes_reference_; empty: none known
+  Eigen::Index objectives_ = 0;                         // per member, fixed by the first one
+  mutable std::vector<std::vector<double>> entropies_;  // per member; NaN: not computed yet
+  mutable std::vector<double> cell_volumes_;            // at volumes_reference_; empty: none known
   mutable Vector volumes_reference_;
   mutable std::vector<std::size_t> changed_;  // cells changed since the volumes were computed
 };
