@@ -25,6 +25,34 @@ constexpr std::uint64_t unknown_id = std::numeric_limits<std::uint64_t>::max();
 struct ArchivedBehaviour {
   Descriptor descriptor;
   std::uint64_t id = unknown_id;  // the individual it was taken from
+  std::uint64_t serial = 0;       // the order it was archived in (DistanceCache's columns)
+};
+
+double distance(const Descriptor& a, const Descriptor& b) {
+  return (a - b).norm();
+}
+
+// The distances one call measured, for the next: an elitist algorithm shows its survivors again,
+// and the archive changes by a few entries a call, so most of a call's distances were measured
+// by the one before. A distance is a function of its two descriptors alone, so a kept one is the
+// same to the bit as measuring it again. Rows are the last call's individuals (by identity, with
+// their descriptors, which a reuse checks); columns its archive entries (by serial).
+struct DistanceCache {
+  std::vector<Descriptor> rows;                           // the last call's descriptors
+  std::unordered_map<std::uint64_t, std::size_t> row_of;  // identity -> row (identified rows)
+  std::vector<double> population;                         // rows x rows
+  std::uint64_t first_serial = 0;                         // serial of column 0
+  std::size_t columns = 0;                                // archive entries measured against
+  std::vector<double> archive;                            // rows x columns
+
+  // The last call's row of individual `id` with descriptor `descriptor`, or npos.
+  std::size_t row(std::uint64_t id, const Descriptor& descriptor) const {
+    if (id == unknown_id) return npos;
+    const auto found = row_of.find(id);
+    if (found == row_of.end() || rows[found->second] != descriptor) return npos;
+    return found->second;
+  }
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 };
 
 Descriptor flatten(const SampleMatrix& behaviour) {
@@ -79,11 +107,14 @@ class NoveltyBonus final : public Shaper, public ShaperState {
       ArchivedBehaviour past;
       past.descriptor = in.vector().transpose();
       past.id = in.u64();
+      past.serial = i;
       archive.push_back(std::move(past));
     }
     const std::vector<std::uint64_t> archived = in.u64s();
     archive_ = std::move(archive);
     archived_ = std::unordered_set<std::uint64_t>(archived.begin(), archived.end());
+    next_serial_ = size;
+    cache_ = DistanceCache{};  // measurements are not state: the next call makes them again
   }
 
  private:
@@ -111,20 +142,63 @@ class NoveltyBonus final : public Shaper, public ShaperState {
   }
 
   // Mean distance to the k nearest other behaviours (population, and the archive but for the
-  // individual's own archived copy); fewer when the pool holds fewer than k.
+  // individual's own archived copy); fewer when the pool holds fewer than k. Each row's
+  // distances are listed in one fixed order (the population, then the archive), whichever were
+  // measured now and whichever kept from the last call, so the k nearest are summed alike.
   Vector novelty_of(const std::vector<Descriptor>& descriptors,
-                    const std::vector<std::uint64_t>& ids) const {
+                    const std::vector<std::uint64_t>& ids) {
     const std::size_t n = descriptors.size();
+    const std::size_t a = archive_.size();
+    const std::uint64_t first_serial = archive_.empty() ? 0 : archive_.front().serial;
+    // Where each individual and each archive entry was in the last call's measurements.
+    std::vector<std::size_t> before(n);
+    for (std::size_t i = 0; i < n; ++i)
+      before[i] = cache_.row(ids[i], descriptors[i]);
+    std::vector<std::size_t> column_before(a, DistanceCache::npos);
+    for (std::size_t c = 0; c < a; ++c) {
+      const std::uint64_t serial = archive_[c].serial;
+      if (serial >= cache_.first_serial && serial - cache_.first_serial < cache_.columns)
+        column_before[c] = static_cast<std::size_t>(serial - cache_.first_serial);
+    }
+    DistanceCache now;
+    now.rows = descriptors;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ids[i] != unknown_id) now.row_of.emplace(ids[i], i);
+    }
+    now.population.assign(n * n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const bool kept = before[i] != DistanceCache::npos && before[j] != DistanceCache::npos;
+        const double d = kept ? cache_.population[before[i] * cache_.rows.size() + before[j]]
+                              : distance(descriptors[i], descriptors[j]);
+        now.population[i * n + j] = d;
+        now.population[j * n + i] = d;
+      }
+    }
+    now.first_serial = first_serial;
+    now.columns = a;
+    now.archive.resize(n * a);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t c = 0; c < a; ++c) {
+        const bool kept =
+            before[i] != DistanceCache::npos && column_before[c] != DistanceCache::npos;
+        now.archive[i * a + c] = kept
+                                     ? cache_.archive[before[i] * cache_.columns + column_before[c]]
+                                     : distance(descriptors[i], archive_[c].descriptor);
+      }
+    }
+    cache_ = std::move(now);
+
     Vector novelty = Vector::Zero(static_cast<Eigen::Index>(n));
     std::vector<double> distances;
     for (std::size_t i = 0; i < n; ++i) {
       distances.clear();
       for (std::size_t j = 0; j < n; ++j) {
-        if (j != i) distances.push_back((descriptors[i] - descriptors[j]).norm());
+        if (j != i) distances.push_back(cache_.population[i * n + j]);
       }
-      for (const ArchivedBehaviour& past : archive_) {
-        if (ids[i] != unknown_id && past.id == ids[i]) continue;
-        distances.push_back((descriptors[i] - past.descriptor).norm());
+      for (std::size_t c = 0; c < a; ++c) {
+        if (ids[i] != unknown_id && archive_[c].id == ids[i]) continue;
+        distances.push_back(cache_.archive[i * a + c]);
       }
       const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(k_), distances.size());
       if (k == 0) continue;
@@ -163,7 +237,7 @@ class NoveltyBonus final : public Shaper, public ShaperState {
     }
     for (std::size_t i = 0; i < count; ++i) {
       const std::size_t row = order[i];
-      archive_.push_back({descriptors[row], ids[row]});
+      archive_.push_back({descriptors[row], ids[row], next_serial_++});
       if (ids[row] != unknown_id) archived_.insert(ids[row]);
       if (archive_.size() > archive_size_) archive_.pop_front();
     }
@@ -176,6 +250,8 @@ class NoveltyBonus final : public Shaper, public ShaperState {
   std::size_t archive_add_;
   std::deque<ArchivedBehaviour> archive_;
   std::unordered_set<std::uint64_t> archived_;  // of the last population's identities
+  std::uint64_t next_serial_ = 0;               // ArchivedBehaviour::serial of the next entry
+  DistanceCache cache_;                         // the last call's distances
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <moshape/core/binary_io.hpp>
 #include <moshape/core/errors.hpp>
+#include <moshape/core/random.hpp>
 #include <moshape/shaping/registry.hpp>
 #include <moshape/shaping/state.hpp>
 
@@ -133,6 +134,56 @@ TEST(NoveltyBonus, SavesAndRestoresWhichIndividualsItArchived) {
   const std::vector<std::uint64_t> ids = archived_ids(*restored);
   EXPECT_EQ(archived_ids(*shaper), ids);
   EXPECT_EQ(std::count(ids.begin(), ids.end(), 0u), 1);
+}
+
+// Distances kept from the last call (for survivors and old archive entries) give the same bits
+// as measuring everything again: each call is checked against a copy of the rule restored from
+// the same state, which keeps no distances. Survivors stay with their behaviours, but for one
+// that comes back with another behaviour under its identity, which must be measured again.
+TEST(NoveltyBonus, KeptDistancesGiveTheBitsOfMeasuringAgain) {
+  const std::string spec = "novelty-bonus:k=4,weight=1,add=3,archive=20";
+  auto shaper = builtin_shaper_registry().make(spec);
+  Engine engine = make_engine(11);
+  const auto random_behaviour = [&] {
+    SampleMatrix b(5, 3);
+    for (Eigen::Index i = 0; i < b.size(); ++i)
+      b.data()[i] = uniform01(engine);
+    return b;
+  };
+  std::vector<SampleMatrix> behaviours;
+  std::vector<std::uint64_t> ids;
+  std::uint64_t next_id = 0;
+  for (int i = 0; i < 12; ++i) {
+    behaviours.push_back(random_behaviour());
+    ids.push_back(next_id++);
+  }
+  const std::vector<Sense> senses{Sense::minimise};
+  const ObjectiveMatrix raw = ObjectiveMatrix::Zero(12, 1);
+  for (std::size_t g = 0; g < 12; ++g) {
+    std::stringstream bytes;
+    BinaryWriter out(bytes);
+    shaper_state(*shaper)->save_state(out);
+    auto fresh = builtin_shaper_registry().make(spec);
+    BinaryReader in(bytes, "state");
+    shaper_state(*fresh)->restore_state(in);
+    const PopulationView view{raw, behaviours, senses, g, 0.0, {}, ids, {}};
+    EXPECT_EQ(shaper->shape(view), fresh->shape(view)) << "generation " << g;
+    // The next population: the first six survive (in another order), six are new, and
+    // survivor 2 carries another behaviour under its identity.
+    std::vector<SampleMatrix> next_behaviours;
+    std::vector<std::uint64_t> next_ids;
+    for (const std::size_t keep : {5, 0, 3, 1, 4, 2}) {
+      next_behaviours.push_back(behaviours[keep]);
+      next_ids.push_back(ids[keep]);
+    }
+    next_behaviours.back() = random_behaviour();
+    for (int i = 0; i < 6; ++i) {
+      next_behaviours.push_back(random_behaviour());
+      next_ids.push_back(next_id++);
+    }
+    behaviours = std::move(next_behaviours);
+    ids = std::move(next_ids);
+  }
 }
 
 }  // namespace
