@@ -7,10 +7,15 @@
 // (at distance 0) against itself. Rows without identities (a caller outside a run) are treated
 // as new every call.
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <limits>
 #include <numeric>
 #include <unordered_set>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include <moshape/core/errors.hpp>
 #include <moshape/shaping/builtin.hpp>
@@ -30,6 +35,53 @@ struct ArchivedBehaviour {
 
 double distance(const Descriptor& a, const Descriptor& b) {
   return (a - b).norm();
+}
+
+// The distances from `a` to four descriptors at once, each the same to the bit as distance()
+// (which is symmetric to the bit: a - b and b - a have the same squares). Eigen sums the squares,
+// at SSE2, in packets of two with two accumulators (elements 4t, 4t + 1 in one, 4t + 2, 4t + 3
+// in the other), adds them, then a last packet, the two lanes, and an odd last element. Here
+// `a` is read once for four distances, and four sums run side by side. Where Eigen would sum
+// otherwise (another SIMD width, fewer than four values), each is distance() itself.
+void four_distances(const Descriptor& a, const Descriptor* const b[4], double out[4]) {
+  const Eigen::Index size = a.size();
+#if defined(__SSE2__) && !defined(__AVX__)
+  if (size >= 4) {
+    const double* x = a.data();
+    const double* y[4] = {b[0]->data(), b[1]->data(), b[2]->data(), b[3]->data()};
+    const auto square = [](const double* u, const double* v, Eigen::Index at) {
+      const __m128d d = _mm_sub_pd(_mm_loadu_pd(u + at), _mm_loadu_pd(v + at));
+      return _mm_mul_pd(d, d);
+    };
+    __m128d first[4];
+    __m128d second[4];
+    for (int t = 0; t < 4; ++t) {
+      first[t] = square(x, y[t], 0);
+      second[t] = square(x, y[t], 2);
+    }
+    const Eigen::Index pairs = (size / 2) * 2;
+    const Eigen::Index quads = (size / 4) * 4;
+    for (Eigen::Index at = 4; at < quads; at += 4) {
+      for (int t = 0; t < 4; ++t) {
+        first[t] = _mm_add_pd(first[t], square(x, y[t], at));
+        second[t] = _mm_add_pd(second[t], square(x, y[t], at + 2));
+      }
+    }
+    for (int t = 0; t < 4; ++t) {
+      __m128d sum = _mm_add_pd(first[t], second[t]);
+      if (pairs > quads) sum = _mm_add_pd(sum, square(x, y[t], quads));
+      double total = _mm_cvtsd_f64(_mm_add_sd(sum, _mm_unpackhi_pd(sum, sum)));
+      for (Eigen::Index at = pairs; at < size; ++at) {
+        const double d = x[at] - y[t][at];
+        total += d * d;
+      }
+      out[t] = std::sqrt(total);
+    }
+    return;
+  }
+#endif
+  for (int t = 0; t < 4; ++t)
+    out[t] = distance(a, *b[t]);
 }
 
 // The distances one call measured, for the next: an elitist algorithm shows its survivors again,
@@ -178,14 +230,34 @@ class NoveltyBonus final : public Shaper, public ShaperState {
     now.first_serial = first_serial;
     now.columns = a;
     now.archive.resize(n * a);
+    // Rows measured last call need only the new archive entries; the others need all, measured
+    // four rows at a time so each entry is read from memory once per four rows, not per row.
+    std::vector<std::size_t> fresh;
     for (std::size_t i = 0; i < n; ++i) {
+      if (before[i] == DistanceCache::npos) {
+        fresh.push_back(i);
+        continue;
+      }
       for (std::size_t c = 0; c < a; ++c) {
-        const bool kept =
-            before[i] != DistanceCache::npos && column_before[c] != DistanceCache::npos;
-        now.archive[i * a + c] = kept
+        now.archive[i * a + c] = column_before[c] != DistanceCache::npos
                                      ? cache_.archive[before[i] * cache_.columns + column_before[c]]
                                      : distance(descriptors[i], archive_[c].descriptor);
       }
+    }
+    std::size_t f = 0;
+    for (; f + 4 <= fresh.size(); f += 4) {
+      const Descriptor* const rows[4] = {&descriptors[fresh[f]], &descriptors[fresh[f + 1]],
+                                         &descriptors[fresh[f + 2]], &descriptors[fresh[f + 3]]};
+      double four[4];
+      for (std::size_t c = 0; c < a; ++c) {
+        four_distances(archive_[c].descriptor, rows, four);
+        for (std::size_t t = 0; t < 4; ++t)
+          now.archive[fresh[f + t] * a + c] = four[t];
+      }
+    }
+    for (; f < fresh.size(); ++f) {
+      for (std::size_t c = 0; c < a; ++c)
+        now.archive[fresh[f] * a + c] = distance(descriptors[fresh[f]], archive_[c].descriptor);
     }
     cache_ = std::move(now);
 

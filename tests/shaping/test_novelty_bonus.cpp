@@ -1,6 +1,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <numeric>
 #include <sstream>
 
 #include <moshape/core/binary_io.hpp>
@@ -183,6 +185,73 @@ TEST(NoveltyBonus, KeptDistancesGiveTheBitsOfMeasuringAgain) {
     }
     behaviours = std::move(next_behaviours);
     ids = std::move(next_ids);
+  }
+}
+
+// Novelty computed the plain way: every distance by Eigen's norm, listed population first,
+// then the archive (less the row's own archived copy), the k nearest by nth_element, summed.
+Vector plain_novelty(const std::vector<SampleMatrix>& behaviours,
+                     const std::vector<std::uint64_t>& ids,
+                     const std::vector<std::pair<Eigen::RowVectorXd, std::uint64_t>>& archive,
+                     std::size_t k) {
+  const auto flat = [](const SampleMatrix& b) {
+    return Eigen::RowVectorXd(Eigen::Map<const Eigen::RowVectorXd>(b.data(), b.size()));
+  };
+  Vector novelty(static_cast<Eigen::Index>(behaviours.size()));
+  for (std::size_t i = 0; i < behaviours.size(); ++i) {
+    std::vector<double> distances;
+    for (std::size_t j = 0; j < behaviours.size(); ++j) {
+      if (j != i) distances.push_back((flat(behaviours[i]) - flat(behaviours[j])).norm());
+    }
+    for (const auto& [descriptor, id] : archive) {
+      if (id != ids[i]) distances.push_back((flat(behaviours[i]) - descriptor).norm());
+    }
+    std::nth_element(distances.begin(), distances.begin() + static_cast<std::ptrdiff_t>(k - 1),
+                     distances.end());
+    novelty[static_cast<Eigen::Index>(i)] =
+        std::accumulate(distances.begin(), distances.begin() + static_cast<std::ptrdiff_t>(k),
+                        0.0) /
+        static_cast<double>(k);
+  }
+  return novelty;
+}
+
+// The rule's distances, however it batches them, are Eigen's to the bit, for behaviour sizes
+// that end on a whole group of four values, on a pair and on a single value.
+TEST(NoveltyBonus, IsThePlainComputationToTheBit) {
+  for (const Eigen::Index rows : {26, 7, 5, 1}) {
+    auto shaper = builtin_shaper_registry().make("novelty-bonus:k=5,weight=1,add=4,archive=30");
+    Engine engine = make_engine(static_cast<std::uint64_t>(rows));
+    const std::vector<Sense> senses{Sense::minimise};
+    std::vector<std::uint64_t> ids;
+    const auto population = [&](std::uint64_t first) {
+      std::vector<SampleMatrix> behaviours;
+      ids.clear();
+      for (std::uint64_t i = 0; i < 11; ++i) {
+        SampleMatrix b(rows, 3);
+        for (Eigen::Index v = 0; v < b.size(); ++v)
+          b.data()[v] = uniform01(engine) * 10.0;
+        behaviours.push_back(b);
+        ids.push_back(first + i);
+      }
+      return behaviours;
+    };
+    const ObjectiveMatrix raw = ObjectiveMatrix::Zero(11, 1);
+    for (std::uint64_t g = 0; g < 4; ++g) {
+      const std::vector<SampleMatrix> behaviours = population(100 * g);
+      std::stringstream bytes;
+      BinaryWriter out(bytes);
+      shaper_state(*shaper)->save_state(out);
+      BinaryReader in(bytes, "state");
+      std::vector<std::pair<Eigen::RowVectorXd, std::uint64_t>> archive(in.u64());
+      for (auto& [descriptor, id] : archive) {
+        descriptor = in.vector().transpose();
+        id = in.u64();
+      }
+      const ObjectiveMatrix shaped = shaper->shape({raw, behaviours, senses, g, 0.0, {}, ids, {}});
+      EXPECT_EQ(Vector(-shaped.col(0)), plain_novelty(behaviours, ids, archive, 5))
+          << rows << " rows, generation " << g;
+    }
   }
 }
 
