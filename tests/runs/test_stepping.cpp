@@ -70,8 +70,8 @@ std::string digest(const RunResult& result, const std::vector<GenerationStats>& 
   return text;
 }
 
-std::map<std::string, std::string> recorded_digests() {
-  std::ifstream in(std::string(MOSHAPE_TEST_DATA) + "/run-digests.txt");
+std::map<std::string, std::string> recorded_digests(const std::string& file = "run-digests.txt") {
+  std::ifstream in(std::string(MOSHAPE_TEST_DATA) + "/" + file);
   std::map<std::string, std::string> digests;
   std::string line;
   while (std::getline(in, line)) {
@@ -81,36 +81,63 @@ std::map<std::string, std::string> recorded_digests() {
   return digests;
 }
 
-// Every configuration of the shipped specs (but the novelty bonus's) and of the two extra specs,
-// 30 generations of seed 7, as run-digests.txt was made.
-TEST(Stepping, RunGivesTheResultsOfTheVersionBeforeBitForBit) {
-  const std::map<std::string, std::string> expected = recorded_digests();
-  ASSERT_EQ(expected.size(), 134u);
+// The shipped specs and the two extra specs of tests/runs/data, the digests' sources.
+std::vector<std::string> digest_specs(bool with_mome) {
   const std::string specs = MOSHAPE_STUDY_SPECS;
   const std::string data = MOSHAPE_TEST_DATA;
+  std::vector<std::string> files = {specs + "/demo.yaml",
+                                    specs + "/paper.yaml",
+                                    specs + "/smoke.yaml",
+                                    specs + "/synthetic.yaml",
+                                    specs + "/science/novelty-trajectory.yaml",
+                                    specs + "/science/shaping-rules.yaml",
+                                    specs + "/science/team-size.yaml",
+                                    specs + "/science/wall-sweep.yaml",
+                                    data + "/stepping-paths.yaml",
+                                    data + "/stepping-rover.yaml"};
+  if (with_mome) files.push_back(specs + "/science/mome.yaml");
+  return files;
+}
+
+// Runs 30 generations of seed 7 of every configuration of `files` whose shaping is (`novelty`)
+// or is not the novelty bonus, checks each digest against `expected`; how many it checked.
+std::size_t check_digests(const std::vector<std::string>& files, bool novelty,
+                          const std::map<std::string, std::string>& expected) {
   std::size_t checked = 0;
-  for (const std::string& spec :
-       {specs + "/demo.yaml", specs + "/paper.yaml", specs + "/smoke.yaml",
-        specs + "/synthetic.yaml", specs + "/science/novelty-trajectory.yaml",
-        specs + "/science/shaping-rules.yaml", specs + "/science/team-size.yaml",
-        specs + "/science/wall-sweep.yaml", data + "/stepping-paths.yaml",
-        data + "/stepping-rover.yaml"}) {
+  for (const std::string& spec : files) {
     Registries registries = builtin_registries();
     const Study study = read_study_spec(spec, registries);
     for (const StudyConfiguration& c : study.configurations) {
-      if (c.settings.shaping.rfind("novelty-bonus", 0) == 0) continue;
+      if ((c.settings.shaping.rfind("novelty-bonus", 0) == 0) != novelty) continue;
       RunConfig config = c.settings;
       config.generations = 30;
       config.evaluations = 0;
       config.seed = 7;
       const SingleRunOutcome outcome = execute_run(resolve_run(config, registries), {}, 1);
-      ASSERT_TRUE(expected.count(c.id)) << spec << ": " << c.variant;
+      EXPECT_TRUE(expected.count(c.id)) << spec << ": " << c.variant;
+      if (!expected.count(c.id)) continue;
       EXPECT_EQ(digest(outcome.result, outcome.generations), expected.at(c.id))
           << spec << ": " << c.problem << " / " << c.variant;
       ++checked;
     }
   }
-  EXPECT_GE(checked, 134u);
+  return checked;
+}
+
+// Every configuration of the shipped specs (but the novelty bonus's, and MOME's study, which
+// came later) and of the two extra specs, 30 generations of seed 7, as run-digests.txt was made.
+TEST(Stepping, RunGivesTheResultsOfTheVersionBeforeBitForBit) {
+  const std::map<std::string, std::string> expected = recorded_digests();
+  ASSERT_EQ(expected.size(), 134u);
+  EXPECT_GE(check_digests(digest_specs(false), false, expected), 134u);
+}
+
+// The novelty bonus's configurations (MOME's study's too), 30 generations of seed 7, against the
+// digests of the library before the rule kept its distances between calls (novelty-digests.txt).
+TEST(Stepping, NoveltyRunsGiveTheResultsOfTheRuleBeforeItsDistanceCache) {
+  const std::map<std::string, std::string> expected = recorded_digests("novelty-digests.txt");
+  ASSERT_EQ(expected.size(), 15u);
+  EXPECT_EQ(check_digests(digest_specs(true), true, expected), 15u);
 }
 
 }  // namespace
