@@ -11,6 +11,7 @@
 #include <deque>
 #include <limits>
 #include <numeric>
+#include <unordered_map>
 #include <unordered_set>
 
 #if defined(__SSE2__)
@@ -193,12 +194,10 @@ class NoveltyBonus final : public Shaper, public ShaperState {
     return std::vector<std::uint64_t>(population.behaviours.size(), unknown_id);
   }
 
-  // Mean distance to the k nearest other behaviours (population, and the archive but for the
-  // individual's own archived copy); fewer when the pool holds fewer than k. Each row's
-  // distances are listed in one fixed order (the population, then the archive), whichever were
-  // measured now and whichever kept from the last call, so the k nearest are summed alike.
-  Vector novelty_of(const std::vector<Descriptor>& descriptors,
-                    const std::vector<std::uint64_t>& ids) {
+  // This call's distances (DistanceCache): those the last call measured are kept, the others
+  // measured now.
+  DistanceCache measure(const std::vector<Descriptor>& descriptors,
+                        const std::vector<std::uint64_t>& ids) const {
     const std::size_t n = descriptors.size();
     const std::size_t a = archive_.size();
     const std::uint64_t first_serial = archive_.empty() ? 0 : archive_.front().serial;
@@ -259,8 +258,18 @@ class NoveltyBonus final : public Shaper, public ShaperState {
       for (std::size_t c = 0; c < a; ++c)
         now.archive[fresh[f] * a + c] = distance(descriptors[fresh[f]], archive_[c].descriptor);
     }
-    cache_ = std::move(now);
+    return now;
+  }
 
+  // Mean distance to the k nearest other behaviours (population, and the archive but for the
+  // individual's own archived copy); fewer when the pool holds fewer than k. Each row's
+  // distances are listed in one fixed order (the population, then the archive), whichever were
+  // measured now and whichever kept from the last call, so the k nearest are summed alike.
+  Vector novelty_of(const std::vector<Descriptor>& descriptors,
+                    const std::vector<std::uint64_t>& ids) {
+    cache_ = measure(descriptors, ids);
+    const std::size_t n = descriptors.size();
+    const std::size_t a = archive_.size();
     Vector novelty = Vector::Zero(static_cast<Eigen::Index>(n));
     std::vector<double> distances;
     for (std::size_t i = 0; i < n; ++i) {

@@ -417,9 +417,9 @@ const StudyConfiguration& Study::configuration(const std::string& id) const {
 namespace {
 
 // A configuration's label as the grid gives it: the algorithm's prefix, the shaping variant's
-// given name (empty: a default one), the refinement's suffix, and the spec as written.
+// given name (empty: a default one) and the refinement's suffix.
 struct PendingLabel {
-  std::string prefix, name, suffix, spec;
+  std::string prefix, name, suffix;
 };
 
 // Completes every configuration's label, the shaping variants without `name:` named by
@@ -604,8 +604,7 @@ Study read_loaded_spec(const YAML::Node& root, const std::string& path, Registri
           labels.push_back(
               {algorithms.size() > 1 ? c.algorithm + " " : "",
                named == names.end() ? std::string() : named->second,
-               refine.size() > 1 ? " + " + (refine_spec.empty() ? "no refine" : refine_spec) : "",
-               shaping_spec});
+               refine.size() > 1 ? " + " + (refine_spec.empty() ? "no refine" : refine_spec) : ""});
           c.id = detail::config_identity(c.settings, resolved.scenario_digest);
           if (!ids.insert(c.id).second) {
             throw InvalidArgument(path + ": configuration " + c.problem + " / " + c.algorithm +
