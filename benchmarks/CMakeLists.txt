@@ -48,6 +48,23 @@ if(pagmo_FOUND)
     PASS_REGULAR_EXPRESSION "--seeds 0 is invalid. expected an integer in .1, 4294967295.")
 endif()
 
+# Population-sized hypervolume, optionally beside moocore's fpli_hv from the user's own build of
+# moocore (its c/ directory after `make hv`): never a dependency, never copied here.
+set(MOSHAPE_MOOCORE_DIR "" CACHE PATH "a built moocore c/ directory for bench_small_hypervolume")
+if(TARGET bench_small_hypervolume)
+  target_link_libraries(bench_small_hypervolume PRIVATE moshape_cli_lib)
+  if(MOSHAPE_MOOCORE_DIR)
+    foreach(object hv hv3dplus hv4d hvc3d hv_contrib)
+      if(NOT EXISTS ${MOSHAPE_MOOCORE_DIR}/${object}.o)
+        message(FATAL_ERROR "MOSHAPE_MOOCORE_DIR=${MOSHAPE_MOOCORE_DIR} has no ${object}.o; "
+                            "expected moocore's c/ directory after `make hv`")
+      endif()
+      target_link_libraries(bench_small_hypervolume PRIVATE ${MOSHAPE_MOOCORE_DIR}/${object}.o)
+    endforeach()
+    target_compile_definitions(bench_small_hypervolume PRIVATE MOSHAPE_HAVE_MOOCORE=1)
+  endif()
+endif()
+
 if(TARGET bench_evaluation)
   target_compile_definitions(bench_evaluation PRIVATE
     MOSHAPE_ROVER_SCENARIOS="${PROJECT_SOURCE_DIR}/problems/rover/scenarios")

@@ -238,11 +238,10 @@ double hv_4d(PointsView points, const double* reference) {
       by_w.push_back({order_key(points[i][3]), static_cast<std::uint32_t>(i)});
     }
   }
-  // Ties keep the input order: radix_sort is stable where it does not fall back to std::sort.
+  // Ties keep the input order: both sorts are stable.
   if (by_w.size() < kRadixMinItems) {
-    std::sort(by_w.begin(), by_w.end(), [](const auto& a, const auto& b) {
-      return a.key < b.key || (a.key == b.key && a.index < b.index);
-    });
+    small_merge_sort(by_w, buffers.scratch);
+    by_w.swap(buffers.scratch);
   } else {
     radix_sort(by_w, buffers.scratch);
   }

@@ -99,20 +99,73 @@ void radix_passes(std::vector<Item>& items, std::vector<Item>& scratch, Counts& 
   }
 }
 
-// Sorts `items` (each with a member `std::uint64_t key`) by ascending key; `scratch` is reused.
-// Stable from 256 items; below, std::sort by key alone (the radix passes' prefix sums cost more
-// there). It makes no comparison, so no mispredicted branch, unlike std::sort on random keys:
-// 8-bit digits with the counts on the stack (8 KB) up to a few thousand items, where the wider
-// digits' counts cost more than they save (the more so in a first call, where each newly
-// touched page is a page fault), 11-bit digits above.
+// Below 256 items: a merge sort whose merges choose by a conditional move, not a branch (on
+// distinct random keys std::sort mispredicts about every other comparison, most of a 100-point
+// 2-D hypervolume). Bottom-up, ping-ponging between `out` and a stack buffer, stable; `items` is
+// left as it was. Returns whether all keys are distinct.
 inline constexpr std::size_t kRadixMinItems = 256;
+
+template <class Item>
+void merge_pass(const Item* in, Item* out, std::size_t n, std::size_t width) {
+  for (std::size_t low = 0; low < n; low += 2 * width) {
+    const std::size_t middle = std::min(low + width, n);
+    const std::size_t high = std::min(low + 2 * width, n);
+    std::size_t i = low, j = middle, k = low;
+    while (i < middle && j < high) {
+      // Equal keys take the left run's first (stable). The pick is arithmetic: GCC compiles a
+      // `?:` here into the branch this sort exists to avoid.
+      const std::size_t right = in[j].key < in[i].key;
+      out[k++] = in[i + (j - i) * right];
+      j += right;
+      i += 1 - right;
+    }
+    while (i < middle)
+      out[k++] = in[i++];
+    while (j < high)
+      out[k++] = in[j++];
+  }
+}
+
+template <class Item>
+bool small_merge_sort(const std::vector<Item>& items, std::vector<Item>& out) {
+  const std::size_t n = items.size();
+  out.resize(n);
+  Item buffer[kRadixMinItems];
+  const Item* in = items.data();
+  // An even number of passes ends in `out`, an odd number in the buffer (copied over at the end).
+  Item* target = out.data();
+  Item* other = buffer;
+  for (std::size_t width = 1; width < n; width *= 2) {
+    merge_pass(in, target, n, width);
+    in = target;
+    std::swap(target, other);
+  }
+  if (in != out.data()) std::copy(in, in + n, out.data());
+  std::uint64_t ties = 0;
+  for (std::size_t k = 1; k < n; ++k)
+    ties |= static_cast<std::uint64_t>(out[k].key == out[k - 1].key);
+  return ties == 0;
+}
+
+// Sorts `items` (each with a member `std::uint64_t key`) by ascending key; `scratch` is reused.
+// Stable from 256 items. Below, distinct keys go through small_merge_sort; with equal keys the
+// order std::sort by key alone gives is kept (the order of such ties decides the last bits of a
+// 2-D or 3-D sweep's sum, and every value logged before this sort existed came from it). From
+// 256 items a radix sort: it makes no comparison, so no mispredicted branch, unlike std::sort
+// on random keys: 8-bit digits with the counts on the stack (8 KB) up to a few thousand items,
+// where the wider digits' counts cost more than they save (the more so in a first call, where
+// each newly touched page is a page fault), 11-bit digits above.
 inline constexpr std::size_t kByteRadixMaxItems = 4096;
 
 template <class Item>
 void radix_sort(std::vector<Item>& items, std::vector<Item>& scratch) {
   if (items.size() < kRadixMinItems) {
-    std::sort(items.begin(), items.end(),
-              [](const Item& a, const Item& b) { return a.key < b.key; });
+    if (small_merge_sort(items, scratch)) {
+      items.swap(scratch);
+    } else {
+      std::sort(items.begin(), items.end(),
+                [](const Item& a, const Item& b) { return a.key < b.key; });
+    }
   } else if (items.size() <= kByteRadixMaxItems) {
     std::array<std::array<std::uint32_t, 256>, kRadixPasses<8>> counts{};
     radix_passes<8>(items, scratch, counts);
