@@ -21,7 +21,45 @@ moshape_set_warnings(moshape_cli_lib)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/render-rover.py
   ${PROJECT_SOURCE_DIR}/scripts/report-figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/moshape)
 
-add_executable(moshape main.cpp)
-target_link_libraries(moshape PRIVATE moshape_cli_lib)
+# Two programs (commands/catalogue.hpp says why). moshape-commands runs every command; it lives in
+# <prefix>/libexec, and in the build tree at <build>/libexec, the same place relative to
+# `moshape` (so main.cpp finds it) and to share/moshape (so its scripts are found as above).
+file(RELATIVE_PATH moshape_commands_from_binary ${CMAKE_INSTALL_FULL_BINDIR}
+  ${CMAKE_INSTALL_FULL_LIBEXECDIR})
+file(RELATIVE_PATH moshape_scripts_from_libexec ${CMAKE_INSTALL_FULL_LIBEXECDIR}
+  ${CMAKE_INSTALL_FULL_DATADIR}/moshape)
+if(NOT moshape_scripts_from_libexec STREQUAL moshape_scripts_from_binary)
+  message(FATAL_ERROR "CMAKE_INSTALL_LIBEXECDIR (${CMAKE_INSTALL_LIBEXECDIR}) must sit at the "
+                      "depth of CMAKE_INSTALL_BINDIR (${CMAKE_INSTALL_BINDIR}), e.g. libexec")
+endif()
+add_executable(moshape-commands commands_main.cpp)
+target_link_libraries(moshape-commands PRIVATE moshape_cli_lib)
+get_filename_component(moshape_commands_folder
+  ${CMAKE_CURRENT_BINARY_DIR}/${moshape_commands_from_binary} ABSOLUTE)
+set_target_properties(moshape-commands PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${moshape_commands_folder})
+moshape_set_warnings(moshape-commands)
+install(TARGETS moshape-commands RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR})
+
+# `moshape` runs `hv` itself and execs moshape-commands for the rest. It links only what hv needs,
+# statically (the core's hypervolume and point-set sources, Boost.Program_options, libstdc++):
+# loading the libraries every other command needs (MPI, oneTBB, yaml-cpp, NLopt, the moshape
+# libraries) cost 7 ms a launch, against 2 ms for moocore's `hv`. Sanitizer trees link it
+# dynamically (their runtimes replace libstdc++'s operator new).
+add_executable(moshape main.cpp commands/hv.cpp commands/inputs.cpp commands/options.cpp
+  commands/catalogue.cpp)
+target_include_directories(moshape PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(moshape PRIVATE
+  MOSHAPE_COMMANDS_FROM_BINARY="${moshape_commands_from_binary}")
+find_library(MOSHAPE_BOOST_PROGRAM_OPTIONS_ARCHIVE libboost_program_options.a)
+if(MOSHAPE_BOOST_PROGRAM_OPTIONS_ARCHIVE AND NOT MOSHAPE_SANITIZE AND NOT MOSHAPE_BUILD_FUZZERS)
+  target_include_directories(moshape PRIVATE ${Boost_INCLUDE_DIRS})
+  target_link_libraries(moshape PRIVATE moshape_core_lean ${MOSHAPE_BOOST_PROGRAM_OPTIONS_ARCHIVE})
+  # Not position-independent: PIE's 4 000 relative relocations dirty pages at every start (each
+  # page fault is about 10 us on this VM): 2.8 -> 2.5 ms a `moshape --version`.
+  target_link_options(moshape PRIVATE -static-libstdc++ -static-libgcc -no-pie)
+else()
+  target_link_libraries(moshape PRIVATE moshape_core_lean Boost::program_options)
+endif()
+add_dependencies(moshape moshape-commands)
 moshape_set_warnings(moshape)
 install(TARGETS moshape RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -42,6 +42,9 @@ moshape_add_tests(runs LIBS moshape::studies)
 moshape_add_tests(studies LIBS moshape::reports)
 moshape_add_tests(reports LIBS moshape::reports)
 moshape_add_tests(cli LIBS moshape_cli_lib)
+# test_cli_programs launches the two programs themselves.
+target_compile_definitions(test_cli_programs PRIVATE MOSHAPE_PROGRAM="$<TARGET_FILE:moshape>")
+add_dependencies(test_cli_programs moshape)
 if(TARGET moshape_pagmo)
   moshape_add_tests(pagmo LIBS moshape::pagmo moshape::rover moshape::algorithms)
 endif()
@@ -120,7 +123,7 @@ endif()
 if(MOSHAPE_SHARED_LIBS AND TARGET moshape)
   add_test(NAME build_tree_runpath
     COMMAND ${CMAKE_COMMAND}
-            "-DFILES=$<TARGET_FILE:moshape>;$<TARGET_FILE:moshape_runs>;$<TARGET_FILE:test_metrics>"
+            "-DFILES=$<TARGET_FILE:moshape-commands>;$<TARGET_FILE:moshape_runs>;$<TARGET_FILE:test_metrics>"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check-runpath.cmake)
   set_tests_properties(build_tree_runpath PROPERTIES LABELS unit)
 endif()

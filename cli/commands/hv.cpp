@@ -1,6 +1,7 @@
 // moshape hv: exact hypervolume of point sets.
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -56,6 +57,15 @@ void check_dimension(const PointSet& set, const std::string& source, const Vecto
   throw Error(source + ":" + std::to_string(set.first_line) + ": computing the " + what +
               " of this set overflows a double; expected objectives and a reference point whose "
               "box volumes stay below about 1.8e308 (rescale them)");
+}
+
+// `value` and a newline as `ostream << setprecision(17)` writes it (%.17g), by std::to_chars.
+void append_value(std::string& out, double value) {
+  char digits[32];
+  const auto written =
+      std::to_chars(digits, digits + sizeof digits, value, std::chars_format::general, 17);
+  out.append(digits, written.ptr);
+  out += '\n';
 }
 
 // True when some point is strictly better than the reference in every (minimised) objective,
@@ -167,35 +177,45 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
     }
   }
 
+  // The clocks are read only under --time: a processor-time reading is a system call of about a
+  // microsecond here, as long as a 50-point 2-D set takes.
+  const bool timed = values["time"].as<bool>();
   std::chrono::duration<double> seconds{0};
   std::clock_t cpu_ticks = 0;
+  std::chrono::steady_clock::time_point start;
+  std::clock_t cpu_start = 0;
+  const auto start_clocks = [&] {
+    if (!timed) return;
+    start = std::chrono::steady_clock::now();
+    cpu_start = std::clock();
+  };
+  const auto stop_clocks = [&] {
+    if (!timed) return;
+    seconds += std::chrono::steady_clock::now() - start;
+    cpu_ticks += std::clock() - cpu_start;
+  };
   // Every value is computed before any is printed: a set that fails prints nothing.
-  std::ostringstream results;
-  results << std::setprecision(17);
+  std::string results;
   for (const InputSets& input : inputs) {
     for (const PointSet& set : input.sets) {
-      const auto start = std::chrono::steady_clock::now();
-      const std::clock_t cpu_start = std::clock();
+      start_clocks();
       if (contributions) {
         const Vector values_per_point = hypervolume_contributions(set.points, reference);
-        seconds += std::chrono::steady_clock::now() - start;
-        cpu_ticks += std::clock() - cpu_start;
+        stop_clocks();
         if (!values_per_point.allFinite()) refuse_overflow(input.source, set, "contributions");
-        for (Eigen::Index i = 0; i < values_per_point.size(); ++i) {
-          results << values_per_point[i] << '\n';
-        }
-        results << '\n';
+        for (Eigen::Index i = 0; i < values_per_point.size(); ++i)
+          append_value(results, values_per_point[i]);
+        results += '\n';
       } else {
         const double value = hypervolume(set.points, reference, algorithm);
-        seconds += std::chrono::steady_clock::now() - start;
-        cpu_ticks += std::clock() - cpu_start;
+        stop_clocks();
         if (!std::isfinite(value)) refuse_overflow(input.source, set, "hypervolume");
-        results << value << '\n';
+        append_value(results, value);
       }
     }
   }
-  streams.out << results.str();
-  if (values["time"].as<bool>()) {
+  streams.out << results;
+  if (timed) {
     streams.err << "seconds: " << seconds.count() << '\n'
                 << "cpu_seconds: " << static_cast<double>(cpu_ticks) / CLOCKS_PER_SEC << '\n';
   }

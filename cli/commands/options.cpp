@@ -103,24 +103,4 @@ std::vector<std::string> input_files(const po::variables_map& values,
   return values[positional_name].as<std::vector<std::string>>();
 }
 
-int list_components(const std::vector<std::string>& args, Streams streams,
-                    const std::string& command, const std::string& about,
-                    const std::function<std::string(const Registries&)>& describe) {
-  po::options_description options("options");
-  options.add_options()("plugin", po::value<std::vector<std::string>>(),
-                        "also load this plug-in (repeatable)");
-  const ParsedOptions parsed = parse_options(args, options, "plugin");
-  if (parsed.help) {
-    print_help(streams.out, "moshape " + command + " [--plugin PATH...]", about, options);
-    return 0;
-  }
-  Registries registries = builtin_registries();
-  if (parsed.values.count("plugin")) {
-    for (const auto& path : parsed.values["plugin"].as<std::vector<std::string>>())
-      load_plugin(path, registries);
-  }
-  streams.out << describe(registries);
-  return 0;
-}
-
 }  // namespace moshape::cli

@@ -8,9 +8,7 @@
 #include <string>
 #include <vector>
 
-#include <functional>
 #include <moshape/cli/cli.hpp>
-#include <moshape/runs/registries.hpp>
 
 namespace moshape::cli {
 
@@ -58,9 +56,4 @@ const std::string& choice_value(const boost::program_options::variables_map& val
 std::vector<std::string> input_files(const boost::program_options::variables_map& values,
                                      const std::string& positional_name);
 
-// `moshape shapers / algorithms / problems [--plugin PATH...]`: loads the plug-ins into the
-// built-in registries and prints what `describe` gives of them.
-int list_components(const std::vector<std::string>& args, Streams streams,
-                    const std::string& command, const std::string& about,
-                    const std::function<std::string(const Registries&)>& describe);
 }  // namespace moshape::cli

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <optional>
 #include <ostream>
 
 #include <moshape/core/errors.hpp>
 #include <moshape/core/text.hpp>
+#include <moshape/runs/registries.hpp>
 #include <moshape/runs/single_run.hpp>
 #include <moshape/shaping/plugin.hpp>
 
@@ -109,6 +111,28 @@ class ProgressLine {
   std::chrono::steady_clock::time_point last_{};
   double best_ = -1.0;
 };
+
+// `moshape shapers / algorithms / problems [--plugin PATH...]`: loads the plug-ins into the
+// built-in registries and prints what `describe` gives of them.
+int list_components(const std::vector<std::string>& args, Streams streams,
+                    const std::string& command, const std::string& about,
+                    const std::function<std::string(const Registries&)>& describe) {
+  po::options_description options("options");
+  options.add_options()("plugin", po::value<std::vector<std::string>>(),
+                        "also load this plug-in (repeatable)");
+  const ParsedOptions parsed = parse_options(args, options, "plugin");
+  if (parsed.help) {
+    print_help(streams.out, "moshape " + command + " [--plugin PATH...]", about, options);
+    return 0;
+  }
+  Registries registries = builtin_registries();
+  if (parsed.values.count("plugin")) {
+    for (const auto& path : parsed.values["plugin"].as<std::vector<std::string>>())
+      load_plugin(path, registries);
+  }
+  streams.out << describe(registries);
+  return 0;
+}
 
 }  // namespace
 

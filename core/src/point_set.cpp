@@ -1,7 +1,9 @@
 #include <moshape/core/point_set.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -41,9 +43,37 @@ struct SetBuilder {
     set.points = Eigen::Map<ObjectiveMatrix>(values.data(), rows, dimension);
     set.first_line = first_line;
     values.clear();
+    first_line = 0;
     return set;
   }
 };
+
+// Calls `line(begin, end)` for every line of `in`, without its '\n', reading 64 KiB at a time
+// into one reused buffer: a getline per line was most of `moshape hv`'s time on a file of
+// small sets, and reading the whole file into one growing string paid a page fault per new page.
+template <class Line>
+void for_each_line(std::istream& in, Line&& line) {
+  std::vector<char> buffer(std::size_t{1} << 16);
+  std::size_t kept = 0;  // the start of an unfinished line, at the buffer's front
+  for (;;) {
+    if (kept == buffer.size()) buffer.resize(2 * buffer.size());
+    in.read(buffer.data() + kept, static_cast<std::streamsize>(buffer.size() - kept));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    const char* cursor = buffer.data();
+    const char* const end = cursor + kept + got;
+    if (got == 0) {
+      if (kept > 0) line(cursor, end);
+      return;
+    }
+    while (const char* newline = static_cast<const char*>(
+               std::memchr(cursor, '\n', static_cast<std::size_t>(end - cursor)))) {
+      line(cursor, newline);
+      cursor = newline + 1;
+    }
+    kept = static_cast<std::size_t>(end - cursor);
+    std::memmove(buffer.data(), cursor, kept);
+  }
+}
 
 }  // namespace
 
@@ -51,49 +81,46 @@ std::vector<PointSet> read_point_sets(std::istream& in, const std::string& sourc
   std::vector<PointSet> sets;
   SetBuilder current;
   Eigen::Index dimension = 0;  // of the first point read; every point must match it
-  std::string line;
   std::size_t line_number = 0;
-  std::vector<double> row;
-  while (std::getline(in, line)) {
+  for_each_line(in, [&](const char* begin, const char* line_end) {
     ++line_number;
-    std::string_view text(line);
-    if (auto hash = text.find('#'); hash != std::string_view::npos) text = text.substr(0, hash);
-    row.clear();
-    std::size_t pos = 0;
-    while (pos < text.size()) {
-      while (pos < text.size() && is_space(text[pos]))
+    const char* hash = static_cast<const char*>(
+        std::memchr(begin, '#', static_cast<std::size_t>(line_end - begin)));
+    const char* end = hash ? hash : line_end;
+    Eigen::Index size = 0;
+    for (const char* pos = begin;;) {
+      while (pos < end && is_space(*pos))
         ++pos;
-      if (pos == text.size()) break;
-      std::size_t end = pos;
-      while (end < text.size() && !is_space(text[end]))
-        ++end;
-      const std::string_view token = text.substr(pos, end - pos);
+      if (pos == end) break;
+      const char* token_end = pos;
+      while (token_end < end && !is_space(*token_end))
+        ++token_end;
       double value = 0.0;
-      if (!parse_number(token, value)) {
-        throw ParseError(source, line_number, "'" + std::string(token) + "' is not a number");
+      if (!parse_number({pos, static_cast<std::size_t>(token_end - pos)}, value)) {
+        throw ParseError(source, line_number,
+                         "'" + std::string(pos, token_end) + "' is not a number");
       }
-      row.push_back(value);
-      pos = end;
+      current.values.push_back(value);
+      ++size;
+      pos = token_end;
     }
-    if (row.empty()) {
+    if (size == 0) {
       // A blank line ends a set; a comment-only line does not.
-      const bool blank = line.find_first_not_of(" \t\r\v\f") == std::string::npos;
+      const bool blank = hash == nullptr && std::all_of(begin, line_end, is_space);
       if (blank && !current.empty()) sets.push_back(current.finish());
-      continue;
+      return;
     }
-    const auto size = static_cast<Eigen::Index>(row.size());
     if (dimension == 0) dimension = size;
     if (size != dimension) {
       throw ParseError(source, line_number,
                        "point has " + std::to_string(size) + " values, expected " +
                            std::to_string(dimension) + " like the first point");
     }
-    if (current.empty()) {
+    if (current.first_line == 0) {
       current.dimension = dimension;
       current.first_line = line_number;
     }
-    current.values.insert(current.values.end(), row.begin(), row.end());
-  }
+  });
   if (in.bad()) throw ParseError(source, line_number, "read error");
   if (!current.empty()) sets.push_back(current.finish());
   return sets;

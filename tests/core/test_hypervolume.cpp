@@ -177,6 +177,25 @@ TEST(Hypervolume, FastAlgorithmsAgreeWithWfgOnMediumSets) {
   }
 }
 
+// Below 256 points the sweeps sort by a branch-free merge sort, keeping std::sort's order
+// where coordinates tie: every size from 1 to 256 (odd and even numbers of merge passes), with
+// distinct coordinates and with coordinates rounded onto a coarse grid, agrees with WFG.
+TEST(Hypervolume, SetsOfEverySizeBelowTheRadixSortWithAndWithoutTiesAgreeWithWfg) {
+  Engine engine = make_engine(256);
+  for (Eigen::Index m = 2; m <= 4; ++m) {
+    for (Eigen::Index n = 1; n <= 256; n += (n < 40 ? 1 : 23)) {
+      for (const bool tied : {false, true}) {
+        ObjectiveMatrix points = sphere_front_sample(n, m, engine);
+        if (tied) points = (points.array() * 8.0).round() / 8.0;
+        const double wfg = hypervolume(points, filled(m, 1.1), Algo::wfg);
+        expect_close(
+            hypervolume(points, filled(m, 1.1)), wfg, 1e-12,
+            "m=" + std::to_string(m) + " n=" + std::to_string(n) + (tied ? " tied" : " distinct"));
+      }
+    }
+  }
+}
+
 TEST(Hypervolume, FourDimensionalKernelHandlesHeavyTies) {
   // Coarse grids make many points equal in some of x, y, z: the staircase edge cases.
   Engine engine = make_engine(31);

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <moshape/core/errors.hpp>
 
@@ -71,6 +73,39 @@ TEST(PointSet, WriteThenReadRoundTripsExactly) {
   ASSERT_EQ(sets.size(), 2u);
   EXPECT_EQ(sets[0].points, a);
   EXPECT_EQ(sets[1].points, b);
+}
+
+// The reader takes its input 64 KiB at a time: lines cut by a chunk's end, a line longer than
+// a chunk, and a last line with no newline read as they would in one piece.
+TEST(PointSet, LinesAcrossTheReadersChunksAndALastLineWithoutNewlineReadWhole) {
+  std::string text;
+  std::vector<double> expected;
+  for (int i = 0; text.size() < 200000; ++i) {
+    const double x = 0.001 * i + 1.0 / 3.0;
+    expected.push_back(x);
+    std::ostringstream row;
+    row.precision(17);
+    row << x << ' ' << -x << (i % 7 == 0 ? "   # a comment\n" : "\n");
+    text += row.str();
+  }
+  const std::string long_comment(70000, 'c');  // longer than a chunk
+  text += "# " + long_comment + "\n\n5 6\n7 " + std::string(70000, ' ') + "8";
+  const auto sets = read(text);
+  ASSERT_EQ(sets.size(), 2u);
+  ASSERT_EQ(sets[0].points.rows(), static_cast<Eigen::Index>(expected.size()));
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    ASSERT_EQ(sets[0].points(static_cast<Eigen::Index>(i), 0), expected[i]) << "row " << i;
+    ASSERT_EQ(sets[0].points(static_cast<Eigen::Index>(i), 1), -expected[i]) << "row " << i;
+  }
+  EXPECT_EQ(sets[1].points, (ObjectiveMatrix(2, 2) << 5, 6, 7, 8).finished());
+  EXPECT_EQ(sets[1].first_line, expected.size() + 3);
+  try {
+    read(text + "\n9 z\n");
+    FAIL() << "expected a ParseError";
+  } catch (const ParseError& error) {
+    EXPECT_EQ(error.line(), expected.size() + 5);
+    EXPECT_THAT(error.what(), HasSubstr("'z' is not a number"));
+  }
 }
 
 TEST(PointSet, ParsePointAcceptsSpacesAndCommas) {
