@@ -4,6 +4,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "hypervolume_detail.hpp"
@@ -91,11 +92,79 @@ void rank_by_x(PointsView points, Sweep3dWorkspace& work) {
   }
 }
 
+// The first position of the ascending `values[0, size)` not below `x`: a count, with no branch
+// on the comparisons (a binary search's chain of dependent loads was slower on these sizes).
+std::size_t lower_bound_of(const double* values, std::size_t size, double x) {
+  std::size_t below = 0;
+  for (std::size_t k = 0; k < size; ++k)
+    below += static_cast<std::size_t>(values[k] < x);
+  return below;
+}
+
+// The sweep below for small sets, the staircase in two sorted arrays. It does the same
+// arithmetic in the same order, so it gives the same bits, as long as no point shares its x
+// with a step of the staircase when it arrives (there the ranks' order among equal x, which
+// this version does not have, decides): then it returns false and the caller sweeps by ranks.
+bool small_sweep(PointsView points, const double* reference, Sweep3dWorkspace& work,
+                 double& result) {
+  const std::size_t n = points.size;
+  std::vector<double>& steps_x = work.steps_x;
+  std::vector<double>& steps_y = work.steps_y;
+  steps_x.resize(n + 1);
+  steps_y.resize(n + 1);
+  double* xs = steps_x.data();
+  double* ys = steps_y.data();
+  std::size_t steps = 0;
+  const double rx = reference[0];
+  const double ry = reference[1];
+  double area = 0.0;
+  double volume = 0.0;
+  double z_previous = points[0][2];
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* p = points[k];
+    const double z = p[2];
+    volume += area * (z - z_previous);
+    z_previous = z;
+    const double px = p[0];
+    const double py = p[1];
+    const std::size_t after_first = lower_bound_of(xs, steps, px);  // steps before it: x < px
+    if (after_first < steps && xs[after_first] == px) return false;
+    if (after_first > 0 && ys[after_first - 1] <= py) continue;  // p is weakly dominated
+    double x = px;
+    double height = after_first > 0 ? ys[after_first - 1] : ry;
+    double added = 0.0;
+    std::size_t after = after_first;
+    while (after < steps && ys[after] >= py) {
+      added += (xs[after] - x) * (height - py);
+      x = xs[after];
+      height = ys[after];
+      ++after;
+    }
+    added += ((after < steps ? xs[after] : rx) - x) * (height - py);
+    area += added;
+    // [after_first, after) leave (p dominates them); p takes their place.
+    const std::size_t removed = after - after_first;
+    if (removed != 1) {
+      const std::size_t tail = steps - after;
+      std::memmove(xs + after_first + 1, xs + after, tail * sizeof(double));
+      std::memmove(ys + after_first + 1, ys + after, tail * sizeof(double));
+      steps = steps + 1 - removed;
+    }
+    xs[after_first] = px;
+    ys[after_first] = py;
+  }
+  result = volume + area * (reference[2] - z_previous);
+  return true;
+}
+
 }  // namespace
 
 double hv_3d_presorted(PointsView points, const double* reference, Sweep3dWorkspace& work) {
   const std::size_t n = points.size;
   if (n == 0) return 0.0;
+  if (double small = 0.0; n <= kSmall3dMaxPoints && small_sweep(points, reference, work, small)) {
+    return small;
+  }
   rank_by_x(points, work);
   RankSet& staircase = work.staircase;
   staircase.reset(n);

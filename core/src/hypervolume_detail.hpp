@@ -99,31 +99,51 @@ void radix_passes(std::vector<Item>& items, std::vector<Item>& scratch, Counts& 
   }
 }
 
-// Below 256 items: a merge sort whose merges choose by a conditional move, not a branch (on
+// Below 256 items: a merge sort whose merges choose by arithmetic, not a branch (on
 // distinct random keys std::sort mispredicts about every other comparison, most of a 100-point
 // 2-D hypervolume). Bottom-up, ping-ponging between `out` and a stack buffer, stable; `items` is
 // left as it was. Returns whether all keys are distinct.
 inline constexpr std::size_t kRadixMinItems = 256;
 
+// Merges the runs [low, middle) and [middle, high) of `in` into `out`. Equal keys take the left
+// run's first (stable). The picks are arithmetic: GCC compiles a `?:` here into the branch this
+// sort exists to avoid.
 template <class Item>
-void merge_pass(const Item* in, Item* out, std::size_t n, std::size_t width) {
-  for (std::size_t low = 0; low < n; low += 2 * width) {
-    const std::size_t middle = std::min(low + width, n);
-    const std::size_t high = std::min(low + 2 * width, n);
-    std::size_t i = low, j = middle, k = low;
-    while (i < middle && j < high) {
-      // Equal keys take the left run's first (stable). The pick is arithmetic: GCC compiles a
-      // `?:` here into the branch this sort exists to avoid.
+void merge_runs(const Item* in, Item* out, std::size_t low, std::size_t middle, std::size_t high) {
+  std::size_t i = low, j = middle, k = low;
+  if (middle - low == high - middle) {
+    // Equal runs: the smallest half from the fronts and the largest from the backs at once, two
+    // independent chains of dependent loads instead of one. After t < half steps each side has
+    // taken t values, so no read leaves its run.
+    std::size_t back_i = middle - 1, back_j = high - 1, back_k = high - 1;
+    for (std::size_t step = middle - low; step > 0; --step) {
       const std::size_t right = in[j].key < in[i].key;
       out[k++] = in[i + (j - i) * right];
       j += right;
       i += 1 - right;
+      const std::size_t left = in[back_j].key < in[back_i].key;
+      out[back_k--] = in[back_j - (back_j - back_i) * left];
+      back_i -= left;
+      back_j -= 1 - left;
     }
-    while (i < middle)
-      out[k++] = in[i++];
-    while (j < high)
-      out[k++] = in[j++];
+    return;
   }
+  while (i < middle && j < high) {
+    const std::size_t right = in[j].key < in[i].key;
+    out[k++] = in[i + (j - i) * right];
+    j += right;
+    i += 1 - right;
+  }
+  while (i < middle)
+    out[k++] = in[i++];
+  while (j < high)
+    out[k++] = in[j++];
+}
+
+template <class Item>
+void merge_pass(const Item* in, Item* out, std::size_t n, std::size_t width) {
+  for (std::size_t low = 0; low < n; low += 2 * width)
+    merge_runs(in, out, low, std::min(low + width, n), std::min(low + 2 * width, n));
 }
 
 template <class Item>
@@ -249,7 +269,12 @@ struct Sweep3dWorkspace {
   std::vector<std::uint32_t> rank_of;  // point index -> x rank
   std::vector<double> x_by_rank, y_by_rank;
   RankSet staircase;
+  std::vector<double> steps_x, steps_y;  // the small sets' staircase, by ascending x
 };
+
+// Up to this many points, hv_3d_presorted keeps the staircase as two sorted arrays (a
+// branch-free count and a block move per point) instead of ranking by x first.
+inline constexpr std::size_t kSmall3dMaxPoints = 512;
 
 // 3-D volume of inside points sorted by ascending third coordinate.
 double hv_3d_presorted(PointsView points, const double* reference, Sweep3dWorkspace& work);
