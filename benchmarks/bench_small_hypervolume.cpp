@@ -6,10 +6,11 @@
 //
 // Where the time of `moshape hv` goes on such a file, per part:
 //   BM_small_kernel   the hypervolume of one set (the library call, checks included);
-//   BM_small_parse    reading the file's text of 300 sets into matrices (per set);
-//   BM_small_print    writing 300 values as `moshape hv` prints them (per set);
-//   BM_small_command  the whole command in-process on that text (parse, checks, kernel, output),
-//                     per set; process start-up is the rest of a launch.
+//   BM_small_parse    reading the file's text of 300 sets into matrices;
+//   BM_small_print    writing 300 values as `moshape hv` prints them, by std::to_chars;
+//   BM_small_command  the whole command in-process on that text (parse, checks, kernel, output);
+//                     process start-up is the rest of a launch.
+// The last three time all 300 sets per iteration.
 // With -DMOSHAPE_MOOCORE_DIR=<a checkout's c/ directory, built by its Makefile> the binary also
 // times moocore's fpli_hv on the same sets in the same run (BM_small_moocore), and every moocore
 // case fails unless both values agree to 1e-12 relative. moocore is no dependency: its objects
@@ -17,6 +18,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -98,11 +100,15 @@ void BM_small_parse(benchmark::State& state) {
 void BM_small_print(benchmark::State& state) {
   const Cell& data = cell(state.range(0), state.range(1));
   for (auto _ : state) {
-    std::ostringstream out;
-    out.precision(17);
-    for (double value : data.values)
-      out << value << '\n';
-    benchmark::DoNotOptimize(out.str());
+    std::string out;
+    char digits[32];
+    for (double value : data.values) {
+      out.append(
+          digits,
+          std::to_chars(digits, digits + sizeof digits, value, std::chars_format::general, 17).ptr);
+      out += '\n';
+    }
+    benchmark::DoNotOptimize(out);
   }
   state.SetItemsProcessed(state.iterations() * kSets);
   label(state);

@@ -14,8 +14,15 @@ The programs alternate within each of `--rounds` rounds; the table gives medians
 moshape / moocore. `--cpu N` runs both on processor N only: on a VM whose processors run at
 different speeds, a process landing on either one makes the ratio of medians wander.
 
+`--whole-process` times something else: each program's whole launch (wall time from start to
+exit: start-up, parsing, the computation and the output) on one file of `--sets` distinct sets
+(`moshape generate --sets S --seed 1`), what a script calling the tool once per file waits for.
+Every value of both programs must agree to 1e-12 relative. The table gives the median and the
+best of the rounds; `--baseline PATH` times another moshape build in the same rounds.
+
 usage: compare_moocore_hv.py --moocore-hv PATH [--moshape build/release/cli/moshape]
                              [--cells 1000x4,1000x5] [--contributions] [--rounds 5] [--cpu N]
+                             [--whole-process [--sets 300] [--baseline PATH]]
 """
 
 import argparse
@@ -25,6 +32,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import time
 
 
 def run(command, stdin_text=None):
@@ -52,6 +60,48 @@ def moshape_seconds(moshape, reference, path, options=()):
     return float(found.group(1))
 
 
+def launch_seconds(command):
+    """Wall seconds of one whole launch, and its standard output."""
+    start = time.perf_counter()
+    done = run(command)
+    return time.perf_counter() - start, done.stdout
+
+
+def agree(theirs, ours, label):
+    a = [float(v) for v in theirs.split()]
+    b = [float(v) for v in ours.split()]
+    if len(a) != len(b) or any(abs(x - y) > 1e-12 * abs(x) for x, y in zip(a, b)):
+        sys.exit(f"compare_moocore_hv: {label}: the values differ from moocore's beyond 1e-12 relative")
+
+
+def whole_process(args, cells, scratch):
+    programs = [("moshape", args.moshape)] + ([("baseline", args.baseline)] if args.baseline else [])
+    header = "| n, m | moocore median (best) |" + "".join(f" {name} median (best) | {name} / moocore |"
+                                                        for name, _ in programs)
+    print(header)
+    print("|---|---|" + "---|---|" * len(programs))
+    for n, m in cells:
+        reference = " ".join(["1.1"] * m)
+        path = os.path.join(scratch, f"sphere_{n}_{m}_sets.txt")
+        with open(path, "w") as out:
+            out.write(run([args.moshape, "generate", "--kind", "sphere", "-n", str(n), "-m", str(m),
+                           "--sets", str(args.sets), "--seed", "1"]).stdout)
+        samples = {"moocore": []} | {name: [] for name, _ in programs}
+        for _ in range(args.rounds):
+            seconds, theirs = launch_seconds([args.moocore_hv, "-r", reference, path])
+            samples["moocore"].append(seconds)
+            for name, program in programs:
+                seconds, ours = launch_seconds([program, "hv", "-r", reference, path])
+                samples[name].append(seconds)
+                agree(theirs, ours, f"{name} on ({n}, {m})")
+        theirs = statistics.median(samples["moocore"])
+        row = f"| {n}, {m} | {theirs * 1e3:.3g} ms ({min(samples['moocore']) * 1e3:.3g}) |"
+        for name, _ in programs:
+            ours = statistics.median(samples[name])
+            row += f" {ours * 1e3:.3g} ms ({min(samples[name]) * 1e3:.3g}) | {ours / theirs:.2f} |"
+        print(row, flush=True)
+
+
 def parse_cells(text):
     cells = []
     for item in text.split(","):
@@ -71,15 +121,26 @@ def main():
     parser.add_argument("--rounds", type=int, default=5)
     parser.add_argument("--copies", type=int, default=10)
     parser.add_argument("--cpu", type=int, help="run both programs on this processor only")
+    parser.add_argument("--whole-process", action="store_true",
+                        help="time whole launches on one file of --sets distinct sets")
+    parser.add_argument("--sets", type=int, default=300)
+    parser.add_argument("--baseline", help="another moshape build, timed beside (--whole-process)")
     args = parser.parse_args()
+    if args.sets < 1 or args.rounds < 1:
+        sys.exit(f"compare_moocore_hv: --sets {args.sets} / --rounds {args.rounds} is invalid; "
+                 "expected positive integers")
     if args.cpu is not None:
         try:
             os.sched_setaffinity(0, {args.cpu})  # inherited by every program started below
         except (AttributeError, OSError, OverflowError, ValueError) as error:
             sys.exit(f"compare_moocore_hv: --cpu {args.cpu}: {error}")
-    for program in (args.moocore_hv, args.moshape):
+    for program in (args.moocore_hv, args.moshape) + ((args.baseline,) if args.baseline else ()):
         if not os.access(program, os.X_OK):
             sys.exit(f"compare_moocore_hv: '{program}' is not an executable file")
+    if args.whole_process:
+        with tempfile.TemporaryDirectory() as scratch:
+            whole_process(args, parse_cells(args.cells), scratch)
+        return
     print("| n, m | protocol | moocore | moshape | moshape / moocore |")
     print("|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as scratch:

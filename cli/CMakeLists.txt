@@ -55,8 +55,10 @@ if(MOSHAPE_BOOST_PROGRAM_OPTIONS_ARCHIVE AND NOT MOSHAPE_SANITIZE AND NOT MOSHAP
   target_include_directories(moshape PRIVATE ${Boost_INCLUDE_DIRS})
   target_link_libraries(moshape PRIVATE moshape_core_lean ${MOSHAPE_BOOST_PROGRAM_OPTIONS_ARCHIVE})
   # Not position-independent: PIE's 4 000 relative relocations dirty pages at every start (each
-  # page fault is about 10 us on this VM): 2.8 -> 2.5 ms a `moshape --version`.
-  target_link_options(moshape PRIVATE -static-libstdc++ -static-libgcc -no-pie)
+  # page fault is about 10 us on this VM): 2.8 -> 2.5 ms a `moshape --version`; the unused
+  # sections of the archives dropped: 2.5 -> 2.3 ms.
+  target_link_options(moshape PRIVATE -static-libstdc++ -static-libgcc -no-pie
+    -Wl,--gc-sections)
 else()
   target_link_libraries(moshape PRIVATE moshape_core_lean Boost::program_options)
 endif()
