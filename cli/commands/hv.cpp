@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <iomanip>
 #include <limits>
 #include <ostream>
 #include <sstream>
@@ -155,28 +154,6 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
     if (senses[static_cast<std::size_t>(k)] == Sense::maximise) reference[k] = -reference[k];
   }
 
-  // Parse (and check) everything before computing anything, so a bad file prints nothing.
-  std::vector<InputSets> inputs = read_inputs(input_files(values, "input"), streams);
-  for (InputSets& input : inputs) {
-    for (PointSet& set : input.sets) {
-      check_dimension(set, input.source, reference);
-      refuse_nonfinite(set, input.source, "point", "objective");
-      flip_to_minimisation(set.points, senses);
-    }
-  }
-
-  // A set no point of which strictly dominates the reference has hypervolume 0: the value stays,
-  // and stderr says which set and why (a reference on the wrong side is a common slip).
-  for (const InputSets& input : inputs) {
-    for (std::size_t i = 0; i < input.sets.size(); ++i) {
-      if (!some_point_dominates(input.sets[i].points, reference)) {
-        streams.err << "moshape hv: warning: " << set_name(input, i)
-                    << ": hypervolume 0: no point is strictly " << better
-                    << " than the reference point in every objective\n";
-      }
-    }
-  }
-
   // The clocks are read only under --time: a processor-time reading is a system call of about a
   // microsecond here, as long as a 50-point 2-D set takes.
   const bool timed = values["time"].as<bool>();
@@ -194,26 +171,42 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
     seconds += std::chrono::steady_clock::now() - start;
     cpu_ticks += std::clock() - cpu_start;
   };
-  // Every value is computed before any is printed: a set that fails prints nothing.
+  // Each set is checked and computed as soon as it is read, one held at a time (a file of many
+  // small sets then reuses its memory instead of touching fresh pages), and everything is kept
+  // until the end: a bad set anywhere prints nothing, not even the warnings before it.
   std::string results;
-  for (const InputSets& input : inputs) {
-    for (const PointSet& set : input.sets) {
-      start_clocks();
-      if (contributions) {
-        const Vector values_per_point = hypervolume_contributions(set.points, reference);
-        stop_clocks();
-        if (!values_per_point.allFinite()) refuse_overflow(input.source, set, "contributions");
-        for (Eigen::Index i = 0; i < values_per_point.size(); ++i)
-          append_value(results, values_per_point[i]);
-        results += '\n';
-      } else {
-        const double value = hypervolume(set.points, reference, algorithm);
-        stop_clocks();
-        if (!std::isfinite(value)) refuse_overflow(input.source, set, "hypervolume");
-        append_value(results, value);
-      }
-    }
-  }
+  std::string warnings;
+  for_each_input_set(input_files(values, "input"), streams,
+                     [&](const std::string& source, std::size_t index, PointSet& set) {
+                       check_dimension(set, source, reference);
+                       refuse_nonfinite(set, source, "point", "objective");
+                       flip_to_minimisation(set.points, senses);
+                       // Hypervolume 0 stays, with a word on why (a reference on the wrong
+                       // side is a common slip).
+                       if (!some_point_dominates(set.points, reference)) {
+                         warnings += "moshape hv: warning: " + set_name(source, index, set) +
+                                     ": hypervolume 0: no point is strictly " + better +
+                                     " than the reference point in every objective\n";
+                       }
+                       start_clocks();
+                       if (contributions) {
+                         const Vector values_per_point =
+                             hypervolume_contributions(set.points, reference);
+                         stop_clocks();
+                         if (!values_per_point.allFinite()) {
+                           refuse_overflow(source, set, "contributions");
+                         }
+                         for (Eigen::Index i = 0; i < values_per_point.size(); ++i)
+                           append_value(results, values_per_point[i]);
+                         results += '\n';
+                       } else {
+                         const double value = hypervolume(set.points, reference, algorithm);
+                         stop_clocks();
+                         if (!std::isfinite(value)) refuse_overflow(source, set, "hypervolume");
+                         append_value(results, value);
+                       }
+                     });
+  streams.err << warnings;
   streams.out << results;
   if (timed) {
     streams.err << "seconds: " << seconds.count() << '\n'

@@ -10,6 +10,7 @@
 #include <limits>
 #include <sstream>
 #include <string_view>
+#include <utility>
 
 #include <moshape/core/errors.hpp>
 #include <moshape/core/text.hpp>
@@ -79,7 +80,19 @@ void for_each_line(std::istream& in, Line&& line) {
 
 std::vector<PointSet> read_point_sets(std::istream& in, const std::string& source) {
   std::vector<PointSet> sets;
+  for_each_point_set(in, source, [&](PointSet& set) { sets.push_back(std::move(set)); });
+  return sets;
+}
+
+std::size_t for_each_point_set(std::istream& in, const std::string& source,
+                               const std::function<void(PointSet&)>& each) {
+  std::size_t sets = 0;
   SetBuilder current;
+  const auto hand_over = [&] {
+    PointSet set = current.finish();
+    ++sets;
+    each(set);
+  };
   Eigen::Index dimension = 0;  // of the first point read; every point must match it
   std::size_t line_number = 0;
   for_each_line(in, [&](const char* begin, const char* line_end) {
@@ -107,7 +120,7 @@ std::vector<PointSet> read_point_sets(std::istream& in, const std::string& sourc
     if (size == 0) {
       // A blank line ends a set; a comment-only line does not.
       const bool blank = hash == nullptr && std::all_of(begin, line_end, is_space);
-      if (blank && !current.empty()) sets.push_back(current.finish());
+      if (blank && !current.empty()) hand_over();
       return;
     }
     if (dimension == 0) dimension = size;
@@ -122,7 +135,7 @@ std::vector<PointSet> read_point_sets(std::istream& in, const std::string& sourc
     }
   });
   if (in.bad()) throw ParseError(source, line_number, "read error");
-  if (!current.empty()) sets.push_back(current.finish());
+  if (!current.empty()) hand_over();
   return sets;
 }
 

@@ -155,6 +155,19 @@ TEST(CliHv, ZeroBecauseNothingDominatesTheReferenceIsKeptWithAWarning) {
             "less than the reference point in every objective\n");
 }
 
+// Sets are computed as they are read, but nothing is printed until every input has been:
+// a warned set before a bad one, or a file before a bad file, prints neither warning nor value.
+TEST(CliHv, ABadSetAfterAWarnedOneOrAGoodFilePrintsNothingButTheError) {
+  const auto later_bad = run({"hv", "-r", "1 1"}, "2 2\n\n0.5 0.5\n\n0.1 x\n");
+  EXPECT_EQ(later_bad.status, 1);
+  EXPECT_EQ(later_bad.out, "");
+  EXPECT_EQ(later_bad.err, "moshape hv: <stdin>:5: 'x' is not a number\n");
+  const auto empty_second = run({"hv", "-r", "1 1", "-", "-"}, "0.5 0.5\n");
+  EXPECT_EQ(empty_second.status, 1);
+  EXPECT_EQ(empty_second.out, "");
+  EXPECT_THAT(empty_second.err, HasSubstr("<stdin>: no point set"));
+}
+
 TEST(CliHv, HelpHidesTheInternalInputOption) {
   const auto result = run({"hv", "--help"});
   EXPECT_THAT(result.out, ::testing::Not(HasSubstr("--input")));

@@ -3,6 +3,7 @@
 /// Text I/O of point sets in the format moocore and the WFG tools read: whitespace-separated
 /// numbers, one point per line, sets separated by one or more blank lines, '#' starts a comment.
 
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -21,6 +22,12 @@ struct PointSet {
 /// Throws ParseError("source:line: ...") on a non-number or a point whose dimension differs
 /// from the first point read.
 std::vector<PointSet> read_point_sets(std::istream& in, const std::string& source);
+
+/// The same reading, handing each set to `each` as soon as its last line is read, so only one
+/// set is held at a time (the memory of a file of many small sets is then reused, not touched
+/// afresh page by page). Returns how many sets there were.
+std::size_t for_each_point_set(std::istream& in, const std::string& source,
+                               const std::function<void(PointSet&)>& each);
 
 /// Reads a file by path; "-" means standard input.
 std::vector<PointSet> read_point_sets_file(const std::string& path);
