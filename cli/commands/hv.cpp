@@ -107,6 +107,74 @@ std::vector<Sense> maximise_senses(const po::variables_map& values, Eigen::Index
   return senses;
 }
 
+// The wall and processor time of the computations alone, under --time. Off, it reads no clock:
+// a processor-time reading is a system call of about a microsecond here, as long as a 50-point
+// 2-D set takes.
+class ComputeClock {
+ public:
+  explicit ComputeClock(bool on) : on_(on) {}
+  void start() {
+    if (!on_) return;
+    wall_start_ = std::chrono::steady_clock::now();
+    cpu_start_ = std::clock();
+  }
+  void stop() {
+    if (!on_) return;
+    wall_ += std::chrono::steady_clock::now() - wall_start_;
+    cpu_ticks_ += std::clock() - cpu_start_;
+  }
+  void report(std::ostream& err) const {
+    if (!on_) return;
+    err << "seconds: " << wall_.count() << '\n'
+        << "cpu_seconds: " << static_cast<double>(cpu_ticks_) / CLOCKS_PER_SEC << '\n';
+  }
+
+ private:
+  bool on_;
+  std::chrono::duration<double> wall_{0};
+  std::chrono::steady_clock::time_point wall_start_;
+  std::clock_t cpu_ticks_ = 0;
+  std::clock_t cpu_start_ = 0;
+};
+
+// What every set is computed with: the reference and senses (flipped to minimisation), the
+// word for "better" in warnings, and the computation asked for.
+struct SetJob {
+  const Vector& reference;
+  const std::vector<Sense>& senses;
+  const char* better;
+  bool contributions;
+  HypervolumeAlgorithm algorithm;
+};
+
+// Checks one set, computes it and appends its value(s) to `results`; a hypervolume of 0 stays,
+// with a word on why in `warnings` (a reference on the wrong side is a common slip).
+void compute_set(const SetJob& job, const std::string& source, std::size_t index, PointSet& set,
+                 ComputeClock& clock, std::string& results, std::string& warnings) {
+  check_dimension(set, source, job.reference);
+  refuse_nonfinite(set, source, "point", "objective");
+  flip_to_minimisation(set.points, job.senses);
+  if (!some_point_dominates(set.points, job.reference)) {
+    warnings += "moshape hv: warning: " + set_name(source, index, set) +
+                ": hypervolume 0: no point is strictly " + job.better +
+                " than the reference point in every objective\n";
+  }
+  clock.start();
+  if (job.contributions) {
+    const Vector values_per_point = hypervolume_contributions(set.points, job.reference);
+    clock.stop();
+    if (!values_per_point.allFinite()) refuse_overflow(source, set, "contributions");
+    for (Eigen::Index i = 0; i < values_per_point.size(); ++i)
+      append_value(results, values_per_point[i]);
+    results += '\n';
+  } else {
+    const double value = hypervolume(set.points, job.reference, job.algorithm);
+    clock.stop();
+    if (!std::isfinite(value)) refuse_overflow(source, set, "hypervolume");
+    append_value(results, value);
+  }
+}
+
 }  // namespace
 
 int run_hv(const std::vector<std::string>& args, Streams streams) {
@@ -148,29 +216,13 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
   const char* better = std::all_of(senses.begin(), senses.end(), maximised)   ? "greater"
                        : std::any_of(senses.begin(), senses.end(), maximised) ? "better"
                                                                               : "less";
-  const bool contributions = values["contributions"].as<bool>();
-  const HypervolumeAlgorithm algorithm = algorithm_option(values);
   for (Eigen::Index k = 0; k < reference.size(); ++k) {
     if (senses[static_cast<std::size_t>(k)] == Sense::maximise) reference[k] = -reference[k];
   }
 
-  // The clocks are read only under --time: a processor-time reading is a system call of about a
-  // microsecond here, as long as a 50-point 2-D set takes.
-  const bool timed = values["time"].as<bool>();
-  std::chrono::duration<double> seconds{0};
-  std::clock_t cpu_ticks = 0;
-  std::chrono::steady_clock::time_point start;
-  std::clock_t cpu_start = 0;
-  const auto start_clocks = [&] {
-    if (!timed) return;
-    start = std::chrono::steady_clock::now();
-    cpu_start = std::clock();
-  };
-  const auto stop_clocks = [&] {
-    if (!timed) return;
-    seconds += std::chrono::steady_clock::now() - start;
-    cpu_ticks += std::clock() - cpu_start;
-  };
+  ComputeClock clock(values["time"].as<bool>());
+  const SetJob job{reference, senses, better, values["contributions"].as<bool>(),
+                   algorithm_option(values)};
   // Each set is checked and computed as soon as it is read, one held at a time (a file of many
   // small sets then reuses its memory instead of touching fresh pages), and everything is kept
   // until the end: a bad set anywhere prints nothing, not even the warnings before it.
@@ -178,40 +230,11 @@ int run_hv(const std::vector<std::string>& args, Streams streams) {
   std::string warnings;
   for_each_input_set(input_files(values, "input"), streams,
                      [&](const std::string& source, std::size_t index, PointSet& set) {
-                       check_dimension(set, source, reference);
-                       refuse_nonfinite(set, source, "point", "objective");
-                       flip_to_minimisation(set.points, senses);
-                       // Hypervolume 0 stays, with a word on why (a reference on the wrong
-                       // side is a common slip).
-                       if (!some_point_dominates(set.points, reference)) {
-                         warnings += "moshape hv: warning: " + set_name(source, index, set) +
-                                     ": hypervolume 0: no point is strictly " + better +
-                                     " than the reference point in every objective\n";
-                       }
-                       start_clocks();
-                       if (contributions) {
-                         const Vector values_per_point =
-                             hypervolume_contributions(set.points, reference);
-                         stop_clocks();
-                         if (!values_per_point.allFinite()) {
-                           refuse_overflow(source, set, "contributions");
-                         }
-                         for (Eigen::Index i = 0; i < values_per_point.size(); ++i)
-                           append_value(results, values_per_point[i]);
-                         results += '\n';
-                       } else {
-                         const double value = hypervolume(set.points, reference, algorithm);
-                         stop_clocks();
-                         if (!std::isfinite(value)) refuse_overflow(source, set, "hypervolume");
-                         append_value(results, value);
-                       }
+                       compute_set(job, source, index, set, clock, results, warnings);
                      });
   streams.err << warnings;
   streams.out << results;
-  if (timed) {
-    streams.err << "seconds: " << seconds.count() << '\n'
-                << "cpu_seconds: " << static_cast<double>(cpu_ticks) / CLOCKS_PER_SEC << '\n';
-  }
+  clock.report(streams.err);
   return 0;
 }
 
