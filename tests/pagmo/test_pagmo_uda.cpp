@@ -81,8 +81,14 @@ TEST(MoshapeAlgorithm, AnArchipelagoOfThreadIslandsMigrates) {
   const Vector reference = Vector::Constant(2, 11.0);
   for (const pagmo::island& island : archipelago)
     before.push_back(hypervolume(fitness_of(island.get_population()), reference));
-  archipelago.evolve(3);
-  archipelago.wait_check();
+  // The islands run in threads, and one may finish its evolutions before a neighbour has put
+  // out emigrants (under a sanitizer on a busy machine it did): so at least three rounds of one
+  // evolution each, then more until a migration has happened (ten at most).
+  for (int round = 0; round < 3 || (round < 10 && archipelago.get_migration_log().empty());
+       ++round) {
+    archipelago.evolve(1);
+    archipelago.wait_check();
+  }
   EXPECT_FALSE(archipelago.get_migration_log().empty());
   std::size_t i = 0;
   for (const pagmo::island& island : archipelago)
